@@ -1,0 +1,133 @@
+//! The orbiting camera and its projections. The eye circles `target` at
+//! `distance`, placed by two angles; the matrices are computed on demand so
+//! the camera holds no derived state that could drift.
+
+use glam::camera::rh::{proj::opengl, view::look_at_mat4};
+use glam::{Mat4, Vec3};
+use serde::Serialize;
+
+use crate::settings::Projection;
+
+/// An orbit camera looking at `target`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Camera {
+    /// Angle around the vertical axis, from +Z towards +X, in degrees.
+    pub theta_deg: f32,
+    /// Elevation above the horizontal plane, in degrees.
+    pub phi_deg: f32,
+    /// Distance from the eye to `target`.
+    pub distance: f32,
+    /// The point looked at.
+    pub target: Vec3,
+    /// Vertical field of view of the perspective projection, in degrees.
+    pub fovy_deg: f32,
+    /// Near clipping distance.
+    pub near: f32,
+    /// Far clipping distance.
+    pub far: f32,
+    /// Half-height of the orthographic box.
+    pub ortho_half_height: f32,
+}
+
+impl Default for Camera {
+    /// The course's view: distance 30, 35° field of view, near 0.1,
+    /// far 60, orthographic half-size 8, seen from a little above.
+    fn default() -> Self {
+        Self {
+            theta_deg: 30.0,
+            phi_deg: 20.0,
+            distance: 30.0,
+            target: Vec3::ZERO,
+            fovy_deg: 35.0,
+            near: 0.1,
+            far: 60.0,
+            ortho_half_height: 8.0,
+        }
+    }
+}
+
+/// Elevation limit that keeps the view's up vector well defined.
+const MAX_PHI_DEG: f32 = 89.0;
+
+impl Camera {
+    /// The eye position in world space.
+    pub fn eye(&self) -> Vec3 {
+        let (st, ct) = self.theta_deg.to_radians().sin_cos();
+        let (sp, cp) = self.phi_deg.to_radians().sin_cos();
+        self.target + self.distance * Vec3::new(cp * st, sp, cp * ct)
+    }
+
+    /// World → camera matrix (`matrVisu`).
+    pub fn view(&self) -> Mat4 {
+        look_at_mat4(self.eye(), self.target, Vec3::Y)
+    }
+
+    /// Camera → clip matrix (`matrProj`) for a viewport of `width`×`height`
+    /// pixels. A zero-sized viewport (a minimised window) uses aspect 1
+    /// rather than dividing by zero.
+    pub fn projection(&self, projection: Projection, width: u32, height: u32) -> Mat4 {
+        let aspect = if width == 0 || height == 0 {
+            1.0
+        } else {
+            width as f32 / height as f32
+        };
+        match projection {
+            Projection::Perspective => {
+                opengl::perspective(self.fovy_deg.to_radians(), aspect, self.near, self.far)
+            }
+            Projection::Orthographic => {
+                let h = self.ortho_half_height;
+                opengl::orthographic(-h * aspect, h * aspect, -h, h, self.near, self.far)
+            }
+        }
+    }
+
+    /// Keeps the camera usable after any edit: elevation away from the
+    /// poles, distance inside the clipping range, angles wrapped.
+    pub fn sanitize(&mut self) {
+        self.theta_deg = self.theta_deg.rem_euclid(360.0);
+        self.phi_deg = self.phi_deg.clamp(-MAX_PHI_DEG, MAX_PHI_DEG);
+        self.near = self.near.max(1e-4);
+        self.far = self.far.max(self.near * 2.0);
+        self.distance = self.distance.clamp(self.near, self.far);
+        self.fovy_deg = self.fovy_deg.clamp(1.0, 170.0);
+        self.ortho_half_height = self.ortho_half_height.max(1e-3);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn eye_is_at_distance_and_looks_at_target() {
+        let c = Camera::default();
+        assert!((c.eye().length() - 30.0).abs() < 1e-4);
+        let target_in_view = c.view().transform_point3(c.target);
+        assert!(target_in_view.x.abs() < 1e-4 && target_in_view.y.abs() < 1e-4);
+        assert!((target_in_view.z + 30.0).abs() < 1e-3);
+    }
+
+    #[test]
+    fn zero_viewport_gives_finite_projection() {
+        let c = Camera::default();
+        for p in Projection::ALL {
+            let m = c.projection(*p, 0, 0);
+            assert!(m.to_cols_array().iter().all(|v| v.is_finite()));
+        }
+    }
+
+    #[test]
+    fn sanitize_clamps() {
+        let mut c = Camera {
+            phi_deg: 120.0,
+            distance: 1e6,
+            theta_deg: -30.0,
+            ..Camera::default()
+        };
+        c.sanitize();
+        assert_eq!(c.phi_deg, MAX_PHI_DEG);
+        assert_eq!(c.distance, c.far);
+        assert_eq!(c.theta_deg, 330.0);
+    }
+}

@@ -1,0 +1,539 @@
+//! The commands of Appendix A and the single table that binds them to
+//! keys. The window's key map, the headless `--keys` parser, the in-app
+//! help and the README's key table all read [`KEY_TABLE`], so they cannot
+//! drift apart.
+
+use std::fmt;
+
+/// Something the user asks for. Mouse input is an [`InputEvent`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Command {
+    /// Leave the viewer.
+    Quit,
+    /// Show or hide the axes and the light markers.
+    ToggleAxes,
+    /// Terrain (tessellation shaders) or the model.
+    ToggleTessellation,
+    /// Reload the shader files and rebuild the programs.
+    ReloadShaders,
+    /// Gouraud ↔ Phong illumination.
+    CycleIllumination,
+    /// Point lights ↔ spots.
+    ToggleSpots,
+    /// Phong ↔ Blinn specular.
+    ToggleBlinn,
+    /// OpenGL ↔ Direct3D spot.
+    ToggleSpotStyle,
+    /// Shininess × 1.1.
+    ShininessUp,
+    /// Shininess ÷ 1.1.
+    ShininessDown,
+    /// Spot opening angle + 1°.
+    SpotAngleUp,
+    /// Spot opening angle − 1°.
+    SpotAngleDown,
+    /// Spot exponent + 1.
+    SpotExponentUp,
+    /// Spot exponent − 1.
+    SpotExponentDown,
+    /// Next model.
+    CycleModel,
+    /// Next colour texture.
+    CycleColorTexture,
+    /// Next normal texture.
+    CycleNormalTexture,
+    /// Inner tessellation level + 1.
+    InnerUp,
+    /// Inner tessellation level − 1.
+    InnerDown,
+    /// Outer tessellation level + 1.
+    OuterUp,
+    /// Outer tessellation level − 1.
+    OuterDown,
+    /// Both tessellation levels + 1.
+    BothUp,
+    /// Both tessellation levels − 1.
+    BothDown,
+    /// Perspective ↔ orthographic.
+    ToggleProjection,
+    /// Wireframe ↔ filled.
+    ToggleWireframe,
+    /// Normals as colours.
+    ToggleShowNormals,
+    /// Restore the camera, the lights and the model's orientation.
+    ResetView,
+    /// Sliding time back to 0.
+    ResetTime,
+    /// Sliding time runs or stops.
+    ToggleTime,
+    /// Automatic rotation of the model and orbit of the lights.
+    ToggleAutoRotate,
+    /// Simplified ↔ tangent-space bump mapping (beyond the spec).
+    ToggleBumpMode,
+    /// Key help overlay (beyond the spec).
+    ToggleHelp,
+    /// Save a screenshot (beyond the spec).
+    Screenshot,
+}
+
+/// A mouse button that drags.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum MouseButton {
+    /// Turns the object.
+    Left,
+    /// Turns the nearest light's spot.
+    Middle,
+    /// Moves the nearest light.
+    Right,
+}
+
+/// One user input, from a window or from `--keys`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum InputEvent {
+    /// A key's command.
+    Command(Command),
+    /// A drag of `dx`, `dy` pixels (y down) starting at `from` (pixels
+    /// from the top-left corner; `None` means the viewport's centre).
+    Drag {
+        /// The held button.
+        button: MouseButton,
+        /// Horizontal motion in pixels, right positive.
+        dx: f32,
+        /// Vertical motion in pixels, down positive.
+        dy: f32,
+        /// Where the drag began.
+        from: Option<(f32, f32)>,
+    },
+    /// Wheel notches, away from the user positive.
+    Wheel(f32),
+}
+
+/// A key, the command it sends and what it does.
+#[derive(Clone, Copy, Debug)]
+pub struct KeyBinding {
+    /// The key's name, as typed in `--keys` and shown in the help.
+    pub key: &'static str,
+    /// What it does.
+    pub command: Command,
+    /// English description.
+    pub description: &'static str,
+    /// The spec's own words (Appendix A), or `None` for keys beyond it.
+    pub spec: Option<&'static str>,
+}
+
+const fn bind(
+    key: &'static str,
+    command: Command,
+    description: &'static str,
+    spec: &'static str,
+) -> KeyBinding {
+    KeyBinding {
+        key,
+        command,
+        description,
+        spec: Some(spec),
+    }
+}
+
+const fn extra(key: &'static str, command: Command, description: &'static str) -> KeyBinding {
+    KeyBinding {
+        key,
+        command,
+        description,
+        spec: None,
+    }
+}
+
+/// Every key binding: Appendix A's in its order, then lueur's additions.
+pub const KEY_TABLE: &[KeyBinding] = &[
+    bind("q", Command::Quit, "Quit", "Quitter l'application"),
+    bind(
+        "x",
+        Command::ToggleAxes,
+        "Show/hide the axes and the light markers (with spot directions)",
+        "Activer/désactiver l'affichage des axes",
+    ),
+    bind(
+        "9",
+        Command::ToggleTessellation,
+        "Terrain from the tessellation shaders / the model",
+        "Permuter l'utilisation des nuanceurs de tessellation",
+    ),
+    bind(
+        "v",
+        Command::ReloadShaders,
+        "Reload the shader files (the last good program stays on error)",
+        "Recharger les fichiers des nuanceurs et recréer le programme",
+    ),
+    bind(
+        "p",
+        Command::CycleIllumination,
+        "Illumination model: Gouraud, Phong",
+        "Alterner entre le modèle d'illumination : Gouraud, Phong",
+    ),
+    bind(
+        "y",
+        Command::ToggleSpots,
+        "Point lights / spots",
+        "Alterner entre l'utilisation des sources ponctuelles ou spots",
+    ),
+    bind(
+        "r",
+        Command::ToggleBlinn,
+        "Specular model: Phong, Blinn",
+        "Alterner entre le modèle de réflexion spéculaire : Phong, Blinn",
+    ),
+    bind(
+        "d",
+        Command::ToggleSpotStyle,
+        "Spot model: OpenGL, Direct3D",
+        "Alterner entre le modèle de spot : OpenGL, Direct3D",
+    ),
+    bind(
+        "h",
+        Command::ShininessUp,
+        "Shininess × 1.1",
+        "Incrémenter le coefficient de brillance",
+    ),
+    bind(
+        "b",
+        Command::ShininessDown,
+        "Shininess ÷ 1.1",
+        "Décrémenter le coefficient de brillance",
+    ),
+    bind(
+        "c",
+        Command::SpotAngleUp,
+        "Spot opening angle + 1° (up to 90°)",
+        "Incrémenter l'angle d'ouverture du cône du spot",
+    ),
+    bind(
+        "f",
+        Command::SpotAngleDown,
+        "Spot opening angle − 1° (down to 0°)",
+        "Décrémenter l'angle d'ouverture du cône du spot",
+    ),
+    bind(
+        "w",
+        Command::SpotExponentUp,
+        "Spot exponent + 1 (up to 100)",
+        "Incrémenter l'exposant du spot",
+    ),
+    bind(
+        "s",
+        Command::SpotExponentDown,
+        "Spot exponent − 1 (down to 0)",
+        "Décrémenter l'exposant du spot",
+    ),
+    bind(
+        "m",
+        Command::CycleModel,
+        "Model: cube, torus, sphere, teapot, cylinder, cone",
+        "Choisir le modèle affiché : cube, tore, sphère, théière, cylindre, cône",
+    ),
+    bind(
+        "t",
+        Command::CycleColorTexture,
+        "Colour texture: none, Earth, checkerboard, wall, metal, mosaic",
+        "Choisir la texture de couleurs utilisée : aucune, Terre, échiquier, mur, métal, mosaique",
+    ),
+    bind(
+        "e",
+        Command::CycleNormalTexture,
+        "Normal texture: none, stone, bubbles, wall, brick, circuit",
+        "Choisir la texture de normales utilisée : aucune, pierre, bulles, mur, brique, circuit",
+    ),
+    bind(
+        "i",
+        Command::InnerUp,
+        "Inner tessellation level + 1",
+        "Augmenter le niveau de tessellation interne",
+    ),
+    bind(
+        "k",
+        Command::InnerDown,
+        "Inner tessellation level − 1",
+        "Diminuer le niveau de tessellation interne",
+    ),
+    bind(
+        "o",
+        Command::OuterUp,
+        "Outer tessellation level + 1",
+        "Augmenter le niveau de tessellation externe",
+    ),
+    bind(
+        "l",
+        Command::OuterDown,
+        "Outer tessellation level − 1",
+        "Diminuer le niveau de tessellation externe",
+    ),
+    bind(
+        "u",
+        Command::BothUp,
+        "Both tessellation levels + 1",
+        "Augmenter les deux niveaux de tessellation",
+    ),
+    bind(
+        "j",
+        Command::BothDown,
+        "Both tessellation levels − 1",
+        "Diminuer les deux niveaux de tessellation",
+    ),
+    bind(
+        "slash",
+        Command::ToggleProjection,
+        "Projection: perspective, orthographic",
+        "Permuter la projection : perspective ou orthogonale",
+    ),
+    bind(
+        "g",
+        Command::ToggleWireframe,
+        "Wireframe / filled",
+        "Permuter l'affichage en fil de fer ou plein",
+    ),
+    bind(
+        "n",
+        Command::ToggleShowNormals,
+        "Normals as colours (debugging)",
+        "Utiliser ou non les normales calculées comme couleur (pour le débogage)",
+    ),
+    bind(
+        "0",
+        Command::ResetView,
+        "Restore the camera, the lights and the model's orientation",
+        "Remplacer Caméra et Lumière afin d'avoir une belle vue",
+    ),
+    bind(
+        "z",
+        Command::ResetTime,
+        "Sliding time back to 0",
+        "Remettre le temps à 0",
+    ),
+    bind(
+        "a",
+        Command::ToggleTime,
+        "Sliding time runs / stops",
+        "Le temps avance ou est à l'arrêt",
+    ),
+    bind(
+        "space",
+        Command::ToggleAutoRotate,
+        "Automatic rotation of the model (and orbit of the lights)",
+        "Permuter la rotation automatique du modèle",
+    ),
+    extra("escape", Command::Quit, "Quit"),
+    extra(
+        "f1",
+        Command::ToggleHelp,
+        "Show/hide this key help and the panel",
+    ),
+    extra(
+        "f2",
+        Command::ToggleBumpMode,
+        "Bump mapping: the spec's simplification / tangent space",
+    ),
+    extra(
+        "f12",
+        Command::Screenshot,
+        "Save a screenshot (PNG, timestamped, in the working directory)",
+    ),
+];
+
+/// A mouse action, for the help table.
+#[derive(Clone, Copy, Debug)]
+pub struct MouseBinding {
+    /// How it is written in `--keys`.
+    pub syntax: &'static str,
+    /// What it does.
+    pub description: &'static str,
+    /// The spec's own words.
+    pub spec: &'static str,
+}
+
+/// The mouse actions of Appendix A.
+pub const MOUSE_TABLE: &[MouseBinding] = &[
+    MouseBinding {
+        syntax: "lmb:DX,DY",
+        description: "Left drag: turn the object",
+        spec: "Tourner l'objet",
+    },
+    MouseBinding {
+        syntax: "mmb:DX,DY",
+        description: "Middle drag: turn the spot of the light nearest the cursor",
+        spec: "Modifier l'orientation du spot",
+    },
+    MouseBinding {
+        syntax: "rmb:DX,DY",
+        description: "Right drag: move the light nearest the cursor",
+        spec: "Déplacer la lumière",
+    },
+    MouseBinding {
+        syntax: "wheel:N",
+        description: "Wheel: spot size (opening angle ±1° per notch)",
+        spec: "Changer la taille du spot",
+    },
+];
+
+/// The binding of a key name, if any.
+pub fn binding(key: &str) -> Option<&'static KeyBinding> {
+    KEY_TABLE.iter().find(|b| b.key == key)
+}
+
+/// The first key bound to `command` (for the HUD).
+pub fn key_of(command: Command) -> Option<&'static str> {
+    KEY_TABLE
+        .iter()
+        .find(|b| b.command == command)
+        .map(|b| b.key)
+}
+
+/// Why a `--keys` sequence was refused.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct KeyParseError {
+    /// The offending word.
+    pub word: String,
+    /// What was wrong with it.
+    pub reason: String,
+}
+
+impl fmt::Display for KeyParseError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "--keys: `{}`: {}", self.word, self.reason)
+    }
+}
+
+impl std::error::Error for KeyParseError {}
+
+fn parse_pair(text: &str) -> Option<(f32, f32)> {
+    let (a, b) = text.split_once(',')?;
+    let a: f32 = a.trim().parse().ok()?;
+    let b: f32 = b.trim().parse().ok()?;
+    (a.is_finite() && b.is_finite()).then_some((a, b))
+}
+
+/// Parses one word of a `--keys` sequence: a key name from [`KEY_TABLE`],
+/// `lmb:DX,DY`, `mmb:DX,DY`, `rmb:DX,DY` (each optionally followed by
+/// `@X,Y`, the start in pixels) or `wheel:N`.
+pub fn parse_input_word(word: &str) -> Result<InputEvent, KeyParseError> {
+    let err = |reason: &str| KeyParseError {
+        word: word.to_string(),
+        reason: reason.to_string(),
+    };
+    let lower = word.to_ascii_lowercase();
+    if let Some(b) = binding(&lower) {
+        return Ok(InputEvent::Command(b.command));
+    }
+    if lower == "/" {
+        return Ok(InputEvent::Command(Command::ToggleProjection));
+    }
+    if lower == "esc" {
+        return Ok(InputEvent::Command(Command::Quit));
+    }
+    let Some((head, rest)) = lower.split_once(':') else {
+        return Err(err(
+            "unknown key (see `--help-keys`; write `space` and `slash` in full)",
+        ));
+    };
+    let button = match head {
+        "lmb" => MouseButton::Left,
+        "mmb" => MouseButton::Middle,
+        "rmb" => MouseButton::Right,
+        "wheel" => {
+            return match rest.trim().parse::<f32>() {
+                Ok(n) if n.is_finite() => Ok(InputEvent::Wheel(n)),
+                _ => Err(err("expected `wheel:N` with a number N")),
+            };
+        }
+        _ => return Err(err("unknown mouse input (lmb, mmb, rmb or wheel)")),
+    };
+    let (delta, from) = match rest.split_once('@') {
+        Some((d, f)) => (d, Some(f)),
+        None => (rest, None),
+    };
+    let (dx, dy) = parse_pair(delta).ok_or_else(|| err("expected `DX,DY` in pixels"))?;
+    let from = match from {
+        Some(f) => Some(parse_pair(f).ok_or_else(|| err("expected `@X,Y` in pixels"))?),
+        None => None,
+    };
+    Ok(InputEvent::Drag {
+        button,
+        dx,
+        dy,
+        from,
+    })
+}
+
+/// Parses a whole space-separated `--keys` sequence.
+pub fn parse_input_sequence(text: &str) -> Result<Vec<InputEvent>, KeyParseError> {
+    text.split_whitespace().map(parse_input_word).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::HashSet;
+
+    #[test]
+    fn every_appendix_a_key_is_bound_once() {
+        let spec_keys = [
+            "q", "x", "9", "v", "p", "y", "r", "d", "h", "b", "c", "f", "w", "s", "m", "t", "e",
+            "i", "k", "o", "l", "u", "j", "slash", "g", "n", "0", "z", "a", "space",
+        ];
+        for k in spec_keys {
+            let b = binding(k).unwrap_or_else(|| panic!("{k} is not bound"));
+            assert!(b.spec.is_some(), "{k} should quote Appendix A");
+        }
+        let mut seen = HashSet::new();
+        for b in KEY_TABLE {
+            assert!(seen.insert(b.key), "{} bound twice", b.key);
+        }
+        assert_eq!(KEY_TABLE.iter().filter(|b| b.spec.is_some()).count(), 30);
+    }
+
+    #[test]
+    fn parses_keys_and_mouse() {
+        let seq =
+            parse_input_sequence("m  M space slash / lmb:10,-5 rmb:1,2@30,40 wheel:-2").unwrap();
+        assert_eq!(seq[0], InputEvent::Command(Command::CycleModel));
+        assert_eq!(seq[1], InputEvent::Command(Command::CycleModel));
+        assert_eq!(seq[2], InputEvent::Command(Command::ToggleAutoRotate));
+        assert_eq!(seq[3], InputEvent::Command(Command::ToggleProjection));
+        assert_eq!(seq[4], InputEvent::Command(Command::ToggleProjection));
+        assert_eq!(
+            seq[5],
+            InputEvent::Drag {
+                button: MouseButton::Left,
+                dx: 10.0,
+                dy: -5.0,
+                from: None
+            }
+        );
+        assert_eq!(
+            seq[6],
+            InputEvent::Drag {
+                button: MouseButton::Right,
+                dx: 1.0,
+                dy: 2.0,
+                from: Some((30.0, 40.0))
+            }
+        );
+        assert_eq!(seq[7], InputEvent::Wheel(-2.0));
+    }
+
+    #[test]
+    fn rejects_unknown_words_with_the_word() {
+        for bad in [
+            "kk",
+            "lmb:1",
+            "lmb:a,b",
+            "wheel:x",
+            "foo:1,2",
+            "lmb:1,2@3",
+            "wheel:inf",
+        ] {
+            let e = parse_input_sequence(&format!("m {bad}")).unwrap_err();
+            assert_eq!(e.word, bad);
+            assert!(e.to_string().contains(bad));
+        }
+    }
+}

@@ -1,0 +1,371 @@
+//! World → frame data. Extraction reads the world once per frame and
+//! copies what drawing needs into plain structs: camera matrices, the
+//! uniform blocks, one draw item per visible mesh and the line overlay.
+//! It is read-only and allocation-free once the buffers have grown; no
+//! GL call and no world query happen after it.
+
+use bytemuck::{Pod, Zeroable};
+use glam::{Mat3, Mat4, UVec2, Vec3, Vec4};
+use hecs::{Entity, World};
+
+use crate::camera::Camera;
+use crate::components::{
+    Light, Material, Mesh, Model, Spot, Terrain, TextureId, TextureSet, Transform,
+};
+use crate::gpu::{GpuLightModel, GpuLightSource, GpuMaterial, GpuVarsUnif, MAX_LIGHTS};
+use crate::settings::{BumpMode, Illumination, Settings, Specular, SpotStyle};
+
+/// The global lighting terms (the spec's `LightModel`).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct LightModel {
+    /// Global ambient light.
+    pub ambient: Vec4,
+    /// Light back faces with the flipped normal.
+    pub two_side: bool,
+}
+
+impl Default for LightModel {
+    /// The course's global ambient of 0.2.
+    fn default() -> Self {
+        Self {
+            ambient: Vec4::new(0.2, 0.2, 0.2, 1.0),
+            two_side: true,
+        }
+    }
+}
+
+/// One mesh to draw.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DrawItem {
+    /// The uploaded mesh.
+    pub mesh: Mesh,
+    /// Local → world (`matrModel`).
+    pub model: Mat4,
+    /// Inverse transpose of the upper 3×3 of `view × model`
+    /// (`matrNormale`): normals go to camera space with it.
+    pub normal_matrix: Mat3,
+    /// Index of this draw's entries in `materials` and `vars`.
+    pub slot: u32,
+    /// Colour texture to bind, if any.
+    pub color_texture: Option<TextureId>,
+    /// Normal texture to bind, if any.
+    pub normal_texture: Option<TextureId>,
+}
+
+/// The terrain to draw with the tessellation shaders.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TerrainDraw {
+    /// Local → world.
+    pub model: Mat4,
+    /// The terrain's parameters.
+    pub terrain: Terrain,
+    /// Index of its entries in `materials` and `vars`.
+    pub slot: u32,
+    /// Colour texture to bind when texturing is on.
+    pub color_texture: Option<TextureId>,
+}
+
+/// A vertex of the unlit overlay (axes, spot directions).
+// NOTE: must match the attributes of shaders/unlit.vert.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct LineVertex {
+    /// World-space position.
+    pub position: [f32; 3],
+    /// RGBA colour.
+    pub color: [f32; 4],
+}
+
+/// A small unlit sphere drawn at a light.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LightMarker {
+    /// World-space position.
+    pub position: Vec3,
+    /// The light's diffuse colour.
+    pub color: [f32; 4],
+}
+
+/// Everything one frame draws.
+#[derive(Clone, Debug, Default)]
+pub struct FrameData {
+    /// Viewport in pixels.
+    pub viewport: UVec2,
+    /// World → camera (`matrVisu`).
+    pub view: Mat4,
+    /// Camera → clip (`matrProj`).
+    pub projection: Mat4,
+    /// Eye position in world space.
+    pub eye: Vec3,
+    /// Lights in the `LightSource` block (`NB_LUMIERES`).
+    pub light_count: usize,
+    /// `LightSource`, in world space as the spec has it.
+    pub light_source: GpuLightSource<MAX_LIGHTS>,
+    /// `LightModel`.
+    pub light_model: GpuLightModel,
+    /// `FrontMaterial` of each slot.
+    pub materials: Vec<GpuMaterial>,
+    /// `varsUnif` of each slot.
+    pub vars: Vec<GpuVarsUnif>,
+    /// Meshes to draw.
+    pub draws: Vec<DrawItem>,
+    /// The terrain, when shown.
+    pub terrain: Option<TerrainDraw>,
+    /// Line overlay (pairs of vertices).
+    pub lines: Vec<LineVertex>,
+    /// Light markers.
+    pub light_markers: Vec<LightMarker>,
+    /// Polygons as lines.
+    pub wireframe: bool,
+    /// Background colour.
+    pub clear_color: [f32; 4],
+    scratch_lights: Vec<(Entity, Light, Option<Spot>)>,
+}
+
+/// The course's background grey.
+pub const CLEAR_COLOR: [f32; 4] = [0.2, 0.2, 0.2, 1.0];
+
+/// Length of each drawn axis, in world units.
+pub const AXIS_LENGTH: f32 = 12.0;
+
+/// `matrNormale` for `view × model`: the inverse transpose of its upper
+/// 3×3. A singular matrix (a zero scale) keeps the plain 3×3, whose
+/// normals the shaders renormalise with a guard, rather than NaN.
+pub fn normal_matrix(view_model: Mat4) -> Mat3 {
+    let m = Mat3::from_mat4(view_model);
+    if m.determinant().abs() > 1e-12 {
+        m.inverse().transpose()
+    } else {
+        m
+    }
+}
+
+fn vec4(v: Vec4) -> [f32; 4] {
+    v.to_array()
+}
+
+/// The per-frame switches of `varsUnif`, before the per-draw fields.
+fn global_vars(settings: &Settings, spots_present: bool) -> GpuVarsUnif {
+    GpuVarsUnif {
+        type_illumination: match settings.illumination {
+            Illumination::Gouraud => 0,
+            Illumination::Phong => 1,
+        },
+        utilise_blinn: (settings.specular == Specular::Blinn) as u32,
+        utilise_spot: (settings.spots && spots_present) as u32,
+        utilise_direct: (settings.spot_style == SpotStyle::Direct3D) as u32,
+        affiche_normales: settings.show_normals as u32,
+        temps_glissement: 0.0,
+        i_tex_coul: 0,
+        i_tex_norm: 0,
+        utilise_tangentes: (settings.bump_mode == BumpMode::TangentSpace) as u32,
+        tess_level_inner: settings.tess_inner as f32,
+        tess_level_outer: settings.tess_outer as f32,
+        _pad: 0,
+    }
+}
+
+fn gpu_material(m: &Material) -> GpuMaterial {
+    GpuMaterial {
+        emission: vec4(m.emission),
+        ambient: vec4(m.ambient),
+        diffuse: vec4(m.diffuse),
+        specular: vec4(m.specular),
+        shininess: m.shininess,
+        _pad: [0.0; 3],
+    }
+}
+
+fn textured_vars(base: GpuVarsUnif, textures: Option<&TextureSet>) -> GpuVarsUnif {
+    let Some(t) = textures else { return base };
+    GpuVarsUnif {
+        // Wrapped on the CPU in f64, so the f32 the shader gets is in [0, 1).
+        temps_glissement: t.slide_offset.rem_euclid(1.0) as f32 % 1.0,
+        i_tex_coul: t.color.map_or(0, |s| s.number),
+        i_tex_norm: t.normal.map_or(0, |s| s.number),
+        ..base
+    }
+}
+
+/// Fills `out` with what the frame draws.
+pub fn extract_frame(
+    world: &World,
+    settings: &Settings,
+    camera: &Camera,
+    light_model: &LightModel,
+    viewport: UVec2,
+    out: &mut FrameData,
+) {
+    out.viewport = viewport;
+    out.view = camera.view();
+    out.projection = camera.projection(settings.projection, viewport.x, viewport.y);
+    out.eye = camera.eye();
+    out.wireframe = settings.wireframe;
+    out.clear_color = CLEAR_COLOR;
+    out.light_model = GpuLightModel {
+        ambient: vec4(light_model.ambient),
+        two_side: light_model.two_side as u32,
+        _pad: [0; 3],
+    };
+
+    extract_lights(world, out);
+    let spots_present = out.scratch_lights.iter().any(|(_, _, s)| s.is_some());
+    let base = global_vars(settings, spots_present);
+
+    out.materials.clear();
+    out.vars.clear();
+    out.draws.clear();
+    for (mesh, transform, material, textures, model) in world
+        .query::<(
+            &Mesh,
+            &Transform,
+            Option<&Material>,
+            Option<&TextureSet>,
+            Option<&Model>,
+        )>()
+        .iter()
+    {
+        if model.is_some() && settings.show_terrain {
+            continue;
+        }
+        let slot = out.materials.len() as u32;
+        out.materials
+            .push(gpu_material(&material.copied().unwrap_or_default()));
+        out.vars.push(textured_vars(base, textures));
+        let m = transform.matrix();
+        out.draws.push(DrawItem {
+            mesh: *mesh,
+            model: m,
+            normal_matrix: normal_matrix(out.view * m),
+            slot,
+            color_texture: textures.and_then(|t| t.color.map(|s| s.id)),
+            normal_texture: textures.and_then(|t| t.normal.map(|s| s.id)),
+        });
+    }
+
+    out.terrain = None;
+    if settings.show_terrain {
+        let mut q = world.query::<(&Terrain, &Transform, Option<&Material>, Option<&TextureSet>)>();
+        if let Some((terrain, transform, material, textures)) = q.iter().next() {
+            let slot = out.materials.len() as u32;
+            out.materials
+                .push(gpu_material(&material.copied().unwrap_or_default()));
+            out.vars.push(textured_vars(base, textures));
+            out.terrain = Some(TerrainDraw {
+                model: transform.matrix(),
+                terrain: *terrain,
+                slot,
+                color_texture: textures.and_then(|t| t.color.map(|s| s.id)),
+            });
+        }
+    }
+
+    extract_overlay(settings, out);
+}
+
+fn extract_lights(world: &World, out: &mut FrameData) {
+    out.scratch_lights.clear();
+    out.scratch_lights.extend(
+        world
+            .query::<(Entity, &Light, Option<&Spot>)>()
+            .iter()
+            .map(|(e, l, s)| (e, *l, s.copied())),
+    );
+    // Archetype order changes when a component is added; entity order does not.
+    out.scratch_lights.sort_by_key(|(e, _, _)| e.id());
+    out.scratch_lights.truncate(MAX_LIGHTS);
+    out.light_count = out.scratch_lights.len();
+
+    let mut ls = GpuLightSource::<MAX_LIGHTS>::default();
+    for (i, (_, light, spot)) in out.scratch_lights.iter().enumerate() {
+        ls.ambient[i] = vec4(light.ambient);
+        ls.diffuse[i] = vec4(light.diffuse);
+        ls.specular[i] = vec4(light.specular);
+        ls.position[i] = vec4(light.position);
+        ls.spot_direction[i] = spot.map_or([0.0, 0.0, -1.0, 0.0], |s| {
+            s.direction.extend(0.0).to_array()
+        });
+    }
+    // The spec's block has one exponent, angle and attenuation for all
+    // lights: they come from the first light (the TP's lights share them).
+    if let Some(spot) = out.scratch_lights.iter().find_map(|(_, _, s)| *s) {
+        ls.spot_exponent = spot.exponent;
+        ls.spot_angle_deg = spot.angle_deg;
+    }
+    if let Some((_, first, _)) = out.scratch_lights.first() {
+        ls.constant_attenuation = first.constant_attenuation;
+        ls.linear_attenuation = first.linear_attenuation;
+        ls.quadratic_attenuation = first.quadratic_attenuation;
+    }
+    out.light_source = ls;
+}
+
+fn extract_overlay(settings: &Settings, out: &mut FrameData) {
+    out.lines.clear();
+    out.light_markers.clear();
+    if !settings.show_axes {
+        return;
+    }
+    let axes = [
+        (Vec3::X, [1.0, 0.0, 0.0, 1.0]),
+        (Vec3::Y, [0.0, 1.0, 0.0, 1.0]),
+        (Vec3::Z, [0.0, 0.0, 1.0, 1.0]),
+    ];
+    for (axis, color) in axes {
+        out.lines.push(LineVertex {
+            position: [0.0; 3],
+            color,
+        });
+        out.lines.push(LineVertex {
+            position: (axis * AXIS_LENGTH).to_array(),
+            color,
+        });
+    }
+    for (_, light, spot) in &out.scratch_lights {
+        let p = light.position.truncate();
+        out.light_markers.push(LightMarker {
+            position: p,
+            color: vec4(light.diffuse),
+        });
+        if let Some(s) = spot {
+            let color = [1.0, 1.0, 0.6, 1.0];
+            out.lines.push(LineVertex {
+                position: p.to_array(),
+                color,
+            });
+            out.lines.push(LineVertex {
+                position: (p + s.direction).to_array(),
+                color,
+            });
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::Quat;
+
+    #[test]
+    fn normal_matrix_keeps_normals_perpendicular_under_non_uniform_scale() {
+        let model = Mat4::from_scale_rotation_translation(
+            Vec3::new(3.0, 1.0, 0.5),
+            Quat::from_rotation_z(0.7),
+            Vec3::new(1.0, 2.0, 3.0),
+        );
+        let view = Camera::default().view();
+        let vm = view * model;
+        let nm = normal_matrix(vm);
+        // A tangent of the plane x + y = 0 and that plane's normal.
+        let t = Vec3::new(1.0, -1.0, 0.0);
+        let n = Vec3::new(1.0, 1.0, 0.0);
+        let t_cam = Mat3::from_mat4(vm) * t;
+        let n_cam = nm * n;
+        assert!(t_cam.dot(n_cam).abs() < 1e-4);
+    }
+
+    #[test]
+    fn singular_model_gives_finite_normal_matrix() {
+        let nm = normal_matrix(Mat4::from_scale(Vec3::new(1.0, 0.0, 1.0)));
+        assert!(nm.to_cols_array().iter().all(|v| v.is_finite()));
+    }
+}

@@ -1,0 +1,28 @@
+//! The pure heart of lueur: ECS components, resources, the systems that
+//! update a frame, and the extraction of a frame into plain data and the
+//! std140 mirrors of the shaders' uniform blocks.
+//!
+//! Nothing here touches OpenGL, windows or files: it depends on hecs and
+//! glam only (plus serde for the state report), so every system is tested
+//! by building a world and stepping it with a fixed `dt`.
+#![forbid(unsafe_code)]
+
+pub mod camera;
+pub mod commands;
+pub mod components;
+pub mod extract;
+pub mod gpu;
+pub mod scene;
+pub mod settings;
+pub mod state;
+pub mod systems;
+pub mod time;
+
+pub use camera::Camera;
+pub use commands::{Command, InputEvent, KEY_TABLE, KeyBinding, MouseButton};
+pub use components::*;
+pub use extract::{DrawItem, FrameData, LineVertex, TerrainDraw};
+pub use gpu::{GpuLightModel, GpuLightSource, GpuMaterial, GpuVarsUnif, MAX_LIGHTS};
+pub use settings::Settings;
+pub use systems::{Input, Resources};
+pub use time::Time;

@@ -1,0 +1,297 @@
+//! The viewer's modes and quality knobs: what the keys of Appendix A toggle
+//! and cycle. Plain data with no behaviour beyond cycling and clamping, so
+//! the systems, the extraction and the state report all read one source.
+
+use serde::Serialize;
+
+/// Cycles through the variants of a small enum, in declaration order.
+macro_rules! cycling_enum {
+    ($(#[$meta:meta])* $name:ident { $($(#[$vmeta:meta])* $variant:ident => $label:literal),+ $(,)? }) => {
+        $(#[$meta])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+        pub enum $name {
+            $($(#[$vmeta])* $variant),+
+        }
+
+        impl $name {
+            /// Every variant, in the order the key cycles through them.
+            pub const ALL: &'static [$name] = &[$($name::$variant),+];
+
+            /// The next variant, wrapping around after the last.
+            pub fn next(self) -> Self {
+                let i = Self::ALL.iter().position(|v| *v == self).unwrap_or(0);
+                Self::ALL[(i + 1) % Self::ALL.len()]
+            }
+
+            /// Position in [`Self::ALL`], as sent to the shaders.
+            pub fn index(self) -> usize {
+                Self::ALL.iter().position(|v| *v == self).unwrap_or(0)
+            }
+
+            /// Short lowercase name used in the state report and the HUD.
+            pub fn label(self) -> &'static str {
+                match self {
+                    $($name::$variant => $label),+
+                }
+            }
+
+            /// Parses a [`Self::label`] back into the variant.
+            pub fn from_label(label: &str) -> Option<Self> {
+                Self::ALL.iter().copied().find(|v| v.label() == label)
+            }
+        }
+    };
+}
+
+cycling_enum! {
+    /// Where the lighting is evaluated (`typeIllumination`).
+    Illumination {
+        /// Per vertex, colours interpolated across the triangle.
+        Gouraud => "gouraud",
+        /// Per fragment, normals interpolated across the triangle.
+        Phong => "phong",
+    }
+}
+
+cycling_enum! {
+    /// Which vectors the specular term uses (`utiliseBlinn`).
+    Specular {
+        /// `reflect(-L, N) · O`.
+        Phong => "phong",
+        /// `normalize(L + O) · N`.
+        Blinn => "blinn",
+    }
+}
+
+cycling_enum! {
+    /// How a spot's cone fades (`utiliseDirect`).
+    SpotStyle {
+        /// `(cos γ)^c` inside the cone, a hard edge.
+        OpenGl => "opengl",
+        /// `smoothstep(cos θouter, cos θinner, cos γ)`, a soft edge.
+        Direct3D => "direct3d",
+    }
+}
+
+cycling_enum! {
+    /// The camera's projection.
+    Projection {
+        /// 35° vertical field of view.
+        Perspective => "perspective",
+        /// A box of half-height 8.
+        Orthographic => "orthographic",
+    }
+}
+
+cycling_enum! {
+    /// The model shown by the TP viewer, cycled by `m`.
+    ModelKind {
+        /// Per-face normals and texture coordinates.
+        Cube => "cube",
+        /// A ring around the vertical axis.
+        Torus => "torus",
+        /// Latitude/longitude sphere, Earth-ready coordinates.
+        Sphere => "sphere",
+        /// Newell's Bézier teapot.
+        Teapot => "teapot",
+        /// Capped cylinder.
+        Cylinder => "cylinder",
+        /// Capped cone.
+        Cone => "cone",
+    }
+}
+
+cycling_enum! {
+    /// The colour texture, cycled by `t` (`iTexCoul` is its index).
+    ColorTexture {
+        /// No colour texture.
+        None => "none",
+        /// NASA's day map.
+        Earth => "earth",
+        /// 8×8 black and white squares.
+        Checkerboard => "checkerboard",
+        /// Irregular stone blocks.
+        Wall => "wall",
+        /// Brushed metal.
+        Metal => "metal",
+        /// Voronoi tiles.
+        Mosaic => "mosaic",
+    }
+}
+
+cycling_enum! {
+    /// The normal texture, cycled by `e` (`iTexNorm` is its index).
+    NormalTexture {
+        /// No normal texture.
+        None => "none",
+        /// Bevelled cells.
+        Stone => "stone",
+        /// Tiled hemispheres.
+        Bubbles => "bubbles",
+        /// Rough blocks.
+        Wall => "wall",
+        /// Running-bond bricks.
+        Brick => "brick",
+        /// Traces and pads.
+        Circuit => "circuit",
+    }
+}
+
+cycling_enum! {
+    /// How a normal texture perturbs the normal.
+    BumpMode {
+        /// The spec's `N = normalize(N + dN)` (Appendix D.2), the default.
+        Simplified => "simplified",
+        /// Proper tangent-space mapping with per-vertex tangents.
+        TangentSpace => "tangent-space",
+    }
+}
+
+/// Bounds of the values the keys change; the scene or the HUD may set
+/// others within the same bounds.
+pub mod limits {
+    /// Shininess reached by `h`/`b`.
+    pub const SHININESS: (f32, f32) = (0.1, 10_000.0);
+    /// Spot opening angle in degrees.
+    pub const SPOT_ANGLE_DEG: (f32, f32) = (0.0, 90.0);
+    /// Spot exponent.
+    pub const SPOT_EXPONENT: (f32, f32) = (0.0, 100.0);
+    /// Step of `c`/`f` and of one wheel notch, in degrees.
+    pub const SPOT_ANGLE_STEP_DEG: f32 = 1.0;
+    /// Step of `w`/`s`.
+    pub const SPOT_EXPONENT_STEP: f32 = 1.0;
+    /// Factor of `h`/`b`.
+    pub const SHININESS_FACTOR: f32 = 1.1;
+}
+
+/// Every mode of the viewer.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Settings {
+    /// Gouraud or Phong (`p`).
+    pub illumination: Illumination,
+    /// Phong or Blinn specular (`r`).
+    pub specular: Specular,
+    /// Spots instead of point lights (`y`).
+    pub spots: bool,
+    /// OpenGL or Direct3D spot (`d`).
+    pub spot_style: SpotStyle,
+    /// Normals shown as colours (`n`).
+    pub show_normals: bool,
+    /// Axes and light markers (`x`).
+    pub show_axes: bool,
+    /// Wireframe (`g`).
+    pub wireframe: bool,
+    /// Perspective or orthographic (`/`).
+    pub projection: Projection,
+    /// The displayed model (`m`).
+    pub model: ModelKind,
+    /// The colour texture (`t`).
+    pub color_texture: ColorTexture,
+    /// The normal texture (`e`).
+    pub normal_texture: NormalTexture,
+    /// How the normal texture is applied (F2).
+    pub bump_mode: BumpMode,
+    /// Terrain instead of the model (`9`).
+    pub show_terrain: bool,
+    /// Inner tessellation level (`i`/`k`, `u`/`j`).
+    pub tess_inner: u32,
+    /// Outer tessellation level (`o`/`l`, `u`/`j`).
+    pub tess_outer: u32,
+    /// The driver's `GL_MAX_TESS_GEN_LEVEL`; levels are clamped to it.
+    pub max_tess_level: u32,
+    /// The model turns and the lights orbit (SPACE).
+    pub auto_rotate: bool,
+    /// Texture sliding time advances (`a`).
+    pub time_running: bool,
+    /// Key help overlay (F1).
+    pub show_help: bool,
+    /// Set by `q`/Escape; the front door exits.
+    pub quit_requested: bool,
+    /// Set by `v`; the renderer reloads its shaders and clears it.
+    pub reload_requested: bool,
+    /// Set by F12; the front door writes a screenshot and clears it.
+    pub screenshot_requested: bool,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            illumination: Illumination::Phong,
+            specular: Specular::Phong,
+            spots: false,
+            spot_style: SpotStyle::OpenGl,
+            show_normals: false,
+            show_axes: true,
+            wireframe: false,
+            projection: Projection::Perspective,
+            model: ModelKind::Cube,
+            color_texture: ColorTexture::None,
+            normal_texture: NormalTexture::None,
+            bump_mode: BumpMode::Simplified,
+            show_terrain: false,
+            tess_inner: 8,
+            tess_outer: 8,
+            max_tess_level: 64,
+            auto_rotate: false,
+            time_running: false,
+            show_help: false,
+            quit_requested: false,
+            reload_requested: false,
+            screenshot_requested: false,
+        }
+    }
+}
+
+impl Settings {
+    /// Adds `delta` to a tessellation level, keeping it in
+    /// `[1, max_tess_level]`: a level of 0 would discard the patch.
+    pub fn step_tess_level(&self, level: u32, delta: i32) -> u32 {
+        let max = self.max_tess_level.max(1) as i64;
+        (level as i64 + delta as i64).clamp(1, max) as u32
+    }
+
+    /// Re-applies the tessellation bounds, e.g. after the driver's limit is known.
+    pub fn clamp_tess_levels(&mut self) {
+        self.tess_inner = self.step_tess_level(self.tess_inner, 0);
+        self.tess_outer = self.step_tess_level(self.tess_outer, 0);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cycles_wrap_in_spec_order() {
+        assert_eq!(ModelKind::Cone.next(), ModelKind::Cube);
+        let mut m = ModelKind::Cube;
+        let mut seen = vec![m.label()];
+        for _ in 0..5 {
+            m = m.next();
+            seen.push(m.label());
+        }
+        assert_eq!(
+            seen,
+            ["cube", "torus", "sphere", "teapot", "cylinder", "cone"]
+        );
+        assert_eq!(ColorTexture::Mosaic.index(), 5);
+        assert_eq!(NormalTexture::Circuit.index(), 5);
+        assert_eq!(ColorTexture::from_label("earth"), Some(ColorTexture::Earth));
+    }
+
+    #[test]
+    fn tess_levels_never_leave_their_range() {
+        let s = Settings {
+            max_tess_level: 64,
+            ..Settings::default()
+        };
+        assert_eq!(s.step_tess_level(1, -1), 1);
+        assert_eq!(s.step_tess_level(64, 1), 64);
+        assert_eq!(s.step_tess_level(8, -1000), 1);
+        let broken = Settings {
+            max_tess_level: 0,
+            ..Settings::default()
+        };
+        assert_eq!(broken.step_tess_level(5, 3), 1);
+    }
+}

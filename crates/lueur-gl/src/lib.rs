@@ -1,0 +1,22 @@
+//! lueur's OpenGL layer: contexts, shader programs, meshes, textures,
+//! framebuffers, readback and the renderer that turns a frame's plain
+//! data into pixels.
+//!
+//! This is the only crate that owns GL objects and the only one with
+//! `unsafe` (each block says why it is sound). It reads lueur-core's
+//! frame data and lueur-mesh's CPU data, and never touches the ECS world.
+
+pub mod context;
+pub mod mesh;
+pub mod renderer;
+pub mod shader;
+pub mod target;
+pub mod texture;
+
+pub use context::{DevicePreference, DriverInfo, Headless, WindowContext, create_headless};
+pub use renderer::{
+    BlockSizes, Features, Limits, Renderer, ShaderMode, Target, TerrainOptions, TerrainVertex,
+};
+pub use shader::{ShaderError, ShaderLibrary};
+pub use target::{Aov, ColorFormat, Offscreen, OffscreenSpec, read_default_rgba8};
+pub use texture::TextureFilter;

@@ -1,0 +1,136 @@
+//! Meshes on the GPU: one interleaved vertex buffer, one index buffer and
+//! a VAO whose attribute locations follow the course (0 position,
+//! 2 normal, 8 texture coordinates, 9 tangent).
+
+use bytemuck::{Pod, Zeroable};
+use glow::HasContext;
+use lueur_mesh::MeshData;
+
+/// Attribute locations shared with the shaders.
+pub mod location {
+    /// `Vertex`.
+    pub const POSITION: u32 = 0;
+    /// `Normal`.
+    pub const NORMAL: u32 = 2;
+    /// `Color` (unlit overlay).
+    pub const COLOR: u32 = 3;
+    /// `TexCoord`.
+    pub const TEXCOORD: u32 = 8;
+    /// `Tangent`.
+    pub const TANGENT: u32 = 9;
+}
+
+/// One interleaved vertex.
+// NOTE: must match the attribute layout set in `GpuMesh::upload`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
+pub struct Vertex {
+    /// Position.
+    pub position: [f32; 3],
+    /// Unit normal.
+    pub normal: [f32; 3],
+    /// Texture coordinates.
+    pub uv: [f32; 2],
+    /// Tangent and handedness.
+    pub tangent: [f32; 4],
+}
+
+/// A mesh uploaded to the GPU.
+#[derive(Debug)]
+pub struct GpuMesh {
+    /// Its vertex array.
+    pub vao: glow::VertexArray,
+    vbo: glow::Buffer,
+    ebo: glow::Buffer,
+    /// Indices drawn.
+    pub index_count: u32,
+    /// Vertices stored.
+    pub vertex_count: u32,
+}
+
+/// Interleaves a mesh's attributes; missing tangents become (1,0,0,1).
+pub fn interleave(mesh: &MeshData) -> Vec<Vertex> {
+    (0..mesh.positions.len())
+        .map(|i| Vertex {
+            position: mesh.positions[i],
+            normal: mesh.normals.get(i).copied().unwrap_or([0.0, 0.0, 1.0]),
+            uv: mesh.uvs.get(i).copied().unwrap_or([0.0, 0.0]),
+            tangent: mesh
+                .tangents
+                .get(i)
+                .copied()
+                .unwrap_or([1.0, 0.0, 0.0, 1.0]),
+        })
+        .collect()
+}
+
+impl GpuMesh {
+    /// Uploads a mesh.
+    pub fn upload(gl: &glow::Context, mesh: &MeshData) -> Result<Self, String> {
+        let vertices = interleave(mesh);
+        let stride = std::mem::size_of::<Vertex>() as i32;
+        // SAFETY: buffers are sized from the slices passed; the attribute
+        // offsets lie inside `Vertex`; the VAO is unbound before returning.
+        unsafe {
+            let vao = gl.create_vertex_array()?;
+            let vbo = gl.create_buffer()?;
+            let ebo = gl.create_buffer()?;
+            gl.bind_vertex_array(Some(vao));
+            gl.bind_buffer(glow::ARRAY_BUFFER, Some(vbo));
+            gl.buffer_data_u8_slice(
+                glow::ARRAY_BUFFER,
+                bytemuck::cast_slice(&vertices),
+                glow::STATIC_DRAW,
+            );
+            gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(ebo));
+            gl.buffer_data_u8_slice(
+                glow::ELEMENT_ARRAY_BUFFER,
+                bytemuck::cast_slice(&mesh.indices),
+                glow::STATIC_DRAW,
+            );
+            let attribs = [
+                (location::POSITION, 3, 0),
+                (location::NORMAL, 3, 12),
+                (location::TEXCOORD, 2, 24),
+                (location::TANGENT, 4, 32),
+            ];
+            for (loc, size, offset) in attribs {
+                gl.enable_vertex_attrib_array(loc);
+                gl.vertex_attrib_pointer_f32(loc, size, glow::FLOAT, false, stride, offset);
+            }
+            gl.bind_vertex_array(None);
+            gl.bind_buffer(glow::ARRAY_BUFFER, None);
+            Ok(Self {
+                vao,
+                vbo,
+                ebo,
+                index_count: mesh.indices.len() as u32,
+                vertex_count: vertices.len() as u32,
+            })
+        }
+    }
+
+    /// Draws the indexed triangles (the VAO and program must be ready).
+    pub fn draw(&self, gl: &glow::Context) {
+        // SAFETY: the VAO's element buffer holds `index_count` u32 indices.
+        unsafe {
+            gl.bind_vertex_array(Some(self.vao));
+            gl.draw_elements(
+                glow::TRIANGLES,
+                self.index_count as i32,
+                glow::UNSIGNED_INT,
+                0,
+            );
+        }
+    }
+
+    /// Frees the GPU objects.
+    pub fn delete(self, gl: &glow::Context) {
+        // SAFETY: the objects belong to this context and are not used afterwards.
+        unsafe {
+            gl.delete_vertex_array(self.vao);
+            gl.delete_buffer(self.vbo);
+            gl.delete_buffer(self.ebo);
+        }
+    }
+}

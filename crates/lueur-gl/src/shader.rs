@@ -1,0 +1,535 @@
+//! Shader sources and programs. Sources come from `shaders/` on disk (so
+//! `v` and the file watcher can reload them) or from the copies embedded
+//! in the binary. `#include "file"` is expanded with `#line` directives
+//! whose source-string numbers map back to file names, so a driver
+//! message names the file and the line that caused it. Defines are
+//! inserted right after `#version`.
+//!
+//! A failed compile or link returns an error and leaves every existing
+//! program untouched: the caller keeps drawing with the last good one.
+
+use std::collections::HashMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use glow::HasContext;
+
+/// Every shader file lueur uses.
+pub const SHADER_FILES: &[&str] = &[
+    "lighting.glsl",
+    "main.vert",
+    "main.frag",
+    "unlit.vert",
+    "unlit.frag",
+    "terrain.vert",
+    "terrain.tesc",
+    "terrain.tese",
+    "terrain.frag",
+];
+
+macro_rules! embedded {
+    ($($name:literal),* $(,)?) => {
+        &[$(($name, include_str!(concat!("../../../shaders/", $name)))),*]
+    };
+}
+
+const EMBEDDED: &[(&str, &str)] = embedded!(
+    "lighting.glsl",
+    "main.vert",
+    "main.frag",
+    "unlit.vert",
+    "unlit.frag",
+    "terrain.vert",
+    "terrain.tesc",
+    "terrain.tese",
+    "terrain.frag",
+);
+
+/// A shader problem, with the file and line when known.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum ShaderError {
+    /// A file could not be read.
+    #[error("{path}: {reason}")]
+    Io {
+        /// The file.
+        path: String,
+        /// Why.
+        reason: String,
+    },
+    /// A file is empty (an editor may be in the middle of saving it).
+    #[error("{path}: the file is empty (still being saved?)")]
+    Empty {
+        /// The file.
+        path: String,
+    },
+    /// `#include` names a file that is not a shader file, or includes recurse.
+    #[error("{path}:{line}: {reason}")]
+    Include {
+        /// The including file.
+        path: String,
+        /// The `#include` line.
+        line: usize,
+        /// Why.
+        reason: String,
+    },
+    /// The driver refused to compile a stage.
+    #[error("compile error in {stage}:\n{log}")]
+    Compile {
+        /// The stage's file.
+        stage: String,
+        /// The driver's messages, rewritten as `file:line: message`.
+        log: String,
+    },
+    /// The driver refused to link.
+    #[error("link error in program {program}:\n{log}")]
+    Link {
+        /// The program.
+        program: String,
+        /// The driver's messages.
+        log: String,
+    },
+    /// A GL object could not be created.
+    #[error("{0}")]
+    Gl(String),
+}
+
+/// The text of every shader file, and where it came from.
+#[derive(Clone, Debug)]
+pub struct ShaderLibrary {
+    dir: Option<PathBuf>,
+    files: HashMap<String, String>,
+}
+
+impl ShaderLibrary {
+    /// The sources compiled into the binary.
+    pub fn embedded() -> Self {
+        Self {
+            dir: None,
+            files: EMBEDDED
+                .iter()
+                .map(|(n, s)| (n.to_string(), s.to_string()))
+                .collect(),
+        }
+    }
+
+    /// Reads every shader file from `dir`.
+    pub fn from_dir(dir: &Path) -> Result<Self, ShaderError> {
+        let mut lib = Self {
+            dir: Some(dir.to_path_buf()),
+            files: HashMap::new(),
+        };
+        lib.reload()?;
+        Ok(lib)
+    }
+
+    /// The folder the sources are read from, if any.
+    pub fn dir(&self) -> Option<&Path> {
+        self.dir.as_deref()
+    }
+
+    /// Re-reads the files from the folder. On error nothing changes.
+    pub fn reload(&mut self) -> Result<(), ShaderError> {
+        let Some(dir) = &self.dir else {
+            return Ok(());
+        };
+        let mut files = HashMap::new();
+        for name in SHADER_FILES {
+            let path = dir.join(name);
+            let text = std::fs::read_to_string(&path).map_err(|e| ShaderError::Io {
+                path: path.display().to_string(),
+                reason: e.to_string(),
+            })?;
+            files.insert(name.to_string(), text);
+        }
+        self.files = files;
+        Ok(())
+    }
+
+    /// Replaces one file's text (for tests and for the HUD's editor).
+    pub fn set_source(&mut self, name: &str, text: &str) {
+        self.files.insert(name.to_string(), text.to_string());
+    }
+
+    /// One file's text.
+    pub fn source(&self, name: &str) -> Option<&str> {
+        self.files.get(name).map(String::as_str)
+    }
+
+    fn display_path(&self, name: &str) -> String {
+        match &self.dir {
+            Some(d) => d.join(name).display().to_string(),
+            None => format!("shaders/{name} (embedded)"),
+        }
+    }
+
+    /// The full text of a stage: `#version`, the defines, then the file
+    /// with its includes expanded. `files[i]` is the file behind GLSL
+    /// source-string number `i`.
+    pub fn assemble(
+        &self,
+        stage: &str,
+        defines: &[(String, String)],
+    ) -> Result<Assembled, ShaderError> {
+        let text = self.text_of(stage)?;
+        let mut lines = text.lines();
+        let first = lines.next().unwrap_or_default();
+        if !first.trim_start().starts_with("#version") {
+            return Err(ShaderError::Include {
+                path: self.display_path(stage),
+                line: 1,
+                reason: "the first line must be `#version 450 core`".into(),
+            });
+        }
+        let mut out = Assembled {
+            text: String::new(),
+            files: vec![self.display_path(stage)],
+        };
+        out.text.push_str(first);
+        out.text.push('\n');
+        for (name, value) in defines {
+            let _ = writeln!(out.text, "#define {name} {value}");
+        }
+        let _ = writeln!(out.text, "#line 2 0");
+        self.expand(stage, 0, lines, 2, &mut out, &mut vec![stage.to_string()])?;
+        Ok(out)
+    }
+
+    fn text_of(&self, name: &str) -> Result<&str, ShaderError> {
+        let text = self.files.get(name).ok_or_else(|| ShaderError::Io {
+            path: self.display_path(name),
+            reason: "no such shader file".into(),
+        })?;
+        if text.trim().is_empty() {
+            return Err(ShaderError::Empty {
+                path: self.display_path(name),
+            });
+        }
+        Ok(text)
+    }
+
+    fn expand<'a>(
+        &self,
+        name: &str,
+        index: usize,
+        lines: impl Iterator<Item = &'a str>,
+        first_line: usize,
+        out: &mut Assembled,
+        stack: &mut Vec<String>,
+    ) -> Result<(), ShaderError> {
+        for (offset, line) in lines.enumerate() {
+            let number = first_line + offset;
+            let Some(rest) = line.trim_start().strip_prefix("#include") else {
+                out.text.push_str(line);
+                out.text.push('\n');
+                continue;
+            };
+            let include_err = |reason: String| ShaderError::Include {
+                path: self.display_path(name),
+                line: number,
+                reason,
+            };
+            let target = rest
+                .trim()
+                .strip_prefix('"')
+                .and_then(|r| r.strip_suffix('"'))
+                .ok_or_else(|| include_err("expected #include \"file\"".into()))?;
+            if stack.iter().any(|s| s == target) {
+                return Err(include_err(format!("{target} includes itself")));
+            }
+            let text = self
+                .text_of(target)
+                .map_err(|e| include_err(e.to_string()))?;
+            let child = out.files.len();
+            out.files.push(self.display_path(target));
+            let _ = writeln!(out.text, "#line 1 {child}");
+            stack.push(target.to_string());
+            self.expand(target, child, text.lines(), 1, out, stack)?;
+            stack.pop();
+            let _ = writeln!(out.text, "#line {} {index}", number + 1);
+        }
+        Ok(())
+    }
+}
+
+/// A stage's assembled source.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Assembled {
+    /// What the driver compiles.
+    pub text: String,
+    /// File name of each GLSL source-string number.
+    pub files: Vec<String>,
+}
+
+impl Assembled {
+    /// Rewrites a driver log so each message starts with `file:line:`.
+    /// Understands Mesa's `0:12(5): error: …` and NVIDIA's
+    /// `0(12) : error C0000: …`; other lines pass through.
+    pub fn rewrite_log(&self, log: &str) -> String {
+        log.lines()
+            .filter(|l| !l.trim().is_empty())
+            .map(|l| self.rewrite_line(l))
+            .collect::<Vec<_>>()
+            .join("\n")
+    }
+
+    fn rewrite_line(&self, line: &str) -> String {
+        let digits = |s: &str| s.chars().take_while(char::is_ascii_digit).count();
+        let n = digits(line);
+        if n == 0 {
+            return line.to_string();
+        }
+        let Ok(source) = line[..n].parse::<usize>() else {
+            return line.to_string();
+        };
+        let rest = &line[n..];
+        let (sep, after) = match rest.chars().next() {
+            Some(c @ (':' | '(')) => (c, &rest[1..]),
+            _ => return line.to_string(),
+        };
+        let m = digits(after);
+        let Ok(line_no) = after[..m].parse::<usize>() else {
+            return line.to_string();
+        };
+        let mut tail = &after[m..];
+        tail = match sep {
+            ':' => tail
+                .strip_prefix('(')
+                .map_or(tail, |t| t.split_once(')').map_or(t, |(_, r)| r)),
+            _ => tail.strip_prefix(')').unwrap_or(tail),
+        };
+        let message = tail.trim_start_matches([' ', ':']).trim();
+        match self.files.get(source) {
+            Some(file) => format!("{file}:{line_no}: {message}"),
+            None => line.to_string(),
+        }
+    }
+}
+
+/// A stage of a program: the GL enum and its file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Stage {
+    /// `glow::VERTEX_SHADER`, etc.
+    pub kind: u32,
+    /// The file, e.g. `main.vert`.
+    pub file: &'static str,
+}
+
+/// How to build one program.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct ProgramSpec {
+    /// A name for messages.
+    pub name: &'static str,
+    /// Its stages.
+    pub stages: Vec<Stage>,
+    /// `#define NAME VALUE` lines.
+    pub defines: Vec<(String, String)>,
+    /// Transform-feedback varyings captured interleaved, if any.
+    pub feedback: Vec<String>,
+}
+
+/// A linked program and the locations of the uniforms lueur sets.
+#[derive(Debug)]
+pub struct Program {
+    /// The GL program.
+    pub raw: glow::Program,
+    /// `matrModel`.
+    pub matr_model: Option<glow::UniformLocation>,
+    /// `matrVisu`.
+    pub matr_visu: Option<glow::UniformLocation>,
+    /// `matrProj`.
+    pub matr_proj: Option<glow::UniformLocation>,
+    /// `matrNormale`.
+    pub matr_normale: Option<glow::UniformLocation>,
+    /// Other uniforms by name, looked up once at link time.
+    pub extra: HashMap<&'static str, glow::UniformLocation>,
+    /// Link warnings (a successful link may still log text).
+    pub warnings: String,
+}
+
+/// Names of the extra uniforms looked up after linking.
+pub const EXTRA_UNIFORMS: &[&str] = &[
+    "hauteurEchelle",
+    "demiCote",
+    "nbPatchs",
+    "lodDistance",
+    "positionOeil",
+    "eclaireTerrain",
+    "tailleEcran",
+];
+
+fn compile_stage(
+    gl: &glow::Context,
+    lib: &ShaderLibrary,
+    stage: Stage,
+    defines: &[(String, String)],
+) -> Result<glow::Shader, ShaderError> {
+    let assembled = lib.assemble(stage.file, defines)?;
+    // SAFETY: plain shader object calls on the current context; the
+    // shader is deleted on every error path.
+    unsafe {
+        let shader = gl.create_shader(stage.kind).map_err(ShaderError::Gl)?;
+        gl.shader_source(shader, &assembled.text);
+        gl.compile_shader(shader);
+        if !gl.get_shader_compile_status(shader) {
+            let log = assembled.rewrite_log(&gl.get_shader_info_log(shader));
+            gl.delete_shader(shader);
+            return Err(ShaderError::Compile {
+                stage: lib.display_path(stage.file),
+                log,
+            });
+        }
+        Ok(shader)
+    }
+}
+
+/// Compiles and links a program. Nothing is left behind on error.
+pub fn build_program(
+    gl: &glow::Context,
+    lib: &ShaderLibrary,
+    spec: &ProgramSpec,
+) -> Result<Program, ShaderError> {
+    let mut shaders = Vec::with_capacity(spec.stages.len());
+    for stage in &spec.stages {
+        match compile_stage(gl, lib, *stage, &spec.defines) {
+            Ok(s) => shaders.push(s),
+            Err(e) => {
+                // SAFETY: these shaders were created above and are not attached.
+                unsafe {
+                    for s in shaders {
+                        gl.delete_shader(s);
+                    }
+                }
+                return Err(e);
+            }
+        }
+    }
+    // SAFETY: program and shader calls on the current context; every
+    // object created here is either returned or deleted.
+    unsafe {
+        let raw = gl.create_program().map_err(ShaderError::Gl)?;
+        for s in &shaders {
+            gl.attach_shader(raw, *s);
+        }
+        if !spec.feedback.is_empty() {
+            let names: Vec<&str> = spec.feedback.iter().map(String::as_str).collect();
+            gl.transform_feedback_varyings(raw, &names, glow::INTERLEAVED_ATTRIBS);
+        }
+        gl.link_program(raw);
+        for s in shaders {
+            gl.detach_shader(raw, s);
+            gl.delete_shader(s);
+        }
+        let log = gl.get_program_info_log(raw);
+        if !gl.get_program_link_status(raw) {
+            gl.delete_program(raw);
+            return Err(ShaderError::Link {
+                program: spec.name.to_string(),
+                log: log.trim().to_string(),
+            });
+        }
+        if !log.trim().is_empty() {
+            log::warn!("program {}: link warnings:\n{}", spec.name, log.trim());
+        }
+        let loc = |name: &str| gl.get_uniform_location(raw, name);
+        let extra = EXTRA_UNIFORMS
+            .iter()
+            .filter_map(|n| loc(n).map(|l| (*n, l)))
+            .collect();
+        Ok(Program {
+            raw,
+            matr_model: loc("matrModel"),
+            matr_visu: loc("matrVisu"),
+            matr_proj: loc("matrProj"),
+            matr_normale: loc("matrNormale"),
+            extra,
+            warnings: log.trim().to_string(),
+        })
+    }
+}
+
+impl Program {
+    /// Deletes the GL program.
+    pub fn delete(self, gl: &glow::Context) {
+        // SAFETY: the program belongs to this context and is not used afterwards.
+        unsafe { gl.delete_program(self.raw) }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lib(files: &[(&str, &str)]) -> ShaderLibrary {
+        let mut l = ShaderLibrary::embedded();
+        for (n, t) in files {
+            l.set_source(n, t);
+        }
+        l
+    }
+
+    #[test]
+    fn includes_map_back_to_files_and_lines() {
+        let l = lib(&[
+            (
+                "main.vert",
+                "#version 450 core\n// a\n#include \"lighting.glsl\"\nvoid main() {}\n",
+            ),
+            ("lighting.glsl", "float x;\nfloat y;\n"),
+        ]);
+        let a = l
+            .assemble("main.vert", &[("NB_LUMIERES".into(), "2".into())])
+            .unwrap();
+        assert!(a.text.starts_with(
+            "#version 450 core\n#define NB_LUMIERES 2\n#line 2 0\n// a\n#line 1 1\nfloat x;"
+        ));
+        assert!(a.text.contains("#line 4 0\nvoid main() {}"));
+        assert_eq!(a.files.len(), 2);
+        let mesa = a.rewrite_log("1:2(7): error: `y' redeclared");
+        assert_eq!(
+            mesa,
+            "shaders/lighting.glsl (embedded):2: error: `y' redeclared"
+        );
+        let nvidia = a.rewrite_log("0(4) : error C0000: syntax error");
+        assert_eq!(
+            nvidia,
+            "shaders/main.vert (embedded):4: error C0000: syntax error"
+        );
+        assert_eq!(a.rewrite_log("warning: something"), "warning: something");
+    }
+
+    #[test]
+    fn empty_and_bad_files_are_errors_naming_the_file() {
+        let l = lib(&[("main.frag", "   \n")]);
+        let e = l.assemble("main.frag", &[]).unwrap_err();
+        assert!(matches!(e, ShaderError::Empty { .. }));
+        assert!(e.to_string().contains("main.frag"));
+        let l = lib(&[("main.frag", "void main(){}\n")]);
+        assert!(
+            l.assemble("main.frag", &[])
+                .unwrap_err()
+                .to_string()
+                .contains("#version")
+        );
+        let l = lib(&[("main.frag", "#version 450 core\n#include \"nope.glsl\"\n")]);
+        let e = l.assemble("main.frag", &[]).unwrap_err().to_string();
+        assert!(
+            e.contains("main.frag") && e.contains(":2:") && e.contains("nope.glsl"),
+            "{e}"
+        );
+        let l = lib(&[("lighting.glsl", "#include \"lighting.glsl\"\n")]);
+        assert!(
+            l.assemble("main.frag", &[])
+                .unwrap_err()
+                .to_string()
+                .contains("includes itself")
+        );
+    }
+
+    #[test]
+    fn embedded_library_has_every_file() {
+        let l = ShaderLibrary::embedded();
+        for f in SHADER_FILES {
+            assert!(l.source(f).is_some_and(|s| !s.is_empty()), "{f}");
+        }
+    }
+}

@@ -1,0 +1,113 @@
+//! Textures on the GPU. Colour textures, normal maps and heightmaps are
+//! all stored RGBA8 and sampled as they are (no sRGB decode): lueur, like
+//! the course, lights the stored values directly, and normal maps must
+//! stay linear.
+
+use glow::HasContext;
+use lueur_mesh::TextureData;
+
+/// How textures are filtered (a quality knob of the bench).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum TextureFilter {
+    /// `GL_NEAREST`.
+    Nearest,
+    /// `GL_LINEAR`, no mipmaps.
+    Linear,
+    /// `GL_LINEAR_MIPMAP_LINEAR` (trilinear), the default.
+    #[default]
+    Mipmapped,
+}
+
+impl TextureFilter {
+    /// Every filter, cheapest first.
+    pub const ALL: [TextureFilter; 3] = [Self::Nearest, Self::Linear, Self::Mipmapped];
+
+    /// Short name.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Nearest => "nearest",
+            Self::Linear => "linear",
+            Self::Mipmapped => "mipmapped",
+        }
+    }
+}
+
+/// A texture uploaded to the GPU.
+#[derive(Debug)]
+pub struct GpuTexture {
+    /// The GL texture.
+    pub raw: glow::Texture,
+    /// Width in texels.
+    pub width: u32,
+    /// Height in texels.
+    pub height: u32,
+}
+
+impl GpuTexture {
+    /// Uploads RGBA8 data (rows bottom-up) with a full mipmap chain,
+    /// repeating in both directions.
+    pub fn upload(
+        gl: &glow::Context,
+        data: &TextureData,
+        filter: TextureFilter,
+    ) -> Result<Self, String> {
+        let expected = data.width as usize * data.height as usize * 4;
+        if data.width == 0 || data.height == 0 || data.pixels.len() != expected {
+            return Err(format!(
+                "texture data of {}×{} has {} bytes, expected {expected}",
+                data.width,
+                data.height,
+                data.pixels.len()
+            ));
+        }
+        // SAFETY: the pixel slice holds width × height RGBA8 texels, checked
+        // above; the unpack alignment is set to 1 for any width.
+        unsafe {
+            let raw = gl.create_texture()?;
+            gl.bind_texture(glow::TEXTURE_2D, Some(raw));
+            gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
+            gl.tex_image_2d(
+                glow::TEXTURE_2D,
+                0,
+                glow::RGBA8 as i32,
+                data.width as i32,
+                data.height as i32,
+                0,
+                glow::RGBA,
+                glow::UNSIGNED_BYTE,
+                glow::PixelUnpackData::Slice(Some(&data.pixels)),
+            );
+            gl.generate_mipmap(glow::TEXTURE_2D);
+            gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_WRAP_S, glow::REPEAT as i32);
+            gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_WRAP_T, glow::REPEAT as i32);
+            let tex = Self {
+                raw,
+                width: data.width,
+                height: data.height,
+            };
+            tex.set_filter(gl, filter);
+            Ok(tex)
+        }
+    }
+
+    /// Changes the filtering.
+    pub fn set_filter(&self, gl: &glow::Context, filter: TextureFilter) {
+        let (min, mag) = match filter {
+            TextureFilter::Nearest => (glow::NEAREST, glow::NEAREST),
+            TextureFilter::Linear => (glow::LINEAR, glow::LINEAR),
+            TextureFilter::Mipmapped => (glow::LINEAR_MIPMAP_LINEAR, glow::LINEAR),
+        };
+        // SAFETY: parameters of a texture of this context.
+        unsafe {
+            gl.bind_texture(glow::TEXTURE_2D, Some(self.raw));
+            gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_MIN_FILTER, min as i32);
+            gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_MAG_FILTER, mag as i32);
+        }
+    }
+
+    /// Frees the texture.
+    pub fn delete(self, gl: &glow::Context) {
+        // SAFETY: the texture belongs to this context and is not used afterwards.
+        unsafe { gl.delete_texture(self.raw) }
+    }
+}

@@ -1,0 +1,857 @@
+//! Wavefront OBJ loading (with its MTL materials) into [`MeshData`], one mesh
+//! per object and material, through `tobj` (triangulated, single index).
+//!
+//! Anything in the file can be wrong, so nothing here panics: the OBJ is
+//! scanned first for the face indices `tobj` would trip over, and `tobj`'s
+//! output is checked again before a mesh is built. A broken OBJ is an error
+//! naming the file; a missing or broken MTL, or a missing texture, is only a
+//! warning. Depends on `tobj` and the file system, never on GL.
+
+use std::cell::RefCell;
+use std::collections::BTreeSet;
+use std::io::Cursor;
+use std::path::{Path, PathBuf};
+
+use glam::Vec3;
+
+use crate::{MeshData, MeshError};
+
+/// What a default material looks like: OpenGL's glMaterial defaults, used
+/// for any colour the MTL leaves out.
+const DEFAULT_AMBIENT: [f32; 3] = [0.2; 3];
+const DEFAULT_DIFFUSE: [f32; 3] = [0.8; 3];
+const DEFAULT_SPECULAR: [f32; 3] = [0.0; 3];
+const DEFAULT_SHININESS: f32 = 0.0;
+
+/// The name given to in-memory data in error messages.
+const MEMORY: &str = "<memory>";
+
+/// Every mesh of an OBJ file, with what was wrong but not fatal.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoadedModel {
+    /// One entry per object (or group) and material, in file order.
+    pub meshes: Vec<LoadedMesh>,
+    /// Problems that did not stop the load (missing MTL, missing texture,
+    /// ignored faces), each naming the file or line concerned.
+    pub warnings: Vec<String>,
+}
+
+/// One object (or one material's part of it) of an OBJ file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoadedMesh {
+    /// The `o` or `g` name, `unnamed_object` when there is none.
+    pub name: String,
+    /// Validated geometry with normals (computed when the file has none)
+    /// and tangents.
+    pub data: MeshData,
+    /// Its material, when the MTL loaded and defines the `usemtl` name.
+    pub material: Option<ObjMaterial>,
+}
+
+/// The parts of an MTL material lueur uses. Colours the MTL omits take
+/// OpenGL's glMaterial defaults (ambient 0.2, diffuse 0.8, specular 0,
+/// shininess 0).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ObjMaterial {
+    /// `newmtl` name.
+    pub name: String,
+    /// `Ka`.
+    pub ambient: [f32; 3],
+    /// `Kd`.
+    pub diffuse: [f32; 3],
+    /// `Ks`.
+    pub specular: [f32; 3],
+    /// `Ns`, the Phong exponent as written (MTL allows 0–1000).
+    pub shininess: f32,
+    /// `map_Kd` file. From [`load_obj`] it is resolved against the OBJ's
+    /// folder; from [`load_obj_from_bytes`] it is kept as written. Options
+    /// before the file name (`-s 1 1 1 file.png`) are dropped.
+    pub diffuse_texture: Option<PathBuf>,
+}
+
+/// Loads an OBJ file, its MTL libraries (looked up next to it) and resolves
+/// texture paths against its folder. A `map_Kd` absolute path that does not
+/// exist is replaced, with a warning, by its file name next to the OBJ.
+pub fn load_obj(path: &Path) -> Result<LoadedModel, MeshError> {
+    let bytes = std::fs::read(path).map_err(|source| MeshError::ObjRead {
+        path: path.to_owned(),
+        source,
+    })?;
+    let folder = path.parent().unwrap_or(Path::new(""));
+    load(&bytes, path, Some(folder), |mtl| {
+        std::fs::read(mtl).map_err(|e| e.to_string())
+    })
+}
+
+/// Loads OBJ data held in memory; `mtl`, when given, serves every `mtllib`
+/// line. Errors name the file as `<memory>`.
+pub fn load_obj_from_bytes(obj: &[u8], mtl: Option<&[u8]>) -> Result<LoadedModel, MeshError> {
+    load(obj, Path::new(MEMORY), None, |_| {
+        mtl.map(<[u8]>::to_vec)
+            .ok_or_else(|| "no MTL data was given".to_owned())
+    })
+}
+
+fn obj_error(path: &Path, reason: String) -> MeshError {
+    MeshError::Obj {
+        path: path.to_owned(),
+        reason,
+    }
+}
+
+/// The shared loader: `folder` is where MTL and texture paths are resolved
+/// (none for in-memory data) and `read_mtl` fetches an MTL library by its
+/// resolved path.
+fn load(
+    obj: &[u8],
+    path: &Path,
+    folder: Option<&Path>,
+    read_mtl: impl Fn(&Path) -> Result<Vec<u8>, String>,
+) -> Result<LoadedModel, MeshError> {
+    let scan = scan_obj(obj).map_err(|reason| obj_error(path, reason))?;
+    let warnings = RefCell::new(scan.warnings);
+    let loader = |mtl: &Path| -> tobj::MTLLoadResult {
+        let resolved = folder.map_or_else(|| mtl.to_owned(), |f| f.join(mtl));
+        let warn = |reason: String| {
+            warnings.borrow_mut().push(format!(
+                "material library {}: {reason}; the model loads without it",
+                resolved.display()
+            ));
+        };
+        let bytes = read_mtl(&resolved).map_err(|reason| {
+            warn(reason);
+            tobj::LoadError::OpenFileFailed
+        })?;
+        if let Err(reason) = check_mtl(&bytes) {
+            warn(reason);
+            return Err(tobj::LoadError::MaterialParseError);
+        }
+        tobj::load_mtl_buf(&mut Cursor::new(bytes)).inspect_err(|e| warn(e.to_string()))
+    };
+    // tobj's optional `merging` and `reordering` features add fields that
+    // must stay off; another crate enabling them must not break this build.
+    #[allow(clippy::needless_update)]
+    let options = tobj::LoadOptions {
+        triangulate: true,
+        single_index: true,
+        ignore_points: true,
+        ignore_lines: true,
+        ..Default::default()
+    };
+    let (models, materials) = tobj::load_obj_buf(&mut Cursor::new(obj), &options, loader)
+        .map_err(|e| obj_error(path, format!("cannot parse the OBJ data: {e}")))?;
+    let mut warnings = warnings.into_inner();
+    // A failed library was reported by the loader above.
+    let materials = materials.unwrap_or_default();
+
+    for name in &scan.material_names {
+        if !materials.iter().any(|m| &m.name == name) {
+            warnings.push(format!(
+                "{}: material '{name}' is used but not defined by any loaded MTL",
+                path.display()
+            ));
+        }
+    }
+    let materials: Vec<ObjMaterial> = materials
+        .iter()
+        .map(|m| convert_material(m, folder, &mut warnings))
+        .collect();
+
+    let mut meshes = Vec::new();
+    for model in &models {
+        let Some(data) = convert_mesh(&model.mesh, &model.name, &mut warnings)
+            .map_err(|reason| obj_error(path, reason))?
+        else {
+            continue;
+        };
+        meshes.push(LoadedMesh {
+            name: model.name.clone(),
+            data,
+            material: model
+                .mesh
+                .material_id
+                .and_then(|id| materials.get(id))
+                .cloned(),
+        });
+    }
+    if meshes.is_empty() {
+        return Err(obj_error(
+            path,
+            "contains no faces with three or more vertices: nothing to draw".to_owned(),
+        ));
+    }
+    Ok(LoadedModel { meshes, warnings })
+}
+
+/// What the pre-scan learnt.
+struct Scan {
+    material_names: BTreeSet<String>,
+    warnings: Vec<String>,
+}
+
+/// The kinds of vertex data a face refers to, in `v/vt/vn` order.
+const ATTRIBUTES: [&str; 3] = ["position", "texture coordinate", "normal"];
+
+/// Checks every face index before `tobj` sees it: its own bounds checks do
+/// arithmetic that overflows on huge or far-negative indices. Also collects
+/// `usemtl` names and counts the faces `tobj` would silently drop.
+fn scan_obj(obj: &[u8]) -> Result<Scan, String> {
+    let mut counts = [0usize; 3];
+    // Largest positive index per attribute and its line: positive indices
+    // may refer forward, so they are checked once the totals are known.
+    let mut largest: [Option<(usize, usize)>; 3] = [None; 3];
+    let mut material_names = BTreeSet::new();
+    let mut short_faces = 0usize;
+    let mut first_short_face = 0;
+    for (number, line) in obj.split(|&b| b == b'\n').enumerate() {
+        let number = number + 1;
+        let line = std::str::from_utf8(line)
+            .map_err(|_| format!("line {number} is not valid UTF-8 text"))?;
+        let mut words = line.split_whitespace();
+        match words.next() {
+            Some("v") => counts[0] += 1,
+            Some("vt") => counts[1] += 1,
+            Some("vn") => counts[2] += 1,
+            Some(keyword @ ("f" | "l")) => {
+                let mut corners = 0;
+                for word in words {
+                    corners += 1;
+                    for (k, part) in word.split('/').enumerate() {
+                        if k >= 3 {
+                            return Err(format!(
+                                "line {number}: face vertex '{word}' has more than v/vt/vn"
+                            ));
+                        }
+                        if part.is_empty() {
+                            continue;
+                        }
+                        let index: isize = part.parse().map_err(|_| {
+                            format!("line {number}: face vertex '{word}' is not made of indices")
+                        })?;
+                        if index == 0 {
+                            return Err(format!(
+                                "line {number}: face vertex '{word}' uses index 0 (OBJ counts from 1)"
+                            ));
+                        }
+                        if index < 0 {
+                            if index.unsigned_abs() > counts[k] {
+                                return Err(format!(
+                                    "line {number}: relative {} index {index} reaches before the first one ({} defined so far)",
+                                    ATTRIBUTES[k], counts[k]
+                                ));
+                            }
+                        } else if largest[k].is_none_or(|(max, _)| index.unsigned_abs() > max) {
+                            largest[k] = Some((index.unsigned_abs(), number));
+                        }
+                    }
+                }
+                if keyword == "f" && corners < 3 {
+                    short_faces += 1;
+                    if short_faces == 1 {
+                        first_short_face = number;
+                    }
+                }
+            }
+            Some("usemtl") => {
+                let name = line.split_once(' ').unwrap_or_default().1.trim();
+                if !name.is_empty() {
+                    material_names.insert(name.to_owned());
+                }
+            }
+            _ => {}
+        }
+    }
+    for (k, largest) in largest.iter().enumerate() {
+        if let Some((index, number)) = *largest {
+            if index > counts[k] {
+                return Err(format!(
+                    "line {number}: {} index {index} is out of range (the file defines {})",
+                    ATTRIBUTES[k], counts[k]
+                ));
+            }
+        }
+    }
+    let mut warnings = Vec::new();
+    if short_faces > 0 {
+        warnings.push(format!(
+            "{short_faces} face(s) with fewer than 3 vertices ignored, the first at line {first_short_face}"
+        ));
+    }
+    Ok(Scan {
+        material_names,
+        warnings,
+    })
+}
+
+/// `tobj`'s MTL parser panics on a colour line with fewer than three
+/// values, so those are refused here.
+fn check_mtl(mtl: &[u8]) -> Result<(), String> {
+    for (number, line) in mtl.split(|&b| b == b'\n').enumerate() {
+        let Ok(line) = std::str::from_utf8(line) else {
+            continue;
+        };
+        let mut words = line.split_whitespace();
+        if let Some(keyword @ ("Ka" | "Kd" | "Ks" | "Ke")) = words.next() {
+            if words.count() < 3 {
+                return Err(format!("line {}: {keyword} needs three values", number + 1));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Builds a validated mesh from `tobj`'s output; `None` for a mesh without
+/// triangles. Errors name the mesh.
+fn convert_mesh(
+    mesh: &tobj::Mesh,
+    name: &str,
+    warnings: &mut Vec<String>,
+) -> Result<Option<MeshData>, String> {
+    if mesh.indices.is_empty() {
+        return Ok(None);
+    }
+    let count = mesh.positions.len() / 3;
+    if mesh.positions.len() % 3 != 0 || mesh.indices.len() % 3 != 0 {
+        return Err(format!(
+            "mesh '{name}': inconsistent position or index count"
+        ));
+    }
+    if let Some(&index) = mesh.indices.iter().find(|&&i| i as usize >= count) {
+        return Err(format!(
+            "mesh '{name}': index {index} is out of range for {count} vertices"
+        ));
+    }
+    let mut data = MeshData {
+        positions: triples(&mesh.positions),
+        indices: mesh.indices.clone(),
+        ..MeshData::default()
+    };
+    if let Some(vertex) = data.positions.iter().position(|p| !all_finite(p)) {
+        return Err(format!(
+            "mesh '{name}': vertex {vertex} has a non-finite position"
+        ));
+    }
+
+    data.uvs = if mesh.texcoords.len() == 2 * count {
+        let uvs: Vec<[f32; 2]> = mesh
+            .texcoords
+            .chunks_exact(2)
+            .map(|c| [c[0], c[1]])
+            .collect();
+        if let Some(vertex) = uvs.iter().position(|uv| !all_finite(uv)) {
+            return Err(format!(
+                "mesh '{name}': vertex {vertex} has non-finite texture coordinates"
+            ));
+        }
+        uvs
+    } else {
+        if !mesh.texcoords.is_empty() {
+            warnings.push(format!(
+                "mesh '{name}': only some vertices have texture coordinates; all are set to 0"
+            ));
+        }
+        vec![[0.0; 2]; count]
+    };
+
+    if mesh.normals.len() == 3 * count {
+        let given = triples(&mesh.normals);
+        if let Some(vertex) = given.iter().position(|n| !all_finite(n)) {
+            return Err(format!(
+                "mesh '{name}': vertex {vertex} has a non-finite normal"
+            ));
+        }
+        // Zero normals in the file are replaced by computed ones.
+        data.compute_normals();
+        for (normal, file) in data.normals.iter_mut().zip(given) {
+            if let Some(unit) = Vec3::from(file).try_normalize() {
+                *normal = unit.to_array();
+            }
+        }
+    } else {
+        if !mesh.normals.is_empty() {
+            warnings.push(format!(
+                "mesh '{name}': only some vertices have normals; all are computed"
+            ));
+        }
+        data.compute_normals();
+    }
+    data.compute_tangents();
+    data.validate().map_err(|e| format!("mesh '{name}': {e}"))?;
+    Ok(Some(data))
+}
+
+fn triples(values: &[f32]) -> Vec<[f32; 3]> {
+    values.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect()
+}
+
+fn all_finite(values: &[f32]) -> bool {
+    values.iter().all(|c| c.is_finite())
+}
+
+fn convert_material(
+    material: &tobj::Material,
+    folder: Option<&Path>,
+    warnings: &mut Vec<String>,
+) -> ObjMaterial {
+    let name = &material.name;
+    let mut colour = |value: Option<[f32; 3]>, default: [f32; 3], what: &str| match value {
+        Some(c) if all_finite(&c) => c,
+        Some(_) => {
+            warnings.push(format!(
+                "material '{name}': {what} is not finite; the default is used"
+            ));
+            default
+        }
+        None => default,
+    };
+    let ambient = colour(material.ambient, DEFAULT_AMBIENT, "Ka");
+    let diffuse = colour(material.diffuse, DEFAULT_DIFFUSE, "Kd");
+    let specular = colour(material.specular, DEFAULT_SPECULAR, "Ks");
+    let shininess = match material.shininess {
+        Some(ns) if ns.is_finite() => ns.max(0.0),
+        Some(_) => {
+            warnings.push(format!(
+                "material '{name}': Ns is not finite; the default is used"
+            ));
+            DEFAULT_SHININESS
+        }
+        None => DEFAULT_SHININESS,
+    };
+    let diffuse_texture = material
+        .diffuse_texture
+        .as_deref()
+        .map(|raw| resolve_texture(raw, folder, name, warnings));
+    ObjMaterial {
+        name: name.clone(),
+        ambient,
+        diffuse,
+        specular,
+        shininess,
+        diffuse_texture,
+    }
+}
+
+/// The file named by a `map_Kd` value, found relative to `folder`.
+fn resolve_texture(
+    raw: &str,
+    folder: Option<&Path>,
+    material: &str,
+    warnings: &mut Vec<String>,
+) -> PathBuf {
+    // Options (`-s 1 1 1`, `-bm 0.5`) come first; the file name is last.
+    let file = if raw.starts_with('-') {
+        raw.split_whitespace().last().unwrap_or(raw)
+    } else {
+        raw
+    };
+    let given = PathBuf::from(file);
+    let Some(folder) = folder else {
+        return given;
+    };
+    let resolved = if given.is_absolute() {
+        if given.exists() {
+            return given;
+        }
+        let Some(file_name) = given.file_name() else {
+            warnings.push(format!(
+                "material '{material}': texture {} does not exist",
+                given.display()
+            ));
+            return given;
+        };
+        let beside = folder.join(file_name);
+        warnings.push(format!(
+            "material '{material}': texture {} does not exist; trying {} next to the OBJ",
+            given.display(),
+            beside.display()
+        ));
+        beside
+    } else {
+        folder.join(&given)
+    };
+    if !resolved.exists() {
+        warnings.push(format!(
+            "material '{material}': texture {} not found",
+            resolved.display()
+        ));
+    }
+    resolved
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const QUAD: &str = "\
+o quad
+v 0 0 0
+v 1 0 0
+v 1 1 0
+v 0 1 0
+vt 0 0
+vt 1 0
+vt 1 1
+vt 0 1
+vn 0 0 1
+f 1/1/1 2/2/1 3/3/1 4/4/1
+";
+
+    const BARE_QUAD: &str = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+
+    /// A folder under the temp dir unique to this process and `tag`,
+    /// removed on drop.
+    struct TempDir(PathBuf);
+
+    impl TempDir {
+        fn new(tag: &str) -> TempDir {
+            let path =
+                std::env::temp_dir().join(format!("lueur-mesh-obj-{}-{tag}", std::process::id()));
+            let _ = std::fs::remove_dir_all(&path);
+            std::fs::create_dir_all(&path).unwrap();
+            TempDir(path)
+        }
+
+        fn write(&self, name: &str, text: &str) -> PathBuf {
+            let path = self.0.join(name);
+            std::fs::write(&path, text).unwrap();
+            path
+        }
+    }
+
+    impl Drop for TempDir {
+        fn drop(&mut self) {
+            let _ = std::fs::remove_dir_all(&self.0);
+        }
+    }
+
+    fn load_str(obj: &str) -> Result<LoadedModel, MeshError> {
+        load_obj_from_bytes(obj.as_bytes(), None)
+    }
+
+    fn error_of(obj: &str) -> String {
+        load_str(obj).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn quad_with_normals_and_uvs() {
+        let model = load_str(QUAD).unwrap();
+        assert!(model.warnings.is_empty(), "{:?}", model.warnings);
+        assert_eq!(model.meshes.len(), 1);
+        let mesh = &model.meshes[0];
+        assert_eq!(mesh.name, "quad");
+        assert!(mesh.material.is_none());
+        let data = &mesh.data;
+        data.validate().unwrap();
+        assert_eq!((data.vertex_count(), data.triangle_count()), (4, 2));
+        assert_eq!(data.uvs[2], [1.0, 1.0]);
+        assert!(data.normals.iter().all(|n| *n == [0.0, 0.0, 1.0]));
+        assert!(data.tangents.iter().all(|t| *t == [1.0, 0.0, 0.0, 1.0]));
+    }
+
+    #[test]
+    fn quad_without_normals_or_uvs() {
+        let model = load_str(BARE_QUAD).unwrap();
+        let data = &model.meshes[0].data;
+        data.validate().unwrap();
+        assert_eq!(data.triangle_count(), 2);
+        assert!(
+            data.normals.iter().all(|n| *n == [0.0, 0.0, 1.0]),
+            "{:?}",
+            data.normals
+        );
+        assert!(data.uvs.iter().all(|uv| *uv == [0.0, 0.0]));
+        assert!(data.tangents.iter().all(|t| t[3] == 1.0));
+    }
+
+    #[test]
+    fn file_normals_are_normalised_and_zero_ones_recomputed() {
+        let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 5\nvn 0 0 0\nf 1//1 2//1 3//2\n";
+        let data = &load_str(obj).unwrap().meshes[0].data;
+        assert!(
+            data.normals.iter().all(|n| *n == [0.0, 0.0, 1.0]),
+            "{:?}",
+            data.normals
+        );
+    }
+
+    #[test]
+    fn relative_indices_and_polygons() {
+        let obj = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv -1 0.5 0\nf -5 -4 -3 -2 -1\n";
+        let data = &load_str(obj).unwrap().meshes[0].data;
+        assert_eq!(data.triangle_count(), 3);
+    }
+
+    #[test]
+    fn broken_faces_are_errors_naming_the_line() {
+        let base = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+        let cases = [
+            ("f 1 2 9\n", "line 4: position index 9 is out of range"),
+            (
+                "f 1 2 x\n",
+                "line 4: face vertex 'x' is not made of indices",
+            ),
+            ("f 0 1 2\n", "line 4: face vertex '0' uses index 0"),
+            ("f -4 1 2\n", "line 4: relative position index -4"),
+            (
+                "f 1/5 2/1 3/1\nvt 0 0\n",
+                "texture coordinate index 5 is out of range",
+            ),
+            ("f 1//-1 2 3\n", "relative normal index -1"),
+            ("f 1/1/1/1 2 3\n", "more than v/vt/vn"),
+            ("f 99999999999999999999999 1 2\n", "is not made of indices"),
+            (&format!("f {} 1 2\n", isize::MAX), "out of range"),
+            (
+                &format!("f {} 1 2\n", isize::MIN),
+                "reaches before the first",
+            ),
+        ];
+        for (face, expected) in cases {
+            let message = error_of(&format!("{base}{face}"));
+            assert!(message.contains(expected), "{face:?}: {message}");
+            assert!(message.starts_with("OBJ <memory>:"), "{message}");
+        }
+    }
+
+    #[test]
+    fn non_finite_data_is_an_error() {
+        let message = error_of("v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        assert!(
+            message.contains("vertex 0 has a non-finite position"),
+            "{message}"
+        );
+        let message = error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt inf 0\nf 1/1 2/1 3/1\n");
+        assert!(
+            message.contains("non-finite texture coordinates"),
+            "{message}"
+        );
+        let message = error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn NaN 0 1\nf 1//1 2//1 3//1\n");
+        assert!(message.contains("non-finite normal"), "{message}");
+    }
+
+    #[test]
+    fn empty_and_garbage_input_are_errors() {
+        for obj in [
+            "",
+            "\n\n",
+            "# only a comment\n",
+            "v 0 0 0\nv 1 0 0\n",
+            "f 1 2\nv 0 0 0\nv 1 0 0\n",
+        ] {
+            let message = error_of(obj);
+            assert!(message.contains("no faces"), "{obj:?}: {message}");
+        }
+        let garbage = [0xFF_u8, 0xFE, 0x00, 0x9C, b'\n', b'f', b' ', 0xC3];
+        let message = load_obj_from_bytes(&garbage, None).unwrap_err().to_string();
+        assert!(message.contains("line 1 is not valid UTF-8"), "{message}");
+        let message = error_of("v 1 2\n");
+        assert!(message.contains("cannot parse"), "{message}");
+    }
+
+    #[test]
+    fn short_faces_are_reported() {
+        let model = load_str(&format!("{BARE_QUAD}f 1 2\n")).unwrap();
+        assert_eq!(model.meshes[0].data.triangle_count(), 2);
+        assert!(
+            model.warnings.iter().any(|w| w.contains("first at line 6")),
+            "{:?}",
+            model.warnings
+        );
+    }
+
+    #[test]
+    fn partial_uvs_are_dropped_with_a_warning() {
+        let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nf 1/1 2/1 3/1\nf 2 4 3\n";
+        let model = load_str(obj).unwrap();
+        assert!(
+            model
+                .warnings
+                .iter()
+                .any(|w| w.contains("texture coordinates"))
+        );
+        let data = &model.meshes[0].data;
+        data.validate().unwrap();
+        assert!(data.uvs.iter().all(|uv| *uv == [0.0, 0.0]));
+    }
+
+    #[test]
+    fn materials_from_memory() {
+        let obj = format!("mtllib box.mtl\nusemtl red\n{QUAD}usemtl nowhere\nf 1 3 4\n");
+        let mtl = b"newmtl red\nKa 0.1 0 0\nKd 1 0 0\nKs 0.5 0.5 0.5\nNs 32\nmap_Kd -s 1 1 1 tex/red.png\n";
+        let model = load_obj_from_bytes(obj.as_bytes(), Some(mtl)).unwrap();
+        assert_eq!(model.meshes.len(), 2);
+        let material = model.meshes[0].material.as_ref().unwrap();
+        assert_eq!(material.name, "red");
+        assert_eq!(material.ambient, [0.1, 0.0, 0.0]);
+        assert_eq!(material.diffuse, [1.0, 0.0, 0.0]);
+        assert_eq!(material.specular, [0.5; 3]);
+        assert_eq!(material.shininess, 32.0);
+        assert_eq!(material.diffuse_texture, Some(PathBuf::from("tex/red.png")));
+        assert!(model.meshes[1].material.is_none());
+        assert!(
+            model.warnings.iter().any(|w| w.contains("'nowhere'")),
+            "{:?}",
+            model.warnings
+        );
+    }
+
+    #[test]
+    fn defaults_for_missing_colours() {
+        let obj = format!("mtllib m.mtl\nusemtl plain\n{BARE_QUAD}");
+        let model = load_obj_from_bytes(obj.as_bytes(), Some(b"newmtl plain\n")).unwrap();
+        let material = model.meshes[0].material.as_ref().unwrap();
+        assert_eq!(
+            (
+                material.ambient,
+                material.diffuse,
+                material.specular,
+                material.shininess
+            ),
+            (
+                DEFAULT_AMBIENT,
+                DEFAULT_DIFFUSE,
+                DEFAULT_SPECULAR,
+                DEFAULT_SHININESS
+            )
+        );
+        assert_eq!(material.diffuse_texture, None);
+    }
+
+    #[test]
+    fn missing_mtl_is_a_warning_naming_it() {
+        let dir = TempDir::new("missing-mtl");
+        let obj = dir.write("m.obj", &format!("mtllib nothere.mtl\nusemtl red\n{QUAD}"));
+        let model = load_obj(&obj).unwrap();
+        assert_eq!(model.meshes.len(), 1);
+        assert!(model.meshes[0].material.is_none());
+        let expected = dir.0.join("nothere.mtl").display().to_string();
+        assert!(
+            model.warnings.iter().any(|w| w.contains(&expected)),
+            "{:?}",
+            model.warnings
+        );
+        let from_memory = load_str(&format!("mtllib x.mtl\n{QUAD}")).unwrap();
+        assert!(from_memory.warnings.iter().any(|w| w.contains("x.mtl")));
+    }
+
+    #[test]
+    fn broken_mtl_is_a_warning() {
+        for mtl in [
+            &b"newmtl red\nKd 1\n"[..],
+            b"newmtl red\nKs\n",
+            b"newmtl red\nNs\n",
+            b"newmtl\n",
+            b"newmtl red\nKd a b c\n",
+            b"\xff\xfe\n",
+        ] {
+            let obj = format!("mtllib bad.mtl\nusemtl red\n{QUAD}");
+            let model = load_obj_from_bytes(obj.as_bytes(), Some(mtl)).unwrap();
+            assert!(model.meshes[0].material.is_none(), "{mtl:?}");
+            assert!(
+                model.warnings.iter().any(|w| w.contains("bad.mtl")),
+                "{mtl:?}: {:?}",
+                model.warnings
+            );
+        }
+    }
+
+    #[test]
+    fn texture_paths_resolve_next_to_the_obj() {
+        let dir = TempDir::new("textures");
+        std::fs::create_dir_all(dir.0.join("tex")).unwrap();
+        dir.write("tex/wood.png", "not really a png");
+        dir.write("stone.jpg", "not really a jpeg");
+        let gone = std::env::temp_dir().join(format!("lueur-mesh-gone-{}", std::process::id()));
+        let mtl = format!(
+            "newmtl wood\nmap_Kd tex/wood.png\nnewmtl stone\nmap_Kd {}\nnewmtl lost\nmap_Kd lost.png\n",
+            gone.join("stone.jpg").display()
+        );
+        dir.write("m.mtl", &mtl);
+        let obj = dir.write(
+            "m.obj",
+            &format!(
+                "mtllib m.mtl\nusemtl wood\n{QUAD}usemtl stone\nf 1 2 3\nusemtl lost\nf 1 3 4\n"
+            ),
+        );
+        let model = load_obj(&obj).unwrap();
+        let texture = |i: usize| {
+            model.meshes[i]
+                .material
+                .as_ref()
+                .unwrap()
+                .diffuse_texture
+                .clone()
+                .unwrap()
+        };
+        assert_eq!(texture(0), dir.0.join("tex/wood.png"));
+        assert_eq!(texture(1), dir.0.join("stone.jpg"));
+        assert_eq!(texture(2), dir.0.join("lost.png"));
+        let joined = model.warnings.join("\n");
+        assert!(joined.contains("does not exist; trying"), "{joined}");
+        assert!(joined.contains("lost.png not found"), "{joined}");
+        assert!(!joined.contains("wood"), "{joined}");
+    }
+
+    #[test]
+    fn missing_obj_file_names_the_path() {
+        let path = std::env::temp_dir().join(format!("lueur-mesh-none-{}.obj", std::process::id()));
+        let error = load_obj(&path).unwrap_err();
+        assert!(matches!(error, MeshError::ObjRead { .. }));
+        assert!(error.to_string().contains(&path.display().to_string()));
+    }
+
+    #[test]
+    fn several_objects() {
+        let obj = format!("{QUAD}o second\nf 1 2 3\ng third\nf 2 3 4\n");
+        let model = load_str(&obj).unwrap();
+        let names: Vec<&str> = model.meshes.iter().map(|m| m.name.as_str()).collect();
+        assert_eq!(names, ["quad", "second", "third"]);
+        assert!(model.meshes.iter().all(|m| m.data.validate().is_ok()));
+    }
+
+    #[test]
+    fn a_large_grid_loads() {
+        let n = 150;
+        let mut obj = String::new();
+        for i in 0..=n {
+            for j in 0..=n {
+                obj.push_str(&format!("v {j} {i} 0\n"));
+            }
+        }
+        for i in 0..n {
+            for j in 0..n {
+                let a = i * (n + 1) + j + 1;
+                obj.push_str(&format!("f {a} {} {} {}\n", a + 1, a + n + 2, a + n + 1));
+            }
+        }
+        let model = load_str(&obj).unwrap();
+        assert_eq!(model.meshes[0].data.triangle_count(), 2 * n * n);
+    }
+
+    /// A tiny deterministic generator so the soup is the same on every run.
+    fn xorshift(state: &mut u64) -> u64 {
+        *state ^= *state << 13;
+        *state ^= *state >> 7;
+        *state ^= *state << 17;
+        *state
+    }
+
+    #[test]
+    fn random_input_never_panics() {
+        const WORDS: [&str; 16] = [
+            "v", "vt", "vn", "f", "l", "o", "g", "usemtl", "mtllib", "1", "-1", "2/2", "3//1",
+            "0.5", "nan", "\n",
+        ];
+        let mut state = 0x9E37_79B9_7F4A_7C15;
+        for _ in 0..500 {
+            let len = xorshift(&mut state) % 60;
+            let mut soup = String::new();
+            for _ in 0..len {
+                soup.push_str(WORDS[(xorshift(&mut state) % 16) as usize]);
+                soup.push(' ');
+            }
+            let _ = load_obj_from_bytes(soup.as_bytes(), Some(soup.as_bytes()));
+            let bytes: Vec<u8> = (0..len).map(|_| xorshift(&mut state) as u8).collect();
+            let _ = load_obj_from_bytes(&bytes, Some(&bytes));
+        }
+    }
+}

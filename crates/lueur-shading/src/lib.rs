@@ -1,0 +1,376 @@
+//! The CPU reference of every lighting formula lueur's shaders use:
+//! Phong and Blinn specular (Appendix D.1), the simplified and the
+//! tangent-space bump (D.2), the OpenGL and Direct3D spots (D.3), with
+//! the same guards against zero vectors, `pow(0, 0)` and equal
+//! `smoothstep` edges as `shaders/lighting.glsl`.
+//!
+//! It mirrors the GLSL operation by operation in f32, so a rendered
+//! pixel can be compared with it at a tolerance of a couple of 8-bit
+//! steps. It depends on glam and on lueur-core's uniform-block mirrors
+//! only: no GL.
+#![forbid(unsafe_code)]
+
+use glam::{Mat3, Mat4, Vec3, Vec4};
+use lueur_core::gpu::{GpuLightModel, GpuLightSource, GpuMaterial, GpuVarsUnif};
+
+/// Squared length under which a vector counts as zero
+/// (`LUEUR_ZERO2` in the shaders).
+pub const ZERO_LENGTH2: f32 = 1e-12;
+
+/// Narrowest Direct3D soft edge, in cosine; narrower edges become a
+/// hard step (`LUEUR_MIN_EDGE` in the shaders) since `smoothstep` with
+/// equal edges is undefined.
+pub const MIN_SMOOTHSTEP_WIDTH: f32 = 1e-6;
+
+/// `normaliserOu`: `v / |v|`, or `fallback` when `v` is (nearly) zero.
+pub fn normalize_or(v: Vec3, fallback: Vec3) -> Vec3 {
+    let l2 = v.dot(v);
+    if l2 > ZERO_LENGTH2 {
+        v * (1.0 / l2.sqrt())
+    } else {
+        fallback
+    }
+}
+
+/// GLSL `reflect(i, n)`.
+pub fn reflect(i: Vec3, n: Vec3) -> Vec3 {
+    i - 2.0 * n.dot(i) * n
+}
+
+/// GLSL `smoothstep(e0, e1, x)` for `e0 < e1`.
+pub fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
+    let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
+/// A vector perpendicular to the unit vector `n`.
+pub fn any_perpendicular(n: Vec3) -> Vec3 {
+    let helper = if n.x.abs() < 0.9 { Vec3::X } else { Vec3::Y };
+    normalize_or(n.cross(helper), Vec3::Z)
+}
+
+/// The spot factor of Appendix D.3 for `cos γ = L · D`.
+///
+/// OpenGL: `(cos γ)^c` inside the cone `cos γ > cos δ`, 0 outside.
+/// Direct3D: `smoothstep(cos θouter, cos θinner, cos γ)` with
+/// `cos θinner = cos δ` and `cos θouter = (cos δ)^(1.01 + c/2)`.
+/// Guards: `cos δ` is clamped to `[0, 1]` (so 90° gives 0, not −4e−8 and
+/// a NaN from `pow`), `c` to ≥ 0, an edge narrower than
+/// [`MIN_SMOOTHSTEP_WIDTH`] is a hard step at `cos δ`, and `pow` only
+/// ever sees a positive base.
+pub fn spot_factor(cos_gamma: f32, angle_deg: f32, exponent: f32, direct3d: bool) -> f32 {
+    let cos_delta = angle_deg.to_radians().cos().max(0.0);
+    let c = exponent.max(0.0);
+    if direct3d {
+        let cos_inner = cos_delta;
+        let cos_outer = if cos_delta > 0.0 {
+            cos_delta.powf(1.01 + c / 2.0)
+        } else {
+            0.0
+        };
+        if cos_inner - cos_outer < MIN_SMOOTHSTEP_WIDTH {
+            return if cos_gamma > cos_inner { 1.0 } else { 0.0 };
+        }
+        smoothstep(cos_outer, cos_inner, cos_gamma)
+    } else if cos_gamma > cos_delta {
+        cos_gamma.powf(c)
+    } else {
+        0.0
+    }
+}
+
+/// Distance attenuation `1 / (kc + kl·d + kq·d²)`, never above 1: a light
+/// touching the surface, or coefficients below 1, cannot amplify it to
+/// infinity.
+pub fn attenuation(constant: f32, linear: f32, quadratic: f32, distance: f32) -> f32 {
+    1.0 / (constant + linear * distance + quadratic * distance * distance).max(1.0)
+}
+
+/// The spec's simplified bump (Appendix D.2):
+/// `dN = normalize((texel − 0.5) × 2)`, `N = normalize(N + dN)`.
+/// A mid-grey texel (zero dN) and `dN = −N` (zero sum) both keep `N`.
+pub fn bump_simplified(n: Vec3, texel: Vec3) -> Vec3 {
+    let dn = normalize_or((texel - Vec3::splat(0.5)) * 2.0, Vec3::ZERO);
+    normalize_or(n + dn, n)
+}
+
+/// Tangent-space normal mapping: the texel, decoded to `[-1, 1]`, is
+/// expressed in the frame (T, B, N) with T made orthogonal to N
+/// (Gram–Schmidt) and `B = sign · N × T`. A degenerate tangent falls back
+/// to any perpendicular; a zero result keeps `N`.
+pub fn bump_tangent_space(n: Vec3, tangent: Vec3, sign: f32, texel: Vec3) -> Vec3 {
+    let t = normalize_or(tangent - n * n.dot(tangent), any_perpendicular(n));
+    let b = n.cross(t) * if sign < 0.0 { -1.0 } else { 1.0 };
+    let d = texel * 2.0 - Vec3::ONE;
+    normalize_or(Mat3::from_cols(t, b, n) * d, n)
+}
+
+/// One light as the shaders see it, in camera space.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CameraLight {
+    /// Ambient intensity.
+    pub ambient: Vec4,
+    /// Diffuse intensity.
+    pub diffuse: Vec4,
+    /// Specular intensity.
+    pub specular: Vec4,
+    /// `(matrVisu · position).xyz`.
+    pub position: Vec3,
+    /// `normalize(mat3(matrVisu) · −spotDirection)`.
+    pub spot_direction: Vec3,
+}
+
+/// Everything the lighting reads from the four uniform blocks.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Lighting {
+    /// The lights, in camera space.
+    pub lights: Vec<CameraLight>,
+    /// `FrontMaterial`.
+    pub material: GpuMaterial,
+    /// `LightModel.ambient`.
+    pub model_ambient: Vec4,
+    /// `utiliseBlinn`.
+    pub blinn: bool,
+    /// `utiliseSpot`.
+    pub spot: bool,
+    /// `utiliseDirect`.
+    pub direct3d: bool,
+    /// `spotExponent`.
+    pub spot_exponent: f32,
+    /// `spotAngleOuverture`, degrees.
+    pub spot_angle_deg: f32,
+    /// Attenuation coefficients (constant, linear, quadratic).
+    pub attenuation: [f32; 3],
+}
+
+impl Lighting {
+    /// Reads the blocks exactly as the shaders do, with `n` lights.
+    pub fn from_blocks<const N: usize>(
+        ls: &GpuLightSource<N>,
+        n: usize,
+        material: &GpuMaterial,
+        light_model: &GpuLightModel,
+        vars: &GpuVarsUnif,
+        view: Mat4,
+    ) -> Self {
+        let view3 = Mat3::from_mat4(view);
+        let lights = (0..n.min(N))
+            .map(|j| CameraLight {
+                ambient: Vec4::from(ls.ambient[j]),
+                diffuse: Vec4::from(ls.diffuse[j]),
+                specular: Vec4::from(ls.specular[j]),
+                position: (view * Vec4::from(ls.position[j])).truncate(),
+                spot_direction: normalize_or(
+                    view3 * -Vec4::from(ls.spot_direction[j]).truncate(),
+                    Vec3::ZERO,
+                ),
+            })
+            .collect();
+        Self {
+            lights,
+            material: *material,
+            model_ambient: Vec4::from(light_model.ambient),
+            blinn: vars.utilise_blinn != 0,
+            spot: vars.utilise_spot != 0,
+            direct3d: vars.utilise_direct != 0,
+            spot_exponent: ls.spot_exponent,
+            spot_angle_deg: ls.spot_angle_deg,
+            attenuation: [
+                ls.constant_attenuation,
+                ls.linear_attenuation,
+                ls.quadratic_attenuation,
+            ],
+        }
+    }
+
+    /// The same lighting with only light `j` (for the additivity test).
+    pub fn only_light(&self, j: usize) -> Self {
+        Self {
+            lights: self.lights.get(j).copied().into_iter().collect(),
+            ..self.clone()
+        }
+    }
+
+    /// Emission plus the global ambient term, which every light adds to.
+    pub fn base(&self) -> Vec4 {
+        Vec4::from(self.material.emission) + Vec4::from(self.material.ambient) * self.model_ambient
+    }
+
+    /// `calculerReflexion`: light `j`'s contribution at a point whose
+    /// vector towards the light is `light_vec` (not normalised), for the
+    /// unit normal `n` and the unit vector `o` towards the eye.
+    pub fn light_term(&self, j: usize, light_vec: Vec3, n: Vec3, o: Vec3) -> Vec4 {
+        let light = &self.lights[j];
+        let m = &self.material;
+        let l = normalize_or(light_vec, Vec3::ZERO);
+        let mut color = Vec4::from(m.ambient) * light.ambient;
+        let n_dot_l = n.dot(l);
+        if n_dot_l > 0.0 {
+            color += Vec4::from(m.diffuse) * light.diffuse * n_dot_l;
+            let s = if self.blinn {
+                normalize_or(l + o, n).dot(n)
+            } else {
+                reflect(-l, n).dot(o)
+            };
+            if s > 0.0 {
+                color += Vec4::from(m.specular) * light.specular * s.powf(m.shininess.max(0.0));
+            }
+        }
+        let spot = if self.spot {
+            spot_factor(
+                l.dot(light.spot_direction),
+                self.spot_angle_deg,
+                self.spot_exponent,
+                self.direct3d,
+            )
+        } else {
+            1.0
+        };
+        let [kc, kl, kq] = self.attenuation;
+        color * (spot * attenuation(kc, kl, kq, light_vec.length()))
+    }
+
+    /// `eclairage` before clamping, at camera-space `pos` with unit
+    /// normal `n`.
+    pub fn shade_unclamped(&self, pos: Vec3, n: Vec3) -> Vec4 {
+        let o = normalize_or(-pos, Vec3::Z);
+        let mut color = self.base();
+        for (j, light) in self.lights.iter().enumerate() {
+            color += self.light_term(j, light.position - pos, n, o);
+        }
+        color
+    }
+
+    /// `eclairage`: the lit colour, clamped to `[0, 1]` as the shaders do.
+    pub fn shade(&self, pos: Vec3, n: Vec3) -> Vec4 {
+        self.shade_unclamped(pos, n).clamp(Vec4::ZERO, Vec4::ONE)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn setup() -> Lighting {
+        Lighting {
+            lights: vec![CameraLight {
+                ambient: Vec4::splat(0.1),
+                diffuse: Vec4::ONE,
+                specular: Vec4::ONE,
+                position: Vec3::new(0.0, 0.0, 10.0),
+                spot_direction: Vec3::Z,
+            }],
+            material: GpuMaterial {
+                emission: [0.0; 4],
+                ambient: [0.3; 4],
+                diffuse: [0.8; 4],
+                specular: [1.0; 4],
+                shininess: 90.0,
+                _pad: [0.0; 3],
+            },
+            model_ambient: Vec4::splat(0.2),
+            blinn: false,
+            spot: false,
+            direct3d: false,
+            spot_exponent: 1.0,
+            spot_angle_deg: 20.0,
+            attenuation: [1.0, 0.0, 0.0],
+        }
+    }
+
+    #[test]
+    fn head_on_light_gives_ambient_diffuse_and_full_specular() {
+        let l = setup();
+        let c = l.shade_unclamped(Vec3::ZERO, Vec3::Z);
+        // 0.3·0.2 + 0.3·0.1 + 0.8 + 1.0
+        assert!((c.x - 1.89).abs() < 1e-5, "{c}");
+    }
+
+    #[test]
+    fn phong_and_blinn_differ_off_axis() {
+        let mut l = setup();
+        l.lights[0].position = Vec3::new(5.0, 0.0, 10.0);
+        let p = Vec3::new(0.0, 0.0, -20.0);
+        let phong = l.shade_unclamped(p, Vec3::Z);
+        l.blinn = true;
+        let blinn = l.shade_unclamped(p, Vec3::Z);
+        assert!(
+            blinn.x > phong.x + 1e-3,
+            "Blinn's lobe is wider: {blinn} vs {phong}"
+        );
+    }
+
+    #[test]
+    fn light_on_the_surface_gives_ambient_only() {
+        let l = setup();
+        let p = l.lights[0].position;
+        let c = l.shade_unclamped(p, Vec3::Z);
+        assert!(c.is_finite());
+        assert!((c.x - (0.06 + 0.03)).abs() < 1e-6);
+    }
+
+    #[test]
+    fn spot_guards_at_the_extremes() {
+        for &angle in &[0.0, 0.001, 45.0, 89.9, 90.0] {
+            for &c in &[0.0, 1.0, 100.0, 1e4] {
+                for &cos_gamma in &[-1.0, -1e-7, 0.0, 1e-7, 0.5, 0.999_999, 1.0] {
+                    for direct3d in [false, true] {
+                        let f = spot_factor(cos_gamma, angle, c, direct3d);
+                        assert!(
+                            f.is_finite() && (0.0..=1.0).contains(&f),
+                            "{angle} {c} {cos_gamma} {direct3d}: {f}"
+                        );
+                    }
+                }
+            }
+        }
+        // δ = 0: nothing off the axis is lit, in both styles.
+        assert_eq!(spot_factor(0.99, 0.0, 1.0, false), 0.0);
+        assert_eq!(spot_factor(0.99, 0.0, 1.0, true), 0.0);
+        // δ = 90°: the front half-space is lit, the back is not.
+        assert!(spot_factor(0.1, 90.0, 0.0, false) == 1.0);
+        assert!(spot_factor(0.1, 90.0, 0.0, true) == 1.0);
+        assert_eq!(spot_factor(-0.1, 90.0, 0.0, true), 0.0);
+        // c = 0 (OpenGL): a flat disc of full intensity.
+        assert_eq!(spot_factor(0.95, 20.0, 0.0, false), 1.0);
+        // Direct3D is soft just outside δ, OpenGL is hard.
+        let just_out = (20.5f32).to_radians().cos();
+        assert_eq!(spot_factor(just_out, 20.0, 30.0, false), 0.0);
+        assert!(spot_factor(just_out, 20.0, 30.0, true) > 0.0);
+    }
+
+    #[test]
+    fn bump_guards() {
+        let n = Vec3::Z;
+        assert_eq!(bump_simplified(n, Vec3::splat(0.5)), n);
+        assert_eq!(
+            bump_simplified(n, Vec3::new(0.5, 0.5, 0.0)),
+            n,
+            "dN = −N keeps N"
+        );
+        let flat = bump_simplified(n, Vec3::new(0.5, 0.5, 1.0));
+        assert!((flat - n).length() < 1e-6);
+        let tilted = bump_tangent_space(n, Vec3::X, 1.0, Vec3::new(1.0, 0.5, 0.5));
+        assert!((tilted - Vec3::X).length() < 1e-6);
+        let degenerate = bump_tangent_space(n, Vec3::Z, 1.0, Vec3::new(0.7, 0.2, 0.9));
+        assert!(degenerate.is_finite() && (degenerate.length() - 1.0).abs() < 1e-5);
+        let zero = bump_tangent_space(n, Vec3::X, 1.0, Vec3::splat(0.5));
+        assert_eq!(zero, n);
+    }
+
+    #[test]
+    fn shininess_extremes_are_finite() {
+        let mut l = setup();
+        for s in [0.0, 1e-6, 1e6] {
+            l.material.shininess = s;
+            let c = l.shade_unclamped(Vec3::new(1.0, 2.0, -20.0), Vec3::new(0.0, 0.6, 0.8));
+            assert!(c.is_finite(), "{s}: {c}");
+        }
+    }
+
+    #[test]
+    fn attenuation_never_amplifies() {
+        assert_eq!(attenuation(0.0, 0.0, 1.0, 0.0), 1.0);
+        assert!((attenuation(1.0, 0.0, 1.0, 3.0) - 0.1).abs() < 1e-7);
+    }
+}

@@ -1,0 +1,181 @@
+// The four uniform blocks of the spec and the lighting shared by the
+// vertex shader (Gouraud) and the fragment shader (Phong). All lighting
+// happens in camera space (Appendix D). The CPU reference of every
+// function here is crates/lueur-shading/src/lib.rs; keep them in step.
+//
+// Each switch is read through a macro: by default the macro is the
+// uniform (the spec's way, switchable at run time); a specialised program
+// defines it as a constant and the compiler drops the unused branches.
+
+#ifndef NB_LUMIERES
+#define NB_LUMIERES 3
+#endif
+
+layout(std140, binding = 0) uniform LightSourceParameters
+{
+    vec4 ambient[NB_LUMIERES];
+    vec4 diffuse[NB_LUMIERES];
+    vec4 specular[NB_LUMIERES];
+    vec4 position[NB_LUMIERES];      // world space
+    vec3 spotDirection[NB_LUMIERES]; // world space, from the light outwards
+    float spotExponent;
+    float spotAngleOuverture;        // degrees, [0, 90]
+    float constantAttenuation;
+    float linearAttenuation;
+    float quadraticAttenuation;
+} LightSource;
+
+layout(std140, binding = 1) uniform MaterialParameters
+{
+    vec4 emission;
+    vec4 ambient;
+    vec4 diffuse;
+    vec4 specular;
+    float shininess;
+} FrontMaterial;
+
+layout(std140, binding = 2) uniform LightModelParameters
+{
+    vec4 ambient; // global ambient light
+    bool twoSide; // back faces lit with the flipped normal
+} LightModel;
+
+layout(std140, binding = 3) uniform varsUnif
+{
+    int typeIllumination;   // 0: Gouraud, 1: Phong
+    bool utiliseBlinn;      // Blinn rather than Phong specular
+    bool utiliseSpot;       // spots rather than point lights
+    bool utiliseDirect;     // Direct3D rather than OpenGL spot
+    bool afficheNormales;   // normals as colours (debugging)
+    float tempsGlissement;  // texture slide offset, in [0, 1)
+    int iTexCoul;           // colour texture, 0 = none
+    int iTexNorm;           // normal texture, 0 = none
+    bool utiliseTangentes;  // tangent-space rather than simplified bump
+    float TessLevelInner;
+    float TessLevelOuter;
+};
+
+#ifdef SPEC_ILLUMINATION
+#define TYPE_ILLUMINATION SPEC_ILLUMINATION
+#else
+#define TYPE_ILLUMINATION typeIllumination
+#endif
+#ifdef SPEC_BLINN
+#define UTILISE_BLINN SPEC_BLINN
+#else
+#define UTILISE_BLINN utiliseBlinn
+#endif
+#ifdef SPEC_SPOT
+#define UTILISE_SPOT SPEC_SPOT
+#else
+#define UTILISE_SPOT utiliseSpot
+#endif
+#ifdef SPEC_DIRECT
+#define UTILISE_DIRECT SPEC_DIRECT
+#else
+#define UTILISE_DIRECT utiliseDirect
+#endif
+#ifdef SPEC_NORMALES
+#define AFFICHE_NORMALES SPEC_NORMALES
+#else
+#define AFFICHE_NORMALES afficheNormales
+#endif
+#ifdef SPEC_TEXCOUL
+#define ITEXCOUL SPEC_TEXCOUL
+#else
+#define ITEXCOUL iTexCoul
+#endif
+#ifdef SPEC_TEXNORM
+#define ITEXNORM SPEC_TEXNORM
+#else
+#define ITEXNORM iTexNorm
+#endif
+#ifdef SPEC_TANGENTES
+#define UTILISE_TANGENTES SPEC_TANGENTES
+#else
+#define UTILISE_TANGENTES utiliseTangentes
+#endif
+
+uniform mat4 matrModel;
+uniform mat4 matrVisu;
+uniform mat4 matrProj;
+uniform mat3 matrNormale;
+
+// A vector shorter than 1e-6 counts as zero.
+const float LUEUR_ZERO2 = 1e-12;
+// The narrowest Direct3D soft edge; narrower is a hard step, since
+// smoothstep with equal edges is undefined.
+const float LUEUR_MIN_EDGE = 1e-6;
+
+vec3 normaliserOu(vec3 v, vec3 secours)
+{
+    float l2 = dot(v, v);
+    return l2 > LUEUR_ZERO2 ? v * (1.0 / sqrt(l2)) : secours;
+}
+
+vec3 perpendiculaire(vec3 n)
+{
+    vec3 aide = abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0);
+    return normaliserOu(cross(n, aide), vec3(0.0, 0.0, 1.0));
+}
+
+// Appendix D.3. cos(delta) is clamped to [0, 1]: cos(radians(90)) is
+// -4e-8 in float, and pow of a negative base is undefined.
+float facteurSpot(float cosGamma)
+{
+    float cosDelta = max(cos(radians(LightSource.spotAngleOuverture)), 0.0);
+    float c = max(LightSource.spotExponent, 0.0);
+    if (UTILISE_DIRECT)
+    {
+        float cosInner = cosDelta;
+        float cosOuter = cosDelta > 0.0 ? pow(cosDelta, 1.01 + c / 2.0) : 0.0;
+        if (cosInner - cosOuter < LUEUR_MIN_EDGE)
+            return cosGamma > cosInner ? 1.0 : 0.0;
+        return smoothstep(cosOuter, cosInner, cosGamma);
+    }
+    // Inside the cone cosGamma > cosDelta >= 0, so pow sees a positive base.
+    return cosGamma > cosDelta ? pow(cosGamma, c) : 0.0;
+}
+
+// Never above 1: a light touching the surface cannot amplify to infinity.
+float attenuation(float d)
+{
+    return 1.0 / max(LightSource.constantAttenuation
+                     + LightSource.linearAttenuation * d
+                     + LightSource.quadraticAttenuation * d * d, 1.0);
+}
+
+// Light j's contribution; lumiDir points from the surface to the light
+// (not normalised), N and O are unit vectors.
+vec4 calculerReflexion(int j, vec3 lumiDir, vec3 N, vec3 O)
+{
+    vec3 L = normaliserOu(lumiDir, vec3(0.0));
+    vec4 coul = FrontMaterial.ambient * LightSource.ambient[j];
+    float NdotL = dot(N, L);
+    if (NdotL > 0.0)
+    {
+        coul += FrontMaterial.diffuse * LightSource.diffuse[j] * NdotL;
+        float s = UTILISE_BLINN ? dot(normaliserOu(L + O, N), N)
+                                : dot(reflect(-L, N), O);
+        // s > 0 keeps pow away from pow(0, 0) and negative bases.
+        if (s > 0.0)
+            coul += FrontMaterial.specular * LightSource.specular[j]
+                    * pow(s, max(FrontMaterial.shininess, 0.0));
+    }
+    float spot = 1.0;
+    if (UTILISE_SPOT)
+    {
+        vec3 D = normaliserOu(mat3(matrVisu) * -LightSource.spotDirection[j], vec3(0.0));
+        spot = facteurSpot(dot(L, D));
+    }
+    return coul * (spot * attenuation(length(lumiDir)));
+}
+
+// The lit colour at camera-space pos; lumiDir[j] = light j - pos.
+vec4 eclairage(vec3 N, vec3 O, vec3 lumiDir[NB_LUMIERES])
+{
+    vec4 coul = FrontMaterial.emission + FrontMaterial.ambient * LightModel.ambient;
+    for (int j = 0; j < NB_LUMIERES; j++)
+        coul += calculerReflexion(j, lumiDir[j], N, O);
+    return clamp(coul, 0.0, 1.0);
+}

@@ -1,0 +1,92 @@
+#version 450 core
+// Fragment shader of every lit object: Phong lighting, colour and normal
+// textures, sliding, dark texels discarded.
+
+#include "lighting.glsl"
+
+layout(binding = 0) uniform sampler2D laTextureCoul;
+layout(binding = 1) uniform sampler2D laTextureNorm;
+
+in Attribs {
+    vec3 pos;
+    vec3 normale;
+    vec3 lumiDir[NB_LUMIERES];
+    vec3 obsVec;
+    vec2 texCoord;
+    vec4 tangente;
+    vec4 couleur;
+    vec4 couleurDos;
+} AttribsIn;
+
+layout(location = 0) out vec4 FragColor;
+#ifdef LUEUR_AOV
+// What the tests compare with the CPU reference: the rasterised inputs.
+layout(location = 1) out vec4 aovPosition;  // camera space, w = 1
+layout(location = 2) out vec4 aovNormal;    // unit normal before bump, w = facing
+layout(location = 3) out vec4 aovTexelNorm; // normal texel, w = 1 if used
+layout(location = 4) out vec4 aovTexelCoul; // colour texel, w = 1 if used
+layout(location = 5) out vec4 aovTangent;   // camera-space tangent, w = handedness
+#endif
+
+// Appendix D.2 (simplified, the default) or tangent-space mapping.
+vec3 modifierNormale(vec3 N, vec3 texel)
+{
+    if (UTILISE_TANGENTES)
+    {
+        vec3 T = AttribsIn.tangente.xyz;
+        T = normaliserOu(T - N * dot(N, T), perpendiculaire(N));
+        vec3 B = cross(N, T) * (AttribsIn.tangente.w < 0.0 ? -1.0 : 1.0);
+        return normaliserOu(mat3(T, B, N) * (texel * 2.0 - 1.0), N);
+    }
+    vec3 dN = normaliserOu((texel - 0.5) * 2.0, vec3(0.0));
+    return normaliserOu(N + dN, N);
+}
+
+void main()
+{
+    // Subtracting the offset moves the picture towards +s: on the sphere,
+    // eastwards, so the Earth turns the right way.
+    vec2 tc = AttribsIn.texCoord - vec2(tempsGlissement, 0.0);
+
+    vec4 texelCoul = vec4(1.0);
+    if (ITEXCOUL != 0)
+    {
+        texelCoul = texture(laTextureCoul, tc);
+        if (length(texelCoul.rgb) < 0.5)
+            discard;
+    }
+
+    bool dos = LightModel.twoSide && !gl_FrontFacing;
+    vec3 N = normaliserOu(AttribsIn.normale, vec3(0.0, 0.0, 1.0));
+    if (dos)
+        N = -N;
+    vec3 Ngeo = N;
+
+    vec3 texelNorm = vec3(0.5, 0.5, 1.0);
+    vec4 coul;
+    if (TYPE_ILLUMINATION == 0)
+    {
+        coul = dos ? AttribsIn.couleurDos : AttribsIn.couleur;
+    }
+    else
+    {
+        if (ITEXNORM != 0)
+        {
+            texelNorm = texture(laTextureNorm, tc).rgb;
+            N = modifierNormale(N, texelNorm);
+        }
+        vec3 O = normaliserOu(AttribsIn.obsVec, vec3(0.0, 0.0, 1.0));
+        coul = eclairage(N, O, AttribsIn.lumiDir);
+    }
+    coul *= texelCoul;
+
+    FragColor = AFFICHE_NORMALES ? vec4(0.5 + 0.5 * N, 1.0) : coul;
+
+#ifdef LUEUR_AOV
+    aovPosition = vec4(AttribsIn.pos, 1.0);
+    aovNormal = vec4(Ngeo, gl_FrontFacing ? 1.0 : -1.0);
+    aovTexelNorm = vec4(texelNorm, ITEXNORM != 0 ? 1.0 : 0.0);
+    aovTexelCoul = vec4(texelCoul.rgb, ITEXCOUL != 0 ? 1.0 : 0.0);
+    aovTangent = AttribsIn.tangente;
+#endif
+}

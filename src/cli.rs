@@ -1,0 +1,403 @@
+//! The viewer's command line and its two front doors: a window, or
+//! headless (an EGL context with no window) that applies `--keys`, steps
+//! `--frames` frames of `--dt` seconds, writes `--out` and prints
+//! `--print-state`. Every user mistake is a one-line error, not a panic.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::Instant;
+
+use anyhow::{Context as _, bail};
+use clap::Parser;
+use lueur_core::InputEvent;
+use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE, parse_input_sequence};
+use lueur_gl::{Offscreen, OffscreenSpec, Target};
+use lueur_platform::{DevicePreference, Flow, WindowApp, WindowOptions, run_window};
+
+use crate::app::{App, AppOptions};
+
+/// The viewer's options.
+#[derive(Debug, Parser)]
+#[command(
+    name = "viewer",
+    about = "lueur: Gouraud, Phong, Blinn, textures, bump mapping, spots and a tessellated terrain",
+    after_help = "Keys: run with --help-keys. Example: viewer --headless --keys \"m m p r\" --out shot.png"
+)]
+pub struct Cli {
+    /// Render without a window (EGL, no display needed).
+    #[arg(long)]
+    pub headless: bool,
+    /// Viewport size, WIDTHxHEIGHT.
+    #[arg(long, default_value = "900x600", value_parser = parse_size)]
+    pub size: (u32, u32),
+    /// Keys and mouse actions applied at start, as if typed: Appendix A
+    /// names separated by spaces (`space`, `slash`), `lmb:DX,DY`,
+    /// `mmb:DX,DY`, `rmb:DX,DY` (optionally `@X,Y`), `wheel:N`.
+    #[arg(long, default_value = "")]
+    pub keys: String,
+    /// Frames to step (headless).
+    #[arg(long, default_value_t = 1)]
+    pub frames: u32,
+    /// Seconds per frame; in a window, fixes the step instead of the clock.
+    #[arg(long)]
+    pub dt: Option<f64>,
+    /// PNG to write (headless; default `shot.png`).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print the final state as JSON.
+    #[arg(long)]
+    pub print_state: bool,
+    /// Asset folder (default: the source tree's `assets/`).
+    #[arg(long)]
+    pub assets: Option<PathBuf>,
+    /// Shader folder (default: the source tree's `shaders/`, else the
+    /// shaders built into the binary).
+    #[arg(long)]
+    pub shaders: Option<PathBuf>,
+    /// Present without waiting for vsync (to measure).
+    #[arg(long)]
+    pub no_vsync: bool,
+    /// Print frame-time statistics on exit.
+    #[arg(long)]
+    pub stats: bool,
+    /// Prefer Mesa's software rasteriser for headless rendering.
+    #[arg(long)]
+    pub software: bool,
+    /// Print the key table (Markdown) and exit.
+    #[arg(long)]
+    pub help_keys: bool,
+}
+
+/// Parses `WIDTHxHEIGHT`.
+pub fn parse_size(text: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("`{text}`: expected WIDTHxHEIGHT, e.g. 900x600, each from 1 to 16384");
+    let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
+    let w: u32 = w.trim().parse().map_err(|_| bad())?;
+    let h: u32 = h.trim().parse().map_err(|_| bad())?;
+    if !(1..=16384).contains(&w) || !(1..=16384).contains(&h) {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+/// The key table as Markdown: the README's table and `--help-keys`.
+pub fn key_table_markdown() -> String {
+    let mut s = String::from("| Key | Action | Appendix A |\n|---|---|---|\n");
+    for b in KEY_TABLE {
+        let key = match b.key {
+            "slash" => "`/`".to_string(),
+            "space" => "SPACE".to_string(),
+            k => format!("`{k}`"),
+        };
+        s.push_str(&format!(
+            "| {key} | {} | {} |\n",
+            b.description,
+            b.spec.unwrap_or("(lueur)")
+        ));
+    }
+    for m in MOUSE_TABLE {
+        s.push_str(&format!(
+            "| `{}` | {} | {} |\n",
+            m.syntax, m.description, m.spec
+        ));
+    }
+    s
+}
+
+/// Frame-time statistics in milliseconds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrameStats {
+    /// Frames measured.
+    pub frames: usize,
+    /// Median.
+    pub median_ms: f64,
+    /// 95th percentile.
+    pub p95_ms: f64,
+    /// Maximum.
+    pub max_ms: f64,
+}
+
+impl FrameStats {
+    /// Statistics of a list of durations in seconds (`None` if empty).
+    pub fn of(samples_secs: &[f64]) -> Option<Self> {
+        if samples_secs.is_empty() {
+            return None;
+        }
+        let mut v: Vec<f64> = samples_secs.iter().map(|s| s * 1e3).collect();
+        v.sort_by(f64::total_cmp);
+        let pick = |q: f64| v[((v.len() - 1) as f64 * q).round() as usize];
+        Some(Self {
+            frames: v.len(),
+            median_ms: pick(0.5),
+            p95_ms: pick(0.95),
+            max_ms: v[v.len() - 1],
+        })
+    }
+}
+
+impl std::fmt::Display for FrameStats {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "frames: {}  median: {:.3} ms  p95: {:.3} ms  max: {:.3} ms",
+            self.frames, self.median_ms, self.p95_ms, self.max_ms
+        )
+    }
+}
+
+fn app_options(cli: &Cli) -> anyhow::Result<AppOptions> {
+    let mut o = AppOptions::default();
+    if let Some(a) = &cli.assets {
+        if !a.is_dir() {
+            bail!("--assets {}: no such folder", a.display());
+        }
+        o.assets_dir = a.clone();
+    }
+    if let Some(s) = &cli.shaders {
+        if !s.is_dir() {
+            bail!("--shaders {}: no such folder", s.display());
+        }
+        o.shader_dir = Some(s.clone());
+    }
+    Ok(o)
+}
+
+/// Writes RGBA8 pixels (top row first) as a PNG.
+pub fn write_png(path: &Path, width: u32, height: u32, rgba: &[u8]) -> anyhow::Result<()> {
+    image::save_buffer(path, rgba, width, height, image::ColorType::Rgba8)
+        .with_context(|| format!("cannot write {}", path.display()))
+}
+
+/// `lueur-YYYYMMDD-HHMMSS.png` in UTC, for screenshots.
+pub fn screenshot_name(unix_secs: u64) -> String {
+    let days = (unix_secs / 86_400) as i64;
+    let secs = unix_secs % 86_400;
+    // Civil date from days since 1970-01-01 (proleptic Gregorian).
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + i64::from(m <= 2);
+    format!(
+        "lueur-{y:04}{m:02}{d:02}-{:02}{:02}{:02}.png",
+        secs / 3600,
+        secs / 60 % 60,
+        secs % 60
+    )
+}
+
+fn now_secs() -> u64 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs())
+}
+
+/// Runs the viewer with these arguments.
+pub fn run(cli: Cli) -> anyhow::Result<()> {
+    if cli.help_keys {
+        print!("{}", key_table_markdown());
+        return Ok(());
+    }
+    let events = parse_input_sequence(&cli.keys)?;
+    if let Some(dt) = cli.dt {
+        if !dt.is_finite() || dt < 0.0 {
+            bail!("--dt {dt}: expected a number of seconds ≥ 0");
+        }
+    }
+    let options = app_options(&cli)?;
+    if cli.headless {
+        run_headless(&cli, &options, events)
+    } else {
+        run_windowed(&cli, &options, events)
+    }
+}
+
+fn print_messages(app: &App) {
+    for m in &app.messages {
+        eprintln!("viewer: warning: {m}");
+    }
+}
+
+fn run_headless(cli: &Cli, options: &AppOptions, events: Vec<InputEvent>) -> anyhow::Result<()> {
+    let pref = if cli.software {
+        DevicePreference::Software
+    } else {
+        DevicePreference::Hardware
+    };
+    let ctx = lueur_platform::create_headless(pref)?;
+    let mut app = App::new(Arc::clone(&ctx.gl), options)?;
+    let (w, h) = cli.size;
+    app.set_viewport(w, h);
+    for e in events {
+        app.push_input(e);
+    }
+    let target = Offscreen::new(&ctx.gl, OffscreenSpec::rgba8(w, h)).map_err(anyhow::Error::msg)?;
+    let dt = cli.dt.unwrap_or(0.016);
+    let mut times = Vec::new();
+    for _ in 0..cli.frames {
+        app.step(dt);
+        if cli.stats {
+            let t0 = Instant::now();
+            app.render(Target::Offscreen(&target));
+            lueur_gl::renderer::finish(&ctx.gl);
+            times.push(t0.elapsed().as_secs_f64());
+        }
+        take_screenshot_if_asked(&mut app, &target)?;
+        if app.res.settings.quit_requested {
+            break;
+        }
+    }
+    app.render(Target::Offscreen(&target));
+    let pixels = target.read_rgba8(&ctx.gl);
+    let out = cli.out.clone().unwrap_or_else(|| PathBuf::from("shot.png"));
+    write_png(&out, w, h, &pixels)?;
+    print_messages(&app);
+    if cli.print_state {
+        println!("{}", serde_json::to_string_pretty(&app.state())?);
+    }
+    if let Some(s) = FrameStats::of(&times) {
+        eprintln!("{s}");
+    }
+    Ok(())
+}
+
+fn take_screenshot_if_asked(app: &mut App, target: &Offscreen) -> anyhow::Result<()> {
+    if std::mem::take(&mut app.res.settings.screenshot_requested) {
+        app.render(Target::Offscreen(target));
+        let name = PathBuf::from(screenshot_name(now_secs()));
+        let gl = Arc::clone(app.renderer.gl());
+        write_png(
+            &name,
+            target.spec.width,
+            target.spec.height,
+            &target.read_rgba8(&gl),
+        )?;
+        eprintln!("viewer: screenshot written to {}", name.display());
+    }
+    Ok(())
+}
+
+struct Windowed {
+    app: App,
+    fixed_dt: Option<f64>,
+    stats: bool,
+    times: Vec<f64>,
+}
+
+impl WindowApp for Windowed {
+    fn input(&mut self, event: InputEvent) {
+        self.app.push_input(event);
+    }
+
+    fn frame(
+        &mut self,
+        _window: &winit::window::Window,
+        width: u32,
+        height: u32,
+        delta_secs: f64,
+    ) -> Flow {
+        let t0 = Instant::now();
+        self.app.set_viewport(width, height);
+        self.app.step(self.fixed_dt.unwrap_or(delta_secs));
+        self.app.render(Target::Default { width, height });
+        if std::mem::take(&mut self.app.res.settings.screenshot_requested) {
+            let gl = Arc::clone(self.app.renderer.gl());
+            let name = PathBuf::from(screenshot_name(now_secs()));
+            match write_png(
+                &name,
+                width,
+                height,
+                &lueur_gl::read_default_rgba8(&gl, width, height),
+            ) {
+                Ok(()) => eprintln!("viewer: screenshot written to {}", name.display()),
+                Err(e) => eprintln!("viewer: {e:#}"),
+            }
+        }
+        if self.stats {
+            self.times.push(t0.elapsed().as_secs_f64());
+        }
+        if self.app.res.settings.quit_requested {
+            Flow::Exit
+        } else {
+            Flow::Continue
+        }
+    }
+
+    fn exit(&mut self) {
+        if let Some(s) = FrameStats::of(&self.times) {
+            eprintln!("{s}");
+        }
+    }
+}
+
+fn run_windowed(cli: &Cli, options: &AppOptions, events: Vec<InputEvent>) -> anyhow::Result<()> {
+    let window = WindowOptions {
+        title: "lueur".into(),
+        width: cli.size.0,
+        height: cli.size.1,
+        vsync: !cli.no_vsync,
+    };
+    let options = options.clone();
+    let fixed_dt = cli.dt;
+    let stats = cli.stats;
+    run_window(
+        window,
+        Box::new(move |gl, driver, _window| {
+            log::info!("OpenGL: {} ({})", driver.renderer, driver.version);
+            let mut app = App::new(gl, &options).map_err(|e| e.to_string())?;
+            print_messages(&app);
+            for e in events {
+                app.push_input(e);
+            }
+            Ok(Box::new(Windowed {
+                app,
+                fixed_dt,
+                stats,
+                times: Vec::new(),
+            }))
+        }),
+    )?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes_parse_or_explain() {
+        assert_eq!(parse_size("512x256"), Ok((512, 256)));
+        for bad in ["512", "0x5", "ax5", "5x", "99999x5", "-1x5"] {
+            let e = parse_size(bad).unwrap_err();
+            assert!(e.contains(bad), "{e}");
+        }
+    }
+
+    #[test]
+    fn screenshot_names_are_utc_timestamps() {
+        assert_eq!(screenshot_name(0), "lueur-19700101-000000.png");
+        assert_eq!(screenshot_name(1_781_273_045), "lueur-20260612-140405.png");
+    }
+
+    #[test]
+    fn stats_pick_percentiles() {
+        let s = FrameStats::of(&[0.001, 0.002, 0.003, 0.004, 0.010]).unwrap();
+        assert_eq!(s.frames, 5);
+        assert!((s.median_ms - 3.0).abs() < 1e-9);
+        assert!((s.max_ms - 10.0).abs() < 1e-9);
+        assert!(FrameStats::of(&[]).is_none());
+    }
+
+    #[test]
+    fn key_table_lists_every_binding() {
+        let t = key_table_markdown();
+        for b in KEY_TABLE {
+            assert!(t.contains(b.description), "{}", b.key);
+        }
+        assert!(t.contains("`/`") && t.contains("SPACE"));
+    }
+}

@@ -1,0 +1,14 @@
+//! lueur: a scene engine and viewer for learning, teaching and measuring
+//! classic real-time illumination and texturing — Gouraud and Phong
+//! shading, Phong and Blinn highlights, textures that slide, bump mapping,
+//! OpenGL and Direct3D spots, and a terrain tessellated from a heightmap.
+//!
+//! This crate glues the parts: [`app::App`] owns the ECS world, its
+//! resources and the renderer, and [`cli`] is the viewer's command line
+//! with its window and headless front doors.
+
+pub mod app;
+pub mod assets;
+pub mod cli;
+
+pub use app::{App, AppError, AppOptions};
