@@ -85,49 +85,13 @@ impl BezierPatches {
 
     /// Newell's teapot as embedded in the binary (Z up).
     pub fn newell() -> BezierPatches {
-        let mut patches = BezierPatches::from_json(NEWELL_JSON)
-            .expect("the teapot JSON embedded at compile time is valid patch data");
-        restore_newell_signs(&mut patches);
-        patches
+        BezierPatches::from_json(NEWELL_JSON)
+            .expect("the teapot JSON embedded at compile time is valid patch data")
     }
 }
 
 fn patch_error(reason: String) -> MeshError {
     MeshError::PatchData { reason }
-}
-
-/// Sign of x and y of each quadrant of a surface of revolution, in the order
-/// Newell's patches go round (clockwise seen from +Z, starting at +X).
-const QUADRANTS: [(f32, f32); 4] = [(1.0, -1.0), (-1.0, -1.0), (-1.0, 1.0), (1.0, 1.0)];
-
-/// The asset as shipped has lost every minus sign (all its coordinates are
-/// ≥ 0), which folds the teapot into one quadrant and puts the handle on
-/// the spout's side. The signs follow from the data set's fixed layout, so
-/// they are put back here; data that has any negative coordinate, or is not
-/// the 32-patch set, is left alone.
-///
-/// Layout: rim 0–3, body 4–11 and lid 20–27 go round the quadrants in order;
-/// the bottom 28–31 goes round the other way; the handle 12–15 (at −X) and
-/// the spout 16–19 (at +X) alternate between the −Y and +Y halves.
-fn restore_newell_signs(set: &mut BezierPatches) {
-    let unsigned = set.control_points.iter().flatten().all(|&c| c >= 0.0);
-    if !unsigned || set.patches.len() != 32 {
-        return;
-    }
-    let mut signed = set.control_points.clone();
-    for (patch, indices) in set.patches.iter().enumerate() {
-        let (sx, sy) = match patch {
-            12..=15 => (-1.0, if patch % 2 == 0 { -1.0 } else { 1.0 }),
-            16..=19 => (1.0, if patch % 2 == 0 { -1.0 } else { 1.0 }),
-            28..=31 => QUADRANTS[3 - patch % 4],
-            _ => QUADRANTS[patch % 4],
-        };
-        for &i in indices {
-            let [x, y, z] = set.control_points[i as usize];
-            signed[i as usize] = [sx * x, sy * y, z];
-        }
-    }
-    set.control_points = signed;
 }
 
 /// Newell's teapot (see [`teapot_from`]).
