@@ -173,8 +173,9 @@ pub struct Model {
     pub spin_rad: f64,
     /// Speed of the automatic rotation.
     pub spin_rad_per_sec: f64,
-    /// Scale applied to the unit-sized meshes (the course uses 5).
-    pub scale: f32,
+    /// Scale applied to the unit-sized meshes (the course uses 5 on
+    /// every axis).
+    pub scale: Vec3,
 }
 
 /// Draw both faces, lighting back faces with the flipped normal.

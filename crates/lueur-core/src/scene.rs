@@ -142,7 +142,7 @@ pub fn spawn_tp_scene(world: &mut World, catalog: &TpCatalog) -> TpScene {
             user_rotation: Quat::IDENTITY,
             spin_rad: 0.0,
             spin_rad_per_sec: MODEL_SPIN_RAD_PER_SEC,
-            scale: MODEL_SCALE,
+            scale: Vec3::splat(MODEL_SCALE),
         },
     ));
     let lights = tp_lights().map(|(light, spot)| {

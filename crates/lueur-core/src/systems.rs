@@ -309,7 +309,7 @@ pub fn animate_model(world: &mut World, settings: &Settings, time: &Time) {
         }
         let spin = DQuat::from_rotation_y(model.spin_rad).as_quat();
         transform.rotation = (model.user_rotation * spin).normalize();
-        transform.scale = Vec3::splat(model.scale);
+        transform.scale = model.scale;
     }
 }
 
@@ -341,4 +341,189 @@ pub fn slide_textures(world: &mut World, settings: &Settings, time: &Time) {
 /// Keeps the camera valid after any edit.
 pub fn update_camera(camera: &mut Camera) {
     camera.sanitize();
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::commands::{KEY_TABLE, parse_input_sequence};
+    use crate::scene::{TpScene, spawn_tp_scene};
+    use crate::settings::{Illumination, ModelKind, Projection, Specular, SpotStyle};
+    use crate::{Spot, TextureId};
+
+    fn catalog() -> TpCatalog {
+        TpCatalog {
+            meshes: std::array::from_fn(|i| Mesh(i as u32)),
+            cube_world_map: Mesh(6),
+            colors: std::array::from_fn(|i| (i > 0).then_some(TextureId(i as u32))),
+            normals: std::array::from_fn(|i| (i > 0).then_some(TextureId(10 + i as u32))),
+            heightmap: Some(TextureId(20)),
+        }
+    }
+
+    fn tp() -> (World, Resources, TpScene) {
+        let mut world = World::new();
+        let c = catalog();
+        let scene = spawn_tp_scene(&mut world, &c);
+        let res = Resources {
+            catalog: Some(c),
+            input: Input {
+                events: Vec::new(),
+                viewport: UVec2::new(900, 600),
+            },
+            ..Resources::default()
+        };
+        (world, res, scene)
+    }
+
+    fn press(world: &mut World, res: &mut Resources, keys: &str) {
+        res.input.events.extend(parse_input_sequence(keys).unwrap());
+        update(world, res, 0.0);
+    }
+
+    fn model_rotation(world: &World, scene: &TpScene) -> Quat {
+        world.get::<&Transform>(scene.model).unwrap().rotation
+    }
+
+    #[test]
+    fn rotation_per_second_does_not_depend_on_the_frame_count() {
+        let run = |frames: u32| {
+            let (mut world, mut res, scene) = tp();
+            res.settings.auto_rotate = true;
+            let dt = 2.0 / frames as f64;
+            for _ in 0..frames {
+                update(&mut world, &mut res, dt);
+            }
+            let light = world.get::<&Light>(scene.lights[0]).unwrap().position;
+            (model_rotation(&world, &scene), light)
+        };
+        let (q10, l10) = run(10);
+        let (q1000, l1000) = run(1000);
+        assert!(q10.angle_between(q1000) < 1e-4);
+        assert!((l10 - l1000).length() < 1e-3);
+        let expected = Quat::from_rotation_y((2.0 * crate::scene::MODEL_SPIN_RAD_PER_SEC) as f32);
+        assert!(q10.angle_between(expected) < 1e-4);
+    }
+
+    #[test]
+    fn every_part_one_key_changes_what_it_should() {
+        let (mut world, mut res, scene) = tp();
+        let s0 = res.settings.clone();
+        press(&mut world, &mut res, "p");
+        assert_eq!(res.settings.illumination, Illumination::Gouraud);
+        press(&mut world, &mut res, "r");
+        assert_eq!(res.settings.specular, Specular::Blinn);
+        press(&mut world, &mut res, "x g n slash");
+        assert_eq!(res.settings.show_axes, !s0.show_axes);
+        assert!(res.settings.wireframe && res.settings.show_normals);
+        assert_eq!(res.settings.projection, Projection::Orthographic);
+        press(&mut world, &mut res, "m m");
+        assert_eq!(res.settings.model, ModelKind::Sphere);
+        assert_eq!(*world.get::<&Mesh>(scene.model).unwrap(), Mesh(2));
+        let shininess = |w: &World| w.get::<&Material>(scene.model).unwrap().shininess;
+        press(&mut world, &mut res, "h h");
+        assert!((shininess(&world) - 90.0 * 1.21).abs() < 1e-3);
+        press(&mut world, &mut res, "b");
+        assert!((shininess(&world) - 90.0 * 1.1).abs() < 1e-3);
+        press(&mut world, &mut res, "space");
+        assert!(res.settings.auto_rotate);
+        update(&mut world, &mut res, 1.0);
+        assert!(model_rotation(&world, &scene).angle_between(Quat::IDENTITY) > 0.1);
+        press(&mut world, &mut res, "y d c w");
+        assert!(res.settings.spots);
+        assert_eq!(res.settings.spot_style, SpotStyle::Direct3D);
+        let spot = *world.get::<&Spot>(scene.lights[1]).unwrap();
+        assert_eq!((spot.angle_deg, spot.exponent), (21.0, 2.0));
+        press(&mut world, &mut res, "f f s s s");
+        let spot = *world.get::<&Spot>(scene.lights[1]).unwrap();
+        assert_eq!(
+            (spot.angle_deg, spot.exponent),
+            (19.0, 0.0),
+            "the exponent stops at 0"
+        );
+        press(&mut world, &mut res, "q");
+        assert!(res.settings.quit_requested);
+        press(&mut world, &mut res, "v");
+        assert!(res.settings.reload_requested);
+    }
+
+    #[test]
+    fn drags_turn_the_model_and_move_the_nearest_light_and_zero_restores_them() {
+        let (mut world, mut res, scene) = tp();
+        press(&mut world, &mut res, "lmb:300,0");
+        let q = model_rotation(&world, &scene);
+        // 300 px of a 600 px-high viewport is a quarter turn.
+        assert!((q.angle_between(Quat::IDENTITY) - std::f32::consts::FRAC_PI_2).abs() < 1e-3);
+        let before: Vec<Vec3> = scene
+            .lights
+            .iter()
+            .map(|e| world.get::<&Light>(*e).unwrap().position.truncate())
+            .collect();
+        // Start the drag on the first light's marker.
+        let clip = res.camera.projection(res.settings.projection, 900, 600)
+            * res.camera.view()
+            * before[0].extend(1.0);
+        let ndc = clip.truncate() / clip.w;
+        let (x, y) = ((ndc.x + 1.0) * 450.0, (1.0 - ndc.y) * 300.0);
+        press(&mut world, &mut res, &format!("rmb:50,0@{x},{y}"));
+        let after: Vec<Vec3> = scene
+            .lights
+            .iter()
+            .map(|e| world.get::<&Light>(*e).unwrap().position.truncate())
+            .collect();
+        assert!(
+            (after[0] - before[0]).length() > 0.5,
+            "the light under the cursor moved"
+        );
+        assert_eq!(after[1], before[1]);
+        assert_eq!(after[2], before[2]);
+        // It moved along the screen: its projection moved right.
+        let clip2 = res.camera.projection(res.settings.projection, 900, 600)
+            * res.camera.view()
+            * after[0].extend(1.0);
+        assert!(clip2.x / clip2.w > ndc.x + 0.05);
+        let dir_before = world.get::<&Spot>(scene.lights[0]).unwrap().direction;
+        press(&mut world, &mut res, &format!("mmb:0,100@{x},{y}"));
+        let dir_after = world.get::<&Spot>(scene.lights[0]).unwrap().direction;
+        assert!(dir_before.angle_between(dir_after) > 0.3);
+        assert!((dir_before.length() - dir_after.length()).abs() < 1e-4);
+        press(&mut world, &mut res, "wheel:3");
+        assert_eq!(world.get::<&Spot>(scene.lights[2]).unwrap().angle_deg, 23.0);
+        press(&mut world, &mut res, "0");
+        assert_eq!(model_rotation(&world, &scene), Quat::IDENTITY);
+        let reset = world
+            .get::<&Light>(scene.lights[0])
+            .unwrap()
+            .position
+            .truncate();
+        assert!((reset - before[0]).length() < 1e-5);
+        assert!(
+            world
+                .get::<&Spot>(scene.lights[0])
+                .unwrap()
+                .direction
+                .angle_between(dir_before)
+                < 1e-5
+        );
+    }
+
+    #[test]
+    fn drags_feel_the_same_in_any_window_size() {
+        let angle = |h: u32| {
+            let (mut world, mut res, scene) = tp();
+            res.input.viewport = UVec2::new(h * 3 / 2, h);
+            press(&mut world, &mut res, &format!("lmb:{},0", h / 4));
+            model_rotation(&world, &scene).angle_between(Quat::IDENTITY)
+        };
+        assert!((angle(400) - angle(1200)).abs() < 1e-4);
+    }
+
+    #[test]
+    fn the_key_table_drives_every_command() {
+        // Every bound key parses and is applied without panicking.
+        let (mut world, mut res, _) = tp();
+        for b in KEY_TABLE {
+            press(&mut world, &mut res, b.key);
+        }
+    }
 }

@@ -989,6 +989,7 @@ impl Renderer {
         self.bind_slot(d.slot, sizes, layout);
         let f = Feedback::new(&self.gl, count * 16)?;
         let gl = &self.gl;
+        let fbo = CaptureTarget::bind(gl)?;
         // SAFETY: the feedback buffer holds one vec4 per vertex drawn;
         // rasterisation is off while capturing.
         let bytes = unsafe {
@@ -1008,6 +1009,7 @@ impl Renderer {
             f.read(gl, count * 16)
         };
         f.delete(gl);
+        fbo.delete(gl);
         Ok(bytes
             .chunks_exact(16)
             .map(|c| {
@@ -1037,6 +1039,7 @@ impl Renderer {
         let max_vertices = 3 * 2 * level * level * patches * patches;
         const STRIDE: usize = 24;
         let f = Feedback::new(&self.gl, max_vertices * STRIDE)?;
+        let fbo = CaptureTarget::bind(&self.gl)?;
         // SAFETY: plain state.
         unsafe { self.gl.enable(glow::RASTERIZER_DISCARD) };
         self.draw_terrain(frame, &t, sizes, layout, Some(&f));
@@ -1050,6 +1053,7 @@ impl Renderer {
             (primitives, f.read(&gl, n * STRIDE))
         };
         f.delete(&gl);
+        fbo.delete(&gl);
         let vertices = bytes
             .chunks_exact(STRIDE)
             .map(|c| {
@@ -1138,6 +1142,26 @@ impl Feedback {
             gl.delete_buffer(self.buffer);
             gl.delete_query(self.query);
         }
+    }
+}
+
+/// A 1×1 framebuffer bound while capturing: a surfaceless context has no
+/// default framebuffer, and drawing with none bound is an error even with
+/// rasterisation off.
+struct CaptureTarget(Offscreen);
+
+impl CaptureTarget {
+    fn bind(gl: &glow::Context) -> Result<Self, ShaderError> {
+        let t = Offscreen::new(gl, crate::target::OffscreenSpec::rgba8(1, 1)).map_err(gl_err)?;
+        // SAFETY: binds a complete framebuffer of this context.
+        unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, Some(t.fbo)) };
+        Ok(Self(t))
+    }
+
+    fn delete(self, gl: &glow::Context) {
+        // SAFETY: unbinds before deleting.
+        unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
+        self.0.delete(gl);
     }
 }
 

@@ -1,0 +1,13 @@
+//! System tests: the whole engine on a headless OpenGL 4.5 context
+//! (Mesa llvmpipe, no window, no X server). Each test makes its own
+//! context on its own thread, so the tests run in parallel; pictures are
+//! checked against the CPU reference of the same formulas, layouts against
+//! the driver's answers, captured vertex data against the CPU.
+
+mod bump_spots;
+mod docs;
+mod illumination;
+mod layout;
+mod support;
+mod textures;
+mod viewer_cli;
