@@ -35,9 +35,10 @@ pub struct Cli {
     /// `mmb:DX,DY`, `rmb:DX,DY` (optionally `@X,Y`), `wheel:N`.
     #[arg(long, default_value = "")]
     pub keys: String,
-    /// Frames to step (headless).
-    #[arg(long, default_value_t = 1)]
-    pub frames: u32,
+    /// Frames to step: headless, before the picture is written (default
+    /// 1); in a window, after which the viewer exits (default: until `q`).
+    #[arg(long)]
+    pub frames: Option<u32>,
     /// Seconds per frame; in a window, fixes the step instead of the clock.
     #[arg(long)]
     pub dt: Option<f64>,
@@ -238,7 +239,7 @@ fn run_headless(cli: &Cli, options: &AppOptions, events: Vec<InputEvent>) -> any
     let target = Offscreen::new(&ctx.gl, OffscreenSpec::rgba8(w, h)).map_err(anyhow::Error::msg)?;
     let dt = cli.dt.unwrap_or(0.016);
     let mut times = Vec::new();
-    for _ in 0..cli.frames {
+    for _ in 0..cli.frames.unwrap_or(1) {
         app.step(dt);
         if cli.stats {
             let t0 = Instant::now();
@@ -286,6 +287,8 @@ struct Windowed {
     fixed_dt: Option<f64>,
     stats: bool,
     times: Vec<f64>,
+    frames_seen: u64,
+    frames_left: Option<u32>,
 }
 
 impl WindowApp for Windowed {
@@ -300,7 +303,12 @@ impl WindowApp for Windowed {
         height: u32,
         delta_secs: f64,
     ) -> Flow {
-        let t0 = Instant::now();
+        // A window's frame time is the interval between frames: it includes
+        // the swap, where a software rasteriser does most of its work.
+        if self.stats && self.frames_seen > 0 {
+            self.times.push(delta_secs);
+        }
+        self.frames_seen += 1;
         self.app.set_viewport(width, height);
         self.app.step(self.fixed_dt.unwrap_or(delta_secs));
         self.app.render(Target::Default { width, height });
@@ -317,8 +325,11 @@ impl WindowApp for Windowed {
                 Err(e) => eprintln!("viewer: {e:#}"),
             }
         }
-        if self.stats {
-            self.times.push(t0.elapsed().as_secs_f64());
+        if let Some(n) = &mut self.frames_left {
+            *n = n.saturating_sub(1);
+            if *n == 0 {
+                return Flow::Exit;
+            }
         }
         if self.app.res.settings.quit_requested {
             Flow::Exit
@@ -344,6 +355,7 @@ fn run_windowed(cli: &Cli, options: &AppOptions, events: Vec<InputEvent>) -> any
     let options = options.clone();
     let fixed_dt = cli.dt;
     let stats = cli.stats;
+    let frames_left = cli.frames;
     run_window(
         window,
         Box::new(move |gl, driver, _window| {
@@ -358,6 +370,8 @@ fn run_windowed(cli: &Cli, options: &AppOptions, events: Vec<InputEvent>) -> any
                 fixed_dt,
                 stats,
                 times: Vec::new(),
+                frames_seen: 0,
+                frames_left,
             }))
         }),
     )?;

@@ -268,6 +268,19 @@ pub struct TerrainVertex {
     pub height: f32,
 }
 
+/// What the last frame cost on the CPU side and wrote.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RenderStats {
+    /// Seconds spent building and writing the uniform buffers.
+    pub upload_secs: f64,
+    /// Bytes written to uniform buffers.
+    pub uniform_bytes: usize,
+    /// Uniform-buffer writes (one per buffer per frame).
+    pub uniform_writes: u32,
+    /// Draw calls issued.
+    pub draw_calls: u32,
+}
+
 /// Draws frames.
 pub struct Renderer {
     gl: Arc<glow::Context>,
@@ -295,6 +308,9 @@ pub struct Renderer {
     filter: TextureFilter,
     /// Terrain pass options.
     pub terrain: TerrainOptions,
+    stats: RenderStats,
+    timer: Option<glow::Query>,
+    timer_pending: bool,
 }
 
 fn round_up(n: usize, align: usize) -> usize {
@@ -381,6 +397,9 @@ impl Renderer {
             mode: ShaderMode::Uniform,
             filter: TextureFilter::Mipmapped,
             terrain: TerrainOptions::default(),
+            stats: RenderStats::default(),
+            timer: None,
+            timer_pending: false,
         };
         for key in [
             ProgramKey::Main {
@@ -503,6 +522,33 @@ impl Renderer {
         Ok(())
     }
 
+    /// What the last frame cost and wrote.
+    pub fn stats(&self) -> RenderStats {
+        self.stats
+    }
+
+    /// Times each frame on the GPU with a `GL_TIME_ELAPSED` query (only
+    /// meaningful on a real GPU; llvmpipe's answers mean nothing).
+    pub fn enable_gpu_timer(&mut self) -> Result<(), String> {
+        if self.timer.is_none() {
+            // SAFETY: query creation on the current context.
+            self.timer = Some(unsafe { self.gl.create_query()? });
+        }
+        Ok(())
+    }
+
+    /// The GPU time of the last frame drawn since the previous call, in
+    /// milliseconds; waits for the result.
+    pub fn gpu_time_ms(&mut self) -> Option<f64> {
+        let q = self.timer?;
+        if !std::mem::take(&mut self.timer_pending) {
+            return None;
+        }
+        // SAFETY: the query has ended; reading its result waits for it.
+        let ns = unsafe { self.gl.get_query_parameter_u64(q, glow::QUERY_RESULT) };
+        Some(ns as f64 * 1e-6)
+    }
+
     /// The GL name of the program currently used for lit meshes (tests
     /// use it to see whether a reload replaced it).
     pub fn main_program_id(&self) -> Option<u32> {
@@ -583,6 +629,8 @@ impl Renderer {
 
     /// Writes the frame's uniform buffers: one write per buffer.
     fn upload_blocks(&mut self, frame: &FrameData, sizes: BlockSizes) -> (usize, usize, usize) {
+        let start = std::time::Instant::now();
+        let mut bytes = 0;
         let gl = &self.gl;
         let align = self.limits.ubo_offset_alignment as usize;
         let mat_stride = round_up(
@@ -600,6 +648,7 @@ impl Renderer {
         if self.scratch.len() < sizes.light_source {
             self.scratch.resize(sizes.light_source, 0);
         }
+        bytes += self.scratch.len();
         // SAFETY: each upload copies from a slice of the size passed.
         unsafe {
             gl.bind_buffer(glow::UNIFORM_BUFFER, Some(self.light_buffer));
@@ -611,6 +660,7 @@ impl Renderer {
             .extend_from_slice(bytemuck::bytes_of(&frame.light_model));
         let lm = sizes.light_model.max(std::mem::size_of::<GpuLightModel>());
         self.scratch.resize(lm, 0);
+        bytes += self.scratch.len();
         // SAFETY: as above.
         unsafe {
             gl.bind_buffer(glow::UNIFORM_BUFFER, Some(self.model_buffer));
@@ -637,6 +687,9 @@ impl Renderer {
             gl.bind_buffer_base(glow::UNIFORM_BUFFER, 0, Some(self.light_buffer));
             gl.bind_buffer_base(glow::UNIFORM_BUFFER, 2, Some(self.model_buffer));
         }
+        self.stats.upload_secs = start.elapsed().as_secs_f64();
+        self.stats.uniform_bytes = bytes;
+        self.stats.uniform_writes = 3;
         (mat_stride, vars_base, vars_stride)
     }
 
@@ -734,10 +787,16 @@ impl Renderer {
                 },
             );
         }
+        let timing = self.timer.filter(|_| !self.timer_pending);
+        if let Some(q) = timing {
+            // SAFETY: the query object belongs to this context; one query is active at a time.
+            unsafe { gl.begin_query(glow::TIME_ELAPSED, q) };
+        }
         if let Some(t) = &frame.terrain {
             self.draw_terrain(frame, t, sizes, layout, None);
         }
-        self.draw_meshes(frame, sizes, layout, aov);
+        self.stats.draw_calls =
+            self.draw_meshes(frame, sizes, layout, aov) + u32::from(frame.terrain.is_some());
         // SAFETY: plain state.
         unsafe {
             gl.polygon_mode(glow::FRONT_AND_BACK, glow::FILL);
@@ -748,6 +807,11 @@ impl Renderer {
             }
         }
         self.draw_overlay(frame);
+        if timing.is_some() {
+            // SAFETY: ends the query begun above.
+            unsafe { gl.end_query(glow::TIME_ELAPSED) };
+            self.timer_pending = true;
+        }
         // SAFETY: restores the default bindings.
         unsafe {
             gl.bind_vertex_array(None);
@@ -779,7 +843,8 @@ impl Renderer {
         sizes: BlockSizes,
         layout: (usize, usize, usize),
         aov: bool,
-    ) {
+    ) -> u32 {
+        let mut draws = 0;
         let gl = &self.gl;
         let mut current: Option<ProgramKey> = None;
         for d in &frame.draws {
@@ -819,7 +884,9 @@ impl Renderer {
                 );
             }
             mesh.draw(gl);
+            draws += 1;
         }
+        draws
     }
 
     fn ensure_patches(&mut self, half_size: f32, patches: u32) {
