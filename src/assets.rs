@@ -119,7 +119,8 @@ pub fn load_catalog(
                 Some(renderer.add_texture(&load_or_fallback(dir, file, messages))?);
         }
     }
-    let heightmap = Some(renderer.add_texture(&load_or_fallback(dir, HEIGHTMAP_FILE, messages))?);
+    let heightmap =
+        Some(renderer.add_heightmap(&load_or_fallback(dir, HEIGHTMAP_FILE, messages))?);
     Ok(TpCatalog {
         meshes,
         cube_world_map,

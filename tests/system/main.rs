@@ -9,5 +9,6 @@ mod docs;
 mod illumination;
 mod layout;
 mod support;
+mod terrain;
 mod textures;
 mod viewer_cli;

@@ -72,6 +72,11 @@ pub enum Command {
     ToggleBumpMode,
     /// Key help overlay (beyond the spec).
     ToggleHelp,
+    /// Terrain lit and textured, or coloured by height (beyond the spec).
+    ToggleTerrainLighting,
+    /// Terrain as one patch with the uniform levels, or a grid of patches
+    /// with distance-driven levels (beyond the spec).
+    ToggleTerrainLod,
     /// Save a screenshot (beyond the spec).
     Screenshot,
 }
@@ -331,6 +336,16 @@ pub const KEY_TABLE: &[KeyBinding] = &[
         "f2",
         Command::ToggleBumpMode,
         "Bump mapping: the spec's simplification / tangent space",
+    ),
+    extra(
+        "f3",
+        Command::ToggleTerrainLighting,
+        "Terrain: coloured by height (the spec) / lit and textured",
+    ),
+    extra(
+        "f4",
+        Command::ToggleTerrainLod,
+        "Terrain: one patch (the course) / 8×8 patches with distance-driven levels",
     ),
     extra(
         "f12",

@@ -63,6 +63,8 @@ pub struct TerrainDraw {
     pub slot: u32,
     /// Colour texture to bind when texturing is on.
     pub color_texture: Option<TextureId>,
+    /// Lit (and textured) instead of coloured by height.
+    pub lit: bool,
 }
 
 /// A vertex of the unlit overlay (axes, spot directions).
@@ -255,6 +257,7 @@ pub fn extract_frame(
                 terrain: *terrain,
                 slot,
                 color_texture: textures.and_then(|t| t.color.map(|s| s.id)),
+                lit: settings.terrain_lit,
             });
         }
     }

@@ -193,6 +193,9 @@ pub struct Settings {
     pub bump_mode: BumpMode,
     /// Terrain instead of the model (`9`).
     pub show_terrain: bool,
+    /// Terrain lit and textured like the model, instead of coloured by
+    /// its height as the spec asks (F3).
+    pub terrain_lit: bool,
     /// Inner tessellation level (`i`/`k`, `u`/`j`).
     pub tess_inner: u32,
     /// Outer tessellation level (`o`/`l`, `u`/`j`).
@@ -229,6 +232,7 @@ impl Default for Settings {
             normal_texture: NormalTexture::None,
             bump_mode: BumpMode::Simplified,
             show_terrain: false,
+            terrain_lit: false,
             tess_inner: 8,
             tess_outer: 8,
             max_tess_level: 64,

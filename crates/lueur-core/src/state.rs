@@ -6,7 +6,7 @@ use glam::{Mat4, UVec2};
 use hecs::World;
 use serde::Serialize;
 
-use crate::components::{Light, Material, Model, Spot, TextureSet, Transform};
+use crate::components::{Light, Material, Model, Spot, Terrain, TextureSet, Transform};
 use crate::systems::Resources;
 
 /// One light, in world and camera space.
@@ -65,6 +65,8 @@ pub struct StateReport {
     pub model: Option<ModelReport>,
     /// The lights, in the order of the `LightSource` block.
     pub lights: Vec<LightReport>,
+    /// The terrain, when the scene has one.
+    pub terrain: Option<Terrain>,
     /// Frames stepped.
     pub frame: u64,
     /// Simulated seconds.
@@ -125,6 +127,7 @@ pub fn report(world: &World, res: &Resources, viewport: UVec2) -> StateReport {
         )),
         model,
         lights,
+        terrain: world.query::<&Terrain>().iter().next().copied(),
         frame: res.time.frame,
         elapsed_secs: res.time.elapsed_secs,
     }

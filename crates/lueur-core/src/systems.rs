@@ -10,11 +10,16 @@ use hecs::World;
 
 use crate::camera::Camera;
 use crate::commands::{Command, InputEvent, MouseButton};
-use crate::components::{Light, LightRig, Material, Mesh, Model, Spot, TextureSet, Transform};
+use crate::components::{
+    Light, LightRig, Material, Mesh, Model, Spot, Terrain, TextureSet, Transform,
+};
 use crate::extract::LightModel;
 use crate::scene::TpCatalog;
 use crate::settings::{ColorTexture, Settings, limits};
 use crate::time::{Time, wrap_add};
+
+/// Patches per side of the terrain with distance-driven levels (F4).
+pub const LOD_PATCHES: u32 = 8;
 
 /// Input gathered since the previous frame.
 #[derive(Clone, Debug, Default)]
@@ -142,6 +147,13 @@ fn apply_command(
         Command::ToggleAutoRotate => s.auto_rotate = !s.auto_rotate,
         Command::ToggleBumpMode => s.bump_mode = s.bump_mode.next(),
         Command::ToggleHelp => s.show_help = !s.show_help,
+        Command::ToggleTerrainLighting => s.terrain_lit = !s.terrain_lit,
+        Command::ToggleTerrainLod => {
+            for t in world.query_mut::<&mut Terrain>() {
+                t.distance_lod = !t.distance_lod;
+                t.patches = if t.distance_lod { LOD_PATCHES } else { 1 };
+            }
+        }
         Command::Screenshot => s.screenshot_requested = true,
     }
 }

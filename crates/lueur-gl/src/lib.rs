@@ -14,9 +14,7 @@ pub mod target;
 pub mod texture;
 
 pub use context::{DevicePreference, DriverInfo, Headless, WindowContext, create_headless};
-pub use renderer::{
-    BlockSizes, Features, Limits, Renderer, ShaderMode, Target, TerrainOptions, TerrainVertex,
-};
+pub use renderer::{BlockSizes, Features, Limits, Renderer, ShaderMode, Target, TerrainVertex};
 pub use shader::{ShaderError, ShaderLibrary};
 pub use target::{Aov, ColorFormat, Offscreen, OffscreenSpec, read_default_rgba8};
 pub use texture::TextureFilter;

@@ -133,6 +133,10 @@ enum ProgramKey {
         lights: usize,
         features: Option<Features>,
         feedback: bool,
+        // Mesa 22's llvmpipe keeps a tessellation program's polygon mode
+        // from its first draws: after filled frames, a wireframe draw with
+        // the same program emits garbage lines. A program per mode avoids it.
+        wireframe: bool,
     },
     Unlit,
 }
@@ -183,6 +187,7 @@ impl ProgramKey {
                 lights,
                 features,
                 feedback,
+                wireframe: _,
             } => {
                 add_common(*lights, features, &mut defines);
                 ProgramSpec {
@@ -250,13 +255,6 @@ pub struct BlockSizes {
     pub vars: usize,
 }
 
-/// Options of the terrain pass.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct TerrainOptions {
-    /// Lit (and textured) instead of coloured by height.
-    pub lit: bool,
-}
-
 /// One vertex produced by the terrain's evaluation shader.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TerrainVertex {
@@ -289,6 +287,7 @@ pub struct Renderer {
     last_error: Option<String>,
     meshes: Vec<GpuMesh>,
     textures: Vec<GpuTexture>,
+    heightmaps: Vec<usize>,
     white: GpuTexture,
     flat_normal: GpuTexture,
     light_buffer: glow::Buffer,
@@ -306,8 +305,6 @@ pub struct Renderer {
     pub mode: ShaderMode,
     /// Texture filtering.
     filter: TextureFilter,
-    /// Terrain pass options.
-    pub terrain: TerrainOptions,
     stats: RenderStats,
     timer: Option<glow::Query>,
     timer_pending: bool,
@@ -381,6 +378,7 @@ impl Renderer {
             last_error: None,
             meshes: Vec::new(),
             textures: Vec::new(),
+            heightmaps: Vec::new(),
             white,
             flat_normal,
             light_buffer,
@@ -396,7 +394,6 @@ impl Renderer {
             scratch: Vec::new(),
             mode: ShaderMode::Uniform,
             filter: TextureFilter::Mipmapped,
-            terrain: TerrainOptions::default(),
             stats: RenderStats::default(),
             timer: None,
             timer_pending: false,
@@ -461,11 +458,22 @@ impl Renderer {
         Ok(TextureId(self.textures.len() as u32 - 1))
     }
 
+    /// Uploads a heightmap (its red channel, as floats; see
+    /// [`GpuTexture::upload_height`]). Texture filtering settings leave it alone.
+    pub fn add_heightmap(&mut self, data: &TextureData) -> Result<TextureId, String> {
+        let t = GpuTexture::upload_height(&self.gl, data)?;
+        self.textures.push(t);
+        self.heightmaps.push(self.textures.len() - 1);
+        Ok(TextureId(self.textures.len() as u32 - 1))
+    }
+
     /// Changes the filtering of every texture.
     pub fn set_texture_filter(&mut self, filter: TextureFilter) {
         self.filter = filter;
-        for t in &self.textures {
-            t.set_filter(&self.gl, filter);
+        for (i, t) in self.textures.iter().enumerate() {
+            if !self.heightmaps.contains(&i) {
+                t.set_filter(&self.gl, filter);
+            }
         }
     }
 
@@ -624,6 +632,7 @@ impl Renderer {
             lights: frame.light_count.max(1),
             features: (self.mode == ShaderMode::Specialized).then(|| Features::of(vars)),
             feedback,
+            wireframe: frame.wireframe,
         }
     }
 
@@ -957,7 +966,7 @@ impl Renderer {
                 frame.eye.y,
                 frame.eye.z,
             );
-            gl.uniform_1_i32(uniform("eclaireTerrain"), self.terrain.lit as i32);
+            gl.uniform_1_i32(uniform("eclaireTerrain"), t.lit as i32);
             gl.active_texture(glow::TEXTURE2);
             gl.bind_texture(
                 glow::TEXTURE_2D,

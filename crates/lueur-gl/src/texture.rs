@@ -90,6 +90,71 @@ impl GpuTexture {
         }
     }
 
+    /// Uploads the red channel of RGBA8 data as a single-channel float
+    /// texture (`R32F`), bilinearly filtered, clamped to the edge. A
+    /// heightmap wants both: a driver may filter 8-bit textures to 8-bit
+    /// results (llvmpipe does), which would round a height between two
+    /// texels to one of them; and a border must not blend with the opposite
+    /// border.
+    pub fn upload_height(gl: &glow::Context, data: &TextureData) -> Result<Self, String> {
+        let expected = data.width as usize * data.height as usize * 4;
+        if data.width == 0 || data.height == 0 || data.pixels.len() != expected {
+            return Err(format!(
+                "heightmap data of {}×{} has {} bytes, expected {expected}",
+                data.width,
+                data.height,
+                data.pixels.len()
+            ));
+        }
+        let heights: Vec<f32> = data
+            .pixels
+            .chunks_exact(4)
+            .map(|p| p[0] as f32 / 255.0)
+            .collect();
+        // SAFETY: `heights` holds width × height floats, checked above.
+        unsafe {
+            let raw = gl.create_texture()?;
+            gl.bind_texture(glow::TEXTURE_2D, Some(raw));
+            gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 4);
+            gl.tex_image_2d(
+                glow::TEXTURE_2D,
+                0,
+                glow::R32F as i32,
+                data.width as i32,
+                data.height as i32,
+                0,
+                glow::RED,
+                glow::FLOAT,
+                glow::PixelUnpackData::Slice(Some(bytemuck::cast_slice(&heights))),
+            );
+            gl.tex_parameter_i32(
+                glow::TEXTURE_2D,
+                glow::TEXTURE_WRAP_S,
+                glow::CLAMP_TO_EDGE as i32,
+            );
+            gl.tex_parameter_i32(
+                glow::TEXTURE_2D,
+                glow::TEXTURE_WRAP_T,
+                glow::CLAMP_TO_EDGE as i32,
+            );
+            gl.tex_parameter_i32(
+                glow::TEXTURE_2D,
+                glow::TEXTURE_MIN_FILTER,
+                glow::LINEAR as i32,
+            );
+            gl.tex_parameter_i32(
+                glow::TEXTURE_2D,
+                glow::TEXTURE_MAG_FILTER,
+                glow::LINEAR as i32,
+            );
+            Ok(Self {
+                raw,
+                width: data.width,
+                height: data.height,
+            })
+        }
+    }
+
     /// Changes the filtering.
     pub fn set_filter(&self, gl: &glow::Context, filter: TextureFilter) {
         let (min, mag) = match filter {
