@@ -68,6 +68,7 @@ pub struct App {
     /// Warnings for the user (missing textures, shader errors).
     pub messages: Vec<String>,
     viewport: UVec2,
+    shader_reloads: u32,
 }
 
 impl App {
@@ -105,6 +106,7 @@ impl App {
             frame: FrameData::default(),
             messages,
             viewport: UVec2::new(1, 1),
+            shader_reloads: 0,
         };
         // Apply the selection and animation systems once so the first
         // frame shows the scene's state.
@@ -141,7 +143,9 @@ impl App {
     pub fn reload_shaders(&mut self) -> bool {
         match self.renderer.reload_shaders() {
             Ok(()) => {
+                self.shader_reloads += 1;
                 log::info!("shaders reloaded");
+                self.messages.push("shaders reloaded".into());
                 true
             }
             Err(e) => {
@@ -172,7 +176,42 @@ impl App {
     }
 
     /// The state report of `--print-state`.
-    pub fn state(&self) -> StateReport {
-        report(&self.world, &self.res, self.viewport)
+    pub fn state(&self) -> AppState {
+        AppState {
+            scene: report(&self.world, &self.res, self.viewport),
+            shaders: ShaderState {
+                dir: self
+                    .renderer
+                    .shaders()
+                    .dir()
+                    .map(|d| d.display().to_string()),
+                reloads: self.shader_reloads,
+                last_error: self.renderer.last_error().map(str::to_string),
+            },
+            driver: self.renderer.limits().driver.renderer.clone(),
+        }
     }
+}
+
+/// The shaders' side of the state report.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct ShaderState {
+    /// The folder they are read from (`None`: built into the binary).
+    pub dir: Option<String>,
+    /// Successful reloads so far.
+    pub reloads: u32,
+    /// The error of the last failed build, if the last one failed.
+    pub last_error: Option<String>,
+}
+
+/// Everything `--print-state` prints.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct AppState {
+    /// The scene and its modes.
+    #[serde(flatten)]
+    pub scene: StateReport,
+    /// The shaders.
+    pub shaders: ShaderState,
+    /// `GL_RENDERER`.
+    pub driver: String,
 }

@@ -10,11 +10,13 @@ use std::time::Instant;
 use anyhow::{Context as _, bail};
 use clap::Parser;
 use lueur_core::InputEvent;
-use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE, parse_input_sequence};
+use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE, parse_input_word};
 use lueur_gl::{Offscreen, OffscreenSpec, Target};
 use lueur_platform::{DevicePreference, Flow, WindowApp, WindowOptions, run_window};
 
 use crate::app::{App, AppOptions};
+use crate::hud::Hud;
+use crate::watch::ShaderWatcher;
 
 /// The viewer's options.
 #[derive(Debug, Parser)]
@@ -32,7 +34,8 @@ pub struct Cli {
     pub size: (u32, u32),
     /// Keys and mouse actions applied at start, as if typed: Appendix A
     /// names separated by spaces (`space`, `slash`), `lmb:DX,DY`,
-    /// `mmb:DX,DY`, `rmb:DX,DY` (optionally `@X,Y`), `wheel:N`.
+    /// `mmb:DX,DY`, `rmb:DX,DY` (optionally `@X,Y`), `wheel:N`, and
+    /// `wait:SECS` to let time pass (in `--dt` steps) between two keys.
     #[arg(long, default_value = "")]
     pub keys: String,
     /// Frames to step: headless, before the picture is written (default
@@ -58,6 +61,9 @@ pub struct Cli {
     /// Present without waiting for vsync (to measure).
     #[arg(long)]
     pub no_vsync: bool,
+    /// Hide the panel (for measuring, or for clean screenshots).
+    #[arg(long)]
+    pub no_hud: bool,
     /// Print frame-time statistics on exit.
     #[arg(long)]
     pub stats: bool,
@@ -191,6 +197,20 @@ pub fn screenshot_name(unix_secs: u64) -> String {
     )
 }
 
+/// A screenshot path in the working directory that does not exist yet.
+fn new_screenshot_path() -> PathBuf {
+    let name = screenshot_name(now_secs());
+    let first = PathBuf::from(&name);
+    if !first.exists() {
+        return first;
+    }
+    let stem = name.trim_end_matches(".png");
+    (2..)
+        .map(|n| PathBuf::from(format!("{stem}-{n}.png")))
+        .find(|p| !p.exists())
+        .unwrap_or(first)
+}
+
 fn now_secs() -> u64 {
     std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
@@ -203,7 +223,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         print!("{}", key_table_markdown());
         return Ok(());
     }
-    let events = parse_input_sequence(&cli.keys)?;
+    let script = parse_script(&cli.keys)?;
     if let Some(dt) = cli.dt {
         if !dt.is_finite() || dt < 0.0 {
             bail!("--dt {dt}: expected a number of seconds ≥ 0");
@@ -211,9 +231,49 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     }
     let options = app_options(&cli)?;
     if cli.headless {
-        run_headless(&cli, &options, events)
+        run_headless(&cli, &options, script)
     } else {
-        run_windowed(&cli, &options, events)
+        run_windowed(&cli, &options, script)
+    }
+}
+
+/// One step of a `--keys` script.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ScriptStep {
+    /// Input, as if typed.
+    Input(InputEvent),
+    /// Let this many seconds pass.
+    Wait(f64),
+}
+
+/// Parses `--keys`: input words and `wait:SECS`.
+pub fn parse_script(text: &str) -> anyhow::Result<Vec<ScriptStep>> {
+    text.split_whitespace()
+        .map(|word| match word.strip_prefix("wait:") {
+            Some(secs) => match secs.parse::<f64>() {
+                Ok(s) if s.is_finite() && s >= 0.0 => Ok(ScriptStep::Wait(s)),
+                _ => anyhow::bail!("--keys: `{word}`: expected `wait:SECS` with SECS ≥ 0"),
+            },
+            None => Ok(ScriptStep::Input(parse_input_word(word)?)),
+        })
+        .collect()
+}
+
+/// Applies a script: input is queued, waits step the app by `dt`.
+fn play_script(app: &mut App, script: Vec<ScriptStep>, dt: f64) {
+    for step in script {
+        match step {
+            ScriptStep::Input(e) => app.push_input(e),
+            ScriptStep::Wait(secs) => {
+                let dt = if dt > 0.0 { dt } else { secs };
+                let mut left = secs;
+                while left > 1e-9 {
+                    let d = dt.min(left);
+                    app.step(d);
+                    left -= d;
+                }
+            }
+        }
     }
 }
 
@@ -223,7 +283,7 @@ fn print_messages(app: &App) {
     }
 }
 
-fn run_headless(cli: &Cli, options: &AppOptions, events: Vec<InputEvent>) -> anyhow::Result<()> {
+fn run_headless(cli: &Cli, options: &AppOptions, script: Vec<ScriptStep>) -> anyhow::Result<()> {
     let pref = if cli.software {
         DevicePreference::Software
     } else {
@@ -233,11 +293,9 @@ fn run_headless(cli: &Cli, options: &AppOptions, events: Vec<InputEvent>) -> any
     let mut app = App::new(Arc::clone(&ctx.gl), options)?;
     let (w, h) = cli.size;
     app.set_viewport(w, h);
-    for e in events {
-        app.push_input(e);
-    }
-    let target = Offscreen::new(&ctx.gl, OffscreenSpec::rgba8(w, h)).map_err(anyhow::Error::msg)?;
     let dt = cli.dt.unwrap_or(0.016);
+    play_script(&mut app, script, dt);
+    let target = Offscreen::new(&ctx.gl, OffscreenSpec::rgba8(w, h)).map_err(anyhow::Error::msg)?;
     let mut times = Vec::new();
     for _ in 0..cli.frames.unwrap_or(1) {
         app.step(dt);
@@ -269,7 +327,7 @@ fn run_headless(cli: &Cli, options: &AppOptions, events: Vec<InputEvent>) -> any
 fn take_screenshot_if_asked(app: &mut App, target: &Offscreen) -> anyhow::Result<()> {
     if std::mem::take(&mut app.res.settings.screenshot_requested) {
         app.render(Target::Offscreen(target));
-        let name = PathBuf::from(screenshot_name(now_secs()));
+        let name = new_screenshot_path();
         let gl = Arc::clone(app.renderer.gl());
         write_png(
             &name,
@@ -284,6 +342,8 @@ fn take_screenshot_if_asked(app: &mut App, target: &Offscreen) -> anyhow::Result
 
 struct Windowed {
     app: App,
+    hud: Option<Hud>,
+    watcher: Option<ShaderWatcher>,
     fixed_dt: Option<f64>,
     stats: bool,
     times: Vec<f64>,
@@ -292,13 +352,21 @@ struct Windowed {
 }
 
 impl WindowApp for Windowed {
+    fn raw_event(
+        &mut self,
+        window: &winit::window::Window,
+        event: &winit::event::WindowEvent,
+    ) -> bool {
+        self.hud.as_mut().is_some_and(|h| h.on_event(window, event))
+    }
+
     fn input(&mut self, event: InputEvent) {
         self.app.push_input(event);
     }
 
     fn frame(
         &mut self,
-        _window: &winit::window::Window,
+        window: &winit::window::Window,
         width: u32,
         height: u32,
         delta_secs: f64,
@@ -309,21 +377,37 @@ impl WindowApp for Windowed {
             self.times.push(delta_secs);
         }
         self.frames_seen += 1;
+        if self.watcher.as_mut().is_some_and(ShaderWatcher::poll) {
+            self.app
+                .push_input(InputEvent::Command(lueur_core::Command::ReloadShaders));
+        }
+        if let Some(hud) = &mut self.hud {
+            for e in hud.run(window, &self.app, delta_secs) {
+                self.app.push_input(e);
+            }
+        }
         self.app.set_viewport(width, height);
         self.app.step(self.fixed_dt.unwrap_or(delta_secs));
         self.app.render(Target::Default { width, height });
         if std::mem::take(&mut self.app.res.settings.screenshot_requested) {
             let gl = Arc::clone(self.app.renderer.gl());
-            let name = PathBuf::from(screenshot_name(now_secs()));
+            let name = new_screenshot_path();
             match write_png(
                 &name,
                 width,
                 height,
                 &lueur_gl::read_default_rgba8(&gl, width, height),
             ) {
-                Ok(()) => eprintln!("viewer: screenshot written to {}", name.display()),
+                Ok(()) => {
+                    let m = format!("screenshot written to {}", name.display());
+                    eprintln!("viewer: {m}");
+                    self.app.messages.push(m);
+                }
                 Err(e) => eprintln!("viewer: {e:#}"),
             }
+        }
+        if let Some(hud) = &mut self.hud {
+            hud.paint(width, height);
         }
         if let Some(n) = &mut self.frames_left {
             *n = n.saturating_sub(1);
@@ -339,13 +423,16 @@ impl WindowApp for Windowed {
     }
 
     fn exit(&mut self) {
+        if let Some(hud) = &mut self.hud {
+            hud.destroy();
+        }
         if let Some(s) = FrameStats::of(&self.times) {
             eprintln!("{s}");
         }
     }
 }
 
-fn run_windowed(cli: &Cli, options: &AppOptions, events: Vec<InputEvent>) -> anyhow::Result<()> {
+fn run_windowed(cli: &Cli, options: &AppOptions, script: Vec<ScriptStep>) -> anyhow::Result<()> {
     let window = WindowOptions {
         title: "lueur".into(),
         width: cli.size.0,
@@ -356,17 +443,35 @@ fn run_windowed(cli: &Cli, options: &AppOptions, events: Vec<InputEvent>) -> any
     let fixed_dt = cli.dt;
     let stats = cli.stats;
     let frames_left = cli.frames;
+    let no_hud = cli.no_hud;
     run_window(
         window,
-        Box::new(move |gl, driver, _window| {
+        Box::new(move |gl, driver, window| {
             log::info!("OpenGL: {} ({})", driver.renderer, driver.version);
-            let mut app = App::new(gl, &options).map_err(|e| e.to_string())?;
+            let mut app = App::new(Arc::clone(&gl), &options).map_err(|e| e.to_string())?;
+            let hud = if no_hud {
+                None
+            } else {
+                Some(Hud::new(window, gl)?)
+            };
+            let watcher = match &options.shader_dir {
+                Some(dir) => match ShaderWatcher::new(dir) {
+                    Ok(w) => Some(w),
+                    Err(e) => {
+                        app.messages.push(e);
+                        None
+                    }
+                },
+                None => None,
+            };
             print_messages(&app);
-            for e in events {
-                app.push_input(e);
-            }
+            let size = window.inner_size();
+            app.set_viewport(size.width, size.height);
+            play_script(&mut app, script, fixed_dt.unwrap_or(0.016));
             Ok(Box::new(Windowed {
                 app,
+                hud,
+                watcher,
                 fixed_dt,
                 stats,
                 times: Vec::new(),

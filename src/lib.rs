@@ -10,5 +10,7 @@
 pub mod app;
 pub mod assets;
 pub mod cli;
+pub mod hud;
+pub mod watch;
 
 pub use app::{App, AppError, AppOptions};

@@ -95,3 +95,176 @@ fn user_mistakes_are_one_line_errors() {
         );
     }
 }
+
+/// Runs the viewer headless with `keys` and returns its state.
+fn state_after(keys: &str) -> serde_json::Value {
+    let png = temp_png(&format!("k{}", keys.len()));
+    let out = run_viewer(&[
+        "--headless",
+        "--size",
+        "160x120",
+        "--keys",
+        keys,
+        "--out",
+        png.to_str().unwrap(),
+        "--print-state",
+    ]);
+    let _ = std::fs::remove_file(png);
+    state_of(&out)
+}
+
+fn at<'a>(state: &'a serde_json::Value, path: &str) -> &'a serde_json::Value {
+    path.split('.')
+        .fold(state, |v, k| match k.parse::<usize>() {
+            Ok(i) => &v[i],
+            Err(_) => &v[k],
+        })
+}
+
+#[test]
+fn every_appendix_a_key_changes_the_state_it_should_and_is_in_the_help() {
+    use serde_json::json;
+    let base = state_after("");
+    // key sequence, then (path, expected value after it).
+    let cases: Vec<(&str, Vec<(&str, serde_json::Value)>)> = vec![
+        ("q", vec![("settings.quit_requested", json!(true))]),
+        ("x", vec![("settings.show_axes", json!(false))]),
+        ("9", vec![("settings.show_terrain", json!(true))]),
+        ("v", vec![("shaders.reloads", json!(1))]),
+        ("p", vec![("settings.illumination", json!("Gouraud"))]),
+        ("y", vec![("settings.spots", json!(true))]),
+        ("r", vec![("settings.specular", json!("Blinn"))]),
+        ("d", vec![("settings.spot_style", json!("Direct3D"))]),
+        ("h", vec![("model.material.shininess", json!(99.0))]),
+        (
+            "c",
+            vec![
+                ("lights.0.spot_angle_deg", json!(21.0)),
+                ("lights.2.spot_angle_deg", json!(21.0)),
+            ],
+        ),
+        ("f", vec![("lights.1.spot_angle_deg", json!(19.0))]),
+        ("w", vec![("lights.0.spot_exponent", json!(2.0))]),
+        ("w w s", vec![("lights.0.spot_exponent", json!(2.0))]),
+        ("m", vec![("settings.model", json!("Torus"))]),
+        (
+            "t",
+            vec![
+                ("settings.color_texture", json!("Earth")),
+                ("model.i_tex_coul", json!(1)),
+            ],
+        ),
+        (
+            "e e",
+            vec![
+                ("settings.normal_texture", json!("Bubbles")),
+                ("model.i_tex_norm", json!(2)),
+            ],
+        ),
+        (
+            "i",
+            vec![
+                ("settings.tess_inner", json!(9)),
+                ("settings.tess_outer", json!(8)),
+            ],
+        ),
+        ("k", vec![("settings.tess_inner", json!(7))]),
+        (
+            "o",
+            vec![
+                ("settings.tess_outer", json!(9)),
+                ("settings.tess_inner", json!(8)),
+            ],
+        ),
+        ("l", vec![("settings.tess_outer", json!(7))]),
+        (
+            "u",
+            vec![
+                ("settings.tess_inner", json!(9)),
+                ("settings.tess_outer", json!(9)),
+            ],
+        ),
+        (
+            "j",
+            vec![
+                ("settings.tess_inner", json!(7)),
+                ("settings.tess_outer", json!(7)),
+            ],
+        ),
+        (
+            "slash",
+            vec![("settings.projection", json!("Orthographic"))],
+        ),
+        ("g", vec![("settings.wireframe", json!(true))]),
+        ("n", vec![("settings.show_normals", json!(true))]),
+        ("a", vec![("settings.time_running", json!(true))]),
+        ("space", vec![("settings.auto_rotate", json!(true))]),
+        ("wheel:2", vec![("lights.0.spot_angle_deg", json!(22.0))]),
+    ];
+    for (keys, expected) in &cases {
+        let s = state_after(keys);
+        for (path, value) in expected {
+            let got = at(&s, path);
+            let close = match (got.as_f64(), value.as_f64()) {
+                (Some(a), Some(b)) => (a - b).abs() < 1e-3,
+                _ => got == value,
+            };
+            assert!(
+                close,
+                "`{keys}`: {path} is {got}, expected {value} (was {})",
+                at(&base, path)
+            );
+        }
+    }
+    // `b` divides the shininess.
+    let b = at(&state_after("b"), "model.material.shininess")
+        .as_f64()
+        .unwrap();
+    assert!((b - 90.0 / 1.1).abs() < 1e-3);
+    // Time and motion: `a` slides, `z` resets, SPACE turns, `0` restores.
+    let slid = state_after("a wait:1");
+    assert!((at(&slid, "model.slide_offset").as_f64().unwrap() - 0.05).abs() < 2e-3);
+    let reset = state_after("a wait:1 z");
+    assert!(at(&reset, "model.slide_offset").as_f64().unwrap() < 0.002);
+    let turned = state_after("space wait:1");
+    assert!(at(&turned, "model.spin_rad").as_f64().unwrap() > 0.4);
+    assert_ne!(
+        at(&turned, "lights.0.position_world"),
+        at(&base, "lights.0.position_world")
+    );
+    let back = state_after("space wait:1 space 0");
+    assert_eq!(
+        at(&back, "model.model_matrix"),
+        at(&base, "model.model_matrix")
+    );
+    assert_eq!(
+        at(&back, "lights.0.position_world"),
+        at(&base, "lights.0.position_world")
+    );
+    // The mouse: left turns the model, right moves a light, middle turns a spot.
+    let dragged = state_after("lmb:80,0 rmb:20,10 mmb:0,40");
+    assert_ne!(
+        at(&dragged, "model.model_matrix"),
+        at(&base, "model.model_matrix")
+    );
+    let moved = (0..3)
+        .filter(|i| {
+            at(&dragged, &format!("lights.{i}.position_world"))
+                != at(&base, &format!("lights.{i}.position_world"))
+        })
+        .count();
+    assert_eq!(moved, 1, "exactly the nearest light moves");
+    let turned_spots = (0..3)
+        .filter(|i| {
+            at(&dragged, &format!("lights.{i}.spot_direction_world"))
+                != at(&base, &format!("lights.{i}.spot_direction_world"))
+        })
+        .count();
+    assert_eq!(turned_spots, 1, "exactly the nearest spot turns");
+    // Every key is in the help.
+    let help = run_viewer(&["--help-keys"]);
+    let help = String::from_utf8_lossy(&help.stdout);
+    for b in lueur_core::KEY_TABLE {
+        assert!(help.contains(b.description), "--help-keys misses {}", b.key);
+    }
+}

@@ -5,6 +5,8 @@
 
 use std::fmt;
 
+use crate::settings::{ColorTexture, ModelKind, NormalTexture};
+
 /// Something the user asks for. Mouse input is an [`InputEvent`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Command {
@@ -111,6 +113,30 @@ pub enum InputEvent {
     },
     /// Wheel notches, away from the user positive.
     Wheel(f32),
+    /// A value set directly (the panel's sliders and lists), within the
+    /// same bounds as the keys.
+    Set(SetValue),
+}
+
+/// A value the panel sets.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SetValue {
+    /// The model's shininess.
+    Shininess(f32),
+    /// Every spot's opening angle, degrees.
+    SpotAngleDeg(f32),
+    /// Every spot's exponent.
+    SpotExponent(f32),
+    /// Inner tessellation level.
+    TessInner(u32),
+    /// Outer tessellation level.
+    TessOuter(u32),
+    /// The displayed model.
+    Model(ModelKind),
+    /// The colour texture.
+    ColorTexture(ColorTexture),
+    /// The normal texture.
+    NormalTexture(NormalTexture),
 }
 
 /// A key, the command it sends and what it does.

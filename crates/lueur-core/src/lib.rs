@@ -19,7 +19,7 @@ pub mod systems;
 pub mod time;
 
 pub use camera::Camera;
-pub use commands::{Command, InputEvent, KEY_TABLE, KeyBinding, MouseButton};
+pub use commands::{Command, InputEvent, KEY_TABLE, KeyBinding, MouseButton, SetValue};
 pub use components::*;
 pub use extract::{DrawItem, FrameData, LineVertex, TerrainDraw};
 pub use gpu::{GpuLightModel, GpuLightSource, GpuMaterial, GpuVarsUnif, MAX_LIGHTS};

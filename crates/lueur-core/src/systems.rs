@@ -9,7 +9,7 @@ use glam::{DQuat, Mat4, Quat, UVec2, Vec2, Vec3};
 use hecs::World;
 
 use crate::camera::Camera;
-use crate::commands::{Command, InputEvent, MouseButton};
+use crate::commands::{Command, InputEvent, MouseButton, SetValue};
 use crate::components::{
     Light, LightRig, Material, Mesh, Model, Spot, Terrain, TextureSet, Transform,
 };
@@ -75,6 +75,7 @@ pub fn apply_commands(
             InputEvent::Wheel(notches) => {
                 step_spots(world, notches * limits::SPOT_ANGLE_STEP_DEG, 0.0);
             }
+            InputEvent::Set(value) => set_value(world, settings, value),
             InputEvent::Drag {
                 button,
                 dx,
@@ -158,20 +159,53 @@ fn apply_command(
     }
 }
 
-/// `h`/`b` act on the displayed model's material, or on every material
+fn set_value(world: &mut World, s: &mut Settings, value: SetValue) {
+    match value {
+        SetValue::Shininess(v) => {
+            let (lo, hi) = limits::SHININESS;
+            for_model_materials(world, |m| m.shininess = v.clamp(lo, hi));
+        }
+        SetValue::SpotAngleDeg(v) => {
+            let (lo, hi) = limits::SPOT_ANGLE_DEG;
+            for spot in world.query_mut::<&mut Spot>() {
+                spot.angle_deg = v.clamp(lo, hi);
+            }
+        }
+        SetValue::SpotExponent(v) => {
+            let (lo, hi) = limits::SPOT_EXPONENT;
+            for spot in world.query_mut::<&mut Spot>() {
+                spot.exponent = v.clamp(lo, hi);
+            }
+        }
+        SetValue::TessInner(v) => s.tess_inner = s.step_tess_level(v, 0),
+        SetValue::TessOuter(v) => s.tess_outer = s.step_tess_level(v, 0),
+        SetValue::Model(m) => s.model = m,
+        SetValue::ColorTexture(t) => s.color_texture = t,
+        SetValue::NormalTexture(t) => s.normal_texture = t,
+    }
+}
+
+/// Applies `f` to the displayed model's material, or to every material
 /// when the scene has no model.
-fn scale_shininess(world: &mut World, factor: f32) {
+fn for_model_materials(world: &mut World, mut f: impl FnMut(&mut Material)) {
     let has_model = world
         .query_mut::<(&Model, &Material)>()
         .into_iter()
         .next()
         .is_some();
-    let (lo, hi) = limits::SHININESS;
     for (m, model) in world.query_mut::<(&mut Material, Option<&Model>)>() {
         if model.is_some() || !has_model {
-            m.shininess = (m.shininess * factor).clamp(lo, hi);
+            f(m);
         }
     }
+}
+
+/// `h`/`b`.
+fn scale_shininess(world: &mut World, factor: f32) {
+    let (lo, hi) = limits::SHININESS;
+    for_model_materials(world, |m| {
+        m.shininess = (m.shininess * factor).clamp(lo, hi)
+    });
 }
 
 fn step_spots(world: &mut World, angle_deg: f32, exponent: f32) {

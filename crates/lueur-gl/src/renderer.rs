@@ -775,6 +775,10 @@ impl Renderer {
             gl.depth_func(glow::LESS);
             gl.disable(glow::CULL_FACE);
             gl.disable(glow::BLEND);
+            // A panel drawn over the last frame may have left these set.
+            gl.disable(glow::SCISSOR_TEST);
+            gl.depth_mask(true);
+            gl.color_mask(true, true, true, true);
             let c = frame.clear_color;
             gl.clear_color(c[0], c[1], c[2], c[3]);
             gl.clear(glow::COLOR_BUFFER_BIT | glow::DEPTH_BUFFER_BIT);

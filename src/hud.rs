@@ -1,0 +1,444 @@
+//! The window's panel (egui over the GL scene): what state the viewer is
+//! in, editable through the same commands as the keys, the frame time,
+//! shader errors, and the key help (F1) drawn from the one key table.
+
+use std::sync::Arc;
+
+use egui::{Color32, ComboBox, RichText, Slider};
+use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE, key_of};
+use lueur_core::settings::{
+    BumpMode, ColorTexture, Illumination, ModelKind, NormalTexture, Projection, Specular, SpotStyle,
+};
+use lueur_core::{Command, InputEvent, Material, SetValue, Spot, TextureSet};
+use winit::event::WindowEvent;
+use winit::window::Window;
+
+use crate::app::App;
+
+/// Weight of the newest frame in the smoothed frame time.
+const SMOOTHING: f64 = 0.05;
+
+/// Scale of the panel relative to egui's default size.
+const PANEL_ZOOM: f32 = 0.8;
+
+/// Messages shown at most.
+const SHOWN_MESSAGES: usize = 4;
+
+/// The panel and its painter.
+pub struct Hud {
+    ctx: egui::Context,
+    state: egui_winit::State,
+    painter: egui_glow::Painter,
+    frame_ms: f64,
+    output: Option<egui::FullOutput>,
+}
+
+/// A label with the key that does the same, e.g. "Blinn (r)".
+fn keyed(text: &str, command: Command) -> String {
+    match key_of(command) {
+        Some("slash") => format!("{text} (/)"),
+        Some(k) => format!("{text} ({k})"),
+        None => text.to_string(),
+    }
+}
+
+impl Hud {
+    /// Makes the panel for a window whose GL context is current.
+    pub fn new(window: &Window, gl: Arc<glow::Context>) -> Result<Self, String> {
+        let ctx = egui::Context::default();
+        // A little smaller than egui's default, so the panel leaves the
+        // model in view in the course's 900×600 window.
+        ctx.set_zoom_factor(PANEL_ZOOM);
+        let state = egui_winit::State::new(
+            ctx.clone(),
+            egui::ViewportId::ROOT,
+            window,
+            Some(window.scale_factor() as f32),
+            None,
+            None,
+        );
+        let painter =
+            egui_glow::Painter::new(gl, "", None, false).map_err(|e| format!("panel: {e}"))?;
+        Ok(Self {
+            ctx,
+            state,
+            painter,
+            frame_ms: 0.0,
+            output: None,
+        })
+    }
+
+    /// Offers a window event to the panel; `true` when the panel used it
+    /// (the pointer is over it, or a text field has the keyboard).
+    pub fn on_event(&mut self, window: &Window, event: &WindowEvent) -> bool {
+        self.state.on_window_event(window, event).consumed
+    }
+
+    /// Builds this frame's panel from the app's state; changes made in it
+    /// come back as input events for the next step.
+    pub fn run(&mut self, window: &Window, app: &App, delta_secs: f64) -> Vec<InputEvent> {
+        let ms = delta_secs * 1e3;
+        self.frame_ms = if self.frame_ms == 0.0 {
+            ms
+        } else {
+            self.frame_ms + SMOOTHING * (ms - self.frame_ms)
+        };
+        let input = self.state.take_egui_input(window);
+        let mut events = Vec::new();
+        let frame_ms = self.frame_ms;
+        let output = self.ctx.run_pass(input, |ctx| {
+            panel(ctx, app, frame_ms, &mut events);
+            if app.res.settings.show_help {
+                help(ctx, &mut events);
+            }
+        });
+        self.state
+            .handle_platform_output(window, output.platform_output.clone());
+        self.output = Some(output);
+        events
+    }
+
+    /// Draws the panel built by [`Self::run`] over the frame.
+    pub fn paint(&mut self, width: u32, height: u32) {
+        let Some(mut output) = self.output.take() else {
+            return;
+        };
+        let ppp = output.pixels_per_point;
+        let shapes = std::mem::take(&mut output.shapes);
+        let primitives = self.ctx.tessellate(shapes, ppp);
+        self.painter.paint_and_update_textures(
+            [width, height],
+            ppp,
+            &primitives,
+            &mut output.textures_delta,
+        );
+    }
+
+    /// Frees the painter's GL objects.
+    pub fn destroy(&mut self) {
+        self.painter.destroy();
+    }
+}
+
+fn toggle(ui: &mut egui::Ui, on: bool, text: &str, command: Command, events: &mut Vec<InputEvent>) {
+    let mut v = on;
+    if ui.checkbox(&mut v, keyed(text, command)).changed() {
+        events.push(InputEvent::Command(command));
+    }
+}
+
+fn choice<T: PartialEq + Copy>(
+    ui: &mut egui::Ui,
+    current: T,
+    options: &[(T, &str)],
+    command: Command,
+    events: &mut Vec<InputEvent>,
+) {
+    ui.horizontal(|ui| {
+        for (value, label) in options {
+            if ui.radio(current == *value, *label).clicked() && current != *value {
+                events.push(InputEvent::Command(command));
+            }
+        }
+        if let Some(k) = key_of(command) {
+            ui.weak(format!("({})", if k == "slash" { "/" } else { k }));
+        }
+    });
+}
+
+fn list<T: PartialEq + Copy>(
+    ui: &mut egui::Ui,
+    label: &str,
+    current: T,
+    all: &[T],
+    name: impl Fn(T) -> &'static str,
+    set: impl Fn(T) -> SetValue,
+    events: &mut Vec<InputEvent>,
+) {
+    let mut chosen = current;
+    ComboBox::from_label(label)
+        .selected_text(name(current))
+        .show_ui(ui, |ui| {
+            for v in all {
+                ui.selectable_value(&mut chosen, *v, name(*v));
+            }
+        });
+    if chosen != current {
+        events.push(InputEvent::Set(set(chosen)));
+    }
+}
+
+fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEvent>) {
+    let s = &app.res.settings;
+    egui::Window::new("lueur")
+        .default_pos([8.0, 8.0])
+        .default_open(true)
+        .resizable(false)
+        .show(ctx, |ui| {
+            ui.label(format!(
+                "{frame_ms:.2} ms  ({:.0} fps)   F1: keys",
+                if frame_ms > 0.0 { 1e3 / frame_ms } else { 0.0 }
+            ));
+            ui.separator();
+            list(
+                ui,
+                "model (m)",
+                s.model,
+                ModelKind::ALL,
+                |m| m.label(),
+                SetValue::Model,
+                events,
+            );
+            choice(
+                ui,
+                s.illumination,
+                &[
+                    (Illumination::Gouraud, "Gouraud"),
+                    (Illumination::Phong, "Phong"),
+                ],
+                Command::CycleIllumination,
+                events,
+            );
+            choice(
+                ui,
+                s.specular,
+                &[
+                    (Specular::Phong, "Phong specular"),
+                    (Specular::Blinn, "Blinn"),
+                ],
+                Command::ToggleBlinn,
+                events,
+            );
+            let model_material = app.world.get::<&Material>(app.scene.model).ok().map(|m| *m);
+            if let Some(m) = model_material {
+                let mut shininess = m.shininess;
+                let (lo, hi) = lueur_core::settings::limits::SHININESS;
+                if ui
+                    .add(
+                        Slider::new(&mut shininess, lo..=hi)
+                            .logarithmic(true)
+                            .text("shininess (h b)"),
+                    )
+                    .changed()
+                {
+                    events.push(InputEvent::Set(SetValue::Shininess(shininess)));
+                }
+            }
+            ui.separator();
+            toggle(ui, s.spots, "spots", Command::ToggleSpots, events);
+            choice(
+                ui,
+                s.spot_style,
+                &[
+                    (SpotStyle::OpenGl, "OpenGL"),
+                    (SpotStyle::Direct3D, "Direct3D"),
+                ],
+                Command::ToggleSpotStyle,
+                events,
+            );
+            let spot = app.world.query::<&Spot>().iter().next().copied();
+            if let Some(spot) = spot {
+                let mut angle = spot.angle_deg;
+                if ui
+                    .add(
+                        Slider::new(&mut angle, 0.0..=90.0)
+                            .suffix("°")
+                            .text("angle (c f, wheel)"),
+                    )
+                    .changed()
+                {
+                    events.push(InputEvent::Set(SetValue::SpotAngleDeg(angle)));
+                }
+                let mut exponent = spot.exponent;
+                if ui
+                    .add(Slider::new(&mut exponent, 0.0..=100.0).text("exponent (w s)"))
+                    .changed()
+                {
+                    events.push(InputEvent::Set(SetValue::SpotExponent(exponent)));
+                }
+            }
+            ui.separator();
+            list(
+                ui,
+                "colour texture (t)",
+                s.color_texture,
+                ColorTexture::ALL,
+                |t| t.label(),
+                SetValue::ColorTexture,
+                events,
+            );
+            list(
+                ui,
+                "normal texture (e)",
+                s.normal_texture,
+                NormalTexture::ALL,
+                |t| t.label(),
+                SetValue::NormalTexture,
+                events,
+            );
+            choice(
+                ui,
+                s.bump_mode,
+                &[
+                    (BumpMode::Simplified, "simplified bump"),
+                    (BumpMode::TangentSpace, "tangent space"),
+                ],
+                Command::ToggleBumpMode,
+                events,
+            );
+            let slide = app
+                .world
+                .get::<&TextureSet>(app.scene.model)
+                .map_or(0.0, |t| t.slide_offset);
+            ui.horizontal(|ui| {
+                toggle(ui, s.time_running, "time runs", Command::ToggleTime, events);
+                if ui.button("reset (z)").clicked() {
+                    events.push(InputEvent::Command(Command::ResetTime));
+                }
+                ui.label(format!("slide {slide:.3}"));
+            });
+            ui.separator();
+            toggle(
+                ui,
+                s.show_terrain,
+                "terrain",
+                Command::ToggleTessellation,
+                events,
+            );
+            let max = s.max_tess_level.max(1);
+            let mut inner = s.tess_inner;
+            if ui
+                .add(Slider::new(&mut inner, 1..=max).text("inner (i k, u j)"))
+                .changed()
+            {
+                events.push(InputEvent::Set(SetValue::TessInner(inner)));
+            }
+            let mut outer = s.tess_outer;
+            if ui
+                .add(Slider::new(&mut outer, 1..=max).text("outer (o l, u j)"))
+                .changed()
+            {
+                events.push(InputEvent::Set(SetValue::TessOuter(outer)));
+            }
+            ui.horizontal(|ui| {
+                toggle(
+                    ui,
+                    s.terrain_lit,
+                    "lit terrain",
+                    Command::ToggleTerrainLighting,
+                    events,
+                );
+                let lod = app
+                    .scene
+                    .terrain
+                    .and_then(|e| {
+                        app.world
+                            .get::<&lueur_core::Terrain>(e)
+                            .ok()
+                            .map(|t| t.distance_lod)
+                    })
+                    .unwrap_or(false);
+                toggle(ui, lod, "distance LOD", Command::ToggleTerrainLod, events);
+            });
+            ui.separator();
+            choice(
+                ui,
+                s.projection,
+                &[
+                    (Projection::Perspective, "perspective"),
+                    (Projection::Orthographic, "orthographic"),
+                ],
+                Command::ToggleProjection,
+                events,
+            );
+            ui.horizontal(|ui| {
+                toggle(
+                    ui,
+                    s.wireframe,
+                    "wireframe",
+                    Command::ToggleWireframe,
+                    events,
+                );
+                toggle(
+                    ui,
+                    s.show_normals,
+                    "normals",
+                    Command::ToggleShowNormals,
+                    events,
+                );
+            });
+            ui.horizontal(|ui| {
+                toggle(ui, s.show_axes, "axes", Command::ToggleAxes, events);
+                toggle(
+                    ui,
+                    s.auto_rotate,
+                    "rotate",
+                    Command::ToggleAutoRotate,
+                    events,
+                );
+                if ui.button("reset view (0)").clicked() {
+                    events.push(InputEvent::Command(Command::ResetView));
+                }
+            });
+            ui.horizontal(|ui| {
+                if ui.button("reload shaders (v)").clicked() {
+                    events.push(InputEvent::Command(Command::ReloadShaders));
+                }
+                if ui.button("screenshot (F12)").clicked() {
+                    events.push(InputEvent::Command(Command::Screenshot));
+                }
+            });
+            if let Some(err) = app.renderer.last_error() {
+                ui.separator();
+                ui.label(
+                    RichText::new(err)
+                        .color(Color32::from_rgb(255, 110, 110))
+                        .monospace(),
+                );
+            }
+            let recent = app
+                .messages
+                .iter()
+                .rev()
+                .take(SHOWN_MESSAGES)
+                .collect::<Vec<_>>();
+            if !recent.is_empty() {
+                ui.separator();
+                for m in recent.into_iter().rev() {
+                    ui.label(RichText::new(m).small());
+                }
+            }
+        });
+}
+
+fn help(ctx: &egui::Context, events: &mut Vec<InputEvent>) {
+    let mut open = true;
+    egui::Window::new("keys")
+        .open(&mut open)
+        .default_pos([360.0, 8.0])
+        .show(ctx, |ui| {
+            egui::ScrollArea::vertical()
+                .max_height(520.0)
+                .show(ui, |ui| {
+                    egui::Grid::new("keys").striped(true).show(ui, |ui| {
+                        for b in KEY_TABLE {
+                            let key = match b.key {
+                                "slash" => "/",
+                                k => k,
+                            };
+                            ui.monospace(key);
+                            ui.label(b.description);
+                            ui.end_row();
+                        }
+                        for m in MOUSE_TABLE {
+                            ui.monospace(m.syntax);
+                            ui.label(m.description);
+                            ui.end_row();
+                        }
+                    });
+                });
+        });
+    if !open {
+        events.push(InputEvent::Command(Command::ToggleHelp));
+    }
+}

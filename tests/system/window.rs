@@ -1,0 +1,170 @@
+//! The viewer in a real window, on a private Xvfb display: keys typed
+//! with xdotool change the picture as they say, F12 writes screenshots,
+//! a resize changes the framebuffer, and `q` quits. Xvfb and xdotool must
+//! be installed (`.ci/run` installs them); set LUEUR_SKIP_WINDOW_TEST=1 to
+//! skip this test on a machine without them.
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use crate::viewer_cli::viewer_binary;
+
+struct Killed(Child);
+
+impl Drop for Killed {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+fn wait_for(what: &str, timeout: Duration, mut ready: impl FnMut() -> bool) {
+    let start = Instant::now();
+    while !ready() {
+        assert!(start.elapsed() < timeout, "timed out waiting for {what}");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+fn xdotool(display: &str, args: &[&str]) -> String {
+    let out = Command::new("xdotool")
+        .args(args)
+        .env("DISPLAY", display)
+        .output()
+        .expect("xdotool runs");
+    String::from_utf8_lossy(&out.stdout).trim().to_string()
+}
+
+fn screenshots(dir: &Path) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map(|r| {
+            r.filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.extension().is_some_and(|e| e == "png"))
+                .collect()
+        })
+        .unwrap_or_default();
+    v.sort();
+    v
+}
+
+fn press_and_capture(display: &str, dir: &Path, keys: &[&str]) -> image::RgbaImage {
+    let before = screenshots(dir).len();
+    for k in keys {
+        xdotool(display, &["key", k]);
+        std::thread::sleep(Duration::from_millis(150));
+    }
+    // Let a few frames go by, then capture.
+    std::thread::sleep(Duration::from_millis(400));
+    xdotool(display, &["key", "F12"]);
+    wait_for("a screenshot", Duration::from_secs(20), || {
+        screenshots(dir).len() > before
+    });
+    let path = screenshots(dir)
+        .into_iter()
+        .max_by_key(|p| std::fs::metadata(p).and_then(|m| m.modified()).ok())
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(200));
+    image::open(&path)
+        .expect("the screenshot is a PNG")
+        .to_rgba8()
+}
+
+#[test]
+fn keys_typed_in_a_real_window_change_the_picture() {
+    if std::env::var_os("LUEUR_SKIP_WINDOW_TEST").is_some() {
+        eprintln!("skipped: LUEUR_SKIP_WINDOW_TEST is set");
+        return;
+    }
+    let n = (20..200)
+        .find(|n| !Path::new(&format!("/tmp/.X{n}-lock")).exists())
+        .expect("a free display number");
+    let display = format!(":{n}");
+    let xvfb = Command::new("Xvfb")
+        .args([
+            display.as_str(),
+            "-screen",
+            "0",
+            "800x600x24",
+            "-nolisten",
+            "tcp",
+        ])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("Xvfb is installed (apt-get install xvfb), or set LUEUR_SKIP_WINDOW_TEST=1");
+    let _xvfb = Killed(xvfb);
+    wait_for("Xvfb", Duration::from_secs(10), || {
+        Path::new(&format!("/tmp/.X11-unix/X{n}")).exists()
+    });
+
+    let dir = std::env::temp_dir().join(format!("lueur-window-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let viewer = Command::new(viewer_binary())
+        .args(["--size", "400x300", "--keys", "x", "--dt", "0.016"])
+        .current_dir(&dir)
+        .env("DISPLAY", &display)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the viewer starts");
+    let mut viewer = Killed(viewer);
+    let mut window = String::new();
+    wait_for("the viewer's window", Duration::from_secs(30), || {
+        window = xdotool(&display, &["search", "--name", "^lueur$"])
+            .lines()
+            .next()
+            .unwrap_or("")
+            .to_string();
+        !window.is_empty()
+    });
+    xdotool(&display, &["windowfocus", &window]);
+    xdotool(&display, &["mousemove", "--window", &window, "390", "290"]);
+
+    let phong = press_and_capture(&display, &dir, &[]);
+    assert_eq!(phong.dimensions(), (400, 300));
+    let gouraud = press_and_capture(&display, &dir, &["p"]);
+    let background = |p: &image::Rgba<u8>| p.0[..3].iter().all(|&c| c.abs_diff(51) <= 2);
+    let covered = phong.pixels().filter(|p| !background(p)).count();
+    assert!(covered > 10_000, "the model covers {covered} pixels");
+    let changed = phong
+        .pixels()
+        .zip(gouraud.pixels())
+        .filter(|(a, b)| (0..3).any(|i| a.0[i].abs_diff(b.0[i]) > 12))
+        .count();
+    assert!(
+        changed > covered / 50,
+        "Gouraud → Phong changed only {changed} of {covered} pixels"
+    );
+    // Phong's highlight on the cube is brighter than anything Gouraud draws there.
+    let brightest = |img: &image::RgbaImage| img.pixels().map(|p| p.0[1]).max().unwrap_or(0);
+    assert!(
+        brightest(&phong) > brightest(&gouraud),
+        "{} vs {}",
+        brightest(&phong),
+        brightest(&gouraud)
+    );
+
+    // A resize reaches the framebuffer.
+    xdotool(&display, &["windowsize", &window, "320", "320"]);
+    std::thread::sleep(Duration::from_millis(300));
+    let resized = press_and_capture(&display, &dir, &[]);
+    assert_eq!(resized.dimensions(), (320, 320));
+
+    // `q` quits cleanly.
+    xdotool(&display, &["key", "q"]);
+    let start = Instant::now();
+    let status = loop {
+        if let Some(s) = viewer.0.try_wait().expect("wait") {
+            break s;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(20),
+            "`q` did not quit"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    assert!(status.success(), "exit status {status}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
