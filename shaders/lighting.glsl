@@ -53,6 +53,8 @@ layout(std140, binding = 3) uniform varsUnif
     bool utiliseTangentes;  // tangent-space rather than simplified bump
     float TessLevelInner;
     float TessLevelOuter;
+    int iTexNuit;           // night texture, shown where unlit, 0 = none
+    bool jeterFonces;       // discard dark colour texels (the TP's rule)
 };
 
 #ifdef SPEC_ILLUMINATION
@@ -89,6 +91,16 @@ layout(std140, binding = 3) uniform varsUnif
 #define ITEXNORM SPEC_TEXNORM
 #else
 #define ITEXNORM iTexNorm
+#endif
+#ifdef SPEC_TEXNUIT
+#define ITEXNUIT SPEC_TEXNUIT
+#else
+#define ITEXNUIT iTexNuit
+#endif
+#ifdef SPEC_JETER
+#define JETER_FONCES SPEC_JETER
+#else
+#define JETER_FONCES jeterFonces
 #endif
 #ifdef SPEC_TANGENTES
 #define UTILISE_TANGENTES SPEC_TANGENTES

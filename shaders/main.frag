@@ -6,6 +6,7 @@
 
 layout(binding = 0) uniform sampler2D laTextureCoul;
 layout(binding = 1) uniform sampler2D laTextureNorm;
+layout(binding = 3) uniform sampler2D laTextureNuit;
 
 in Attribs {
     vec3 pos;
@@ -52,7 +53,7 @@ void main()
     if (ITEXCOUL != 0)
     {
         texelCoul = texture(laTextureCoul, tc);
-        if (length(texelCoul.rgb) < 0.5)
+        if (JETER_FONCES && length(texelCoul.rgb) < 0.5)
             discard;
     }
 
@@ -79,6 +80,15 @@ void main()
         coul = eclairage(N, O, AttribsIn.lumiDir);
     }
     coul *= texelCoul;
+    if (ITEXNUIT != 0)
+    {
+        // The night texture where no light reaches the surface, blended
+        // over the terminator (the course's supplementary exercise 7).
+        float jour = 0.0;
+        for (int j = 0; j < NB_LUMIERES; j++)
+            jour = max(jour, dot(N, normaliserOu(AttribsIn.lumiDir[j], vec3(0.0))));
+        coul.rgb = mix(texture(laTextureNuit, tc).rgb, coul.rgb, smoothstep(0.0, 0.3, jour));
+    }
 
     FragColor = AFFICHE_NORMALES ? vec4(0.5 + 0.5 * N, 1.0) : coul;
 

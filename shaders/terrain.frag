@@ -5,7 +5,12 @@
 #include "lighting.glsl"
 
 layout(binding = 0) uniform sampler2D laTextureCoul;
+// The renderer compiles one program per choice (ECLAIRE_TERRAIN true or
+// false): on a software rasteriser a branch on a uniform runs both sides.
+#ifndef ECLAIRE_TERRAIN
 uniform bool eclaireTerrain;
+#define ECLAIRE_TERRAIN eclaireTerrain
+#endif
 
 in Attribs {
     vec3 pos;
@@ -18,7 +23,7 @@ layout(location = 0) out vec4 FragColor;
 
 void main()
 {
-    if (!eclaireTerrain)
+    if (!ECLAIRE_TERRAIN)
     {
         FragColor = vec4(vec3(AttribsIn.hauteur), 1.0);
         return;

@@ -8,9 +8,17 @@ use std::sync::Arc;
 
 use glam::UVec2;
 use hecs::World;
+use lueur_core::Command;
 use lueur_core::InputEvent;
 use lueur_core::extract::{FrameData, extract_frame};
-use lueur_core::scene::{TpScene, spawn_tp_scene};
+use lueur_core::scene::spawn_tp_scene;
+use lueur_core::scene_file::{
+    LightDesc, MeshDesc, ObjectDesc, ScaleDesc, SceneDesc, parse_scene, split_command,
+};
+use lueur_core::systems::toggle_mode;
+use lueur_gl::ShaderMode;
+
+use crate::scene_load::{SceneEntities, load_scene};
 use lueur_core::state::{StateReport, report};
 use lueur_core::systems::{Resources, update};
 use lueur_gl::{Renderer, ShaderLibrary, Target};
@@ -26,6 +34,11 @@ pub struct AppOptions {
     pub shader_dir: Option<PathBuf>,
     /// Resolution of the generated meshes.
     pub detail: MeshDetail,
+    /// A scene to show instead of the TP scene.
+    pub scene: Option<SceneSource>,
+    /// A key whose mode the right half of the view shows (overrides the
+    /// scene's `split`).
+    pub split: Option<String>,
 }
 
 impl Default for AppOptions {
@@ -35,7 +48,53 @@ impl Default for AppOptions {
             assets_dir: crate::assets::default_assets_dir(),
             shader_dir: shaders.is_dir().then_some(shaders),
             detail: MeshDetail::default(),
+            scene: None,
+            split: None,
         }
+    }
+}
+
+/// Where a scene comes from.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum SceneSource {
+    /// A RON scene file.
+    File(PathBuf),
+    /// An OBJ model, fitted to the view, under the TP's lights.
+    Obj(PathBuf),
+}
+
+/// Radius the `--obj` model is fitted to (the TP's model is about this big).
+const OBJ_FIT_RADIUS: f32 = 7.0;
+
+/// The scene of `--obj`: the model under the TP's three lights.
+fn obj_scene(path: &std::path::Path) -> SceneDesc {
+    let lights = lueur_core::scene::tp_lights()
+        .iter()
+        .map(|(l, _)| LightDesc {
+            position: l.position.truncate().to_array(),
+            ambient: l.ambient.truncate().to_array(),
+            diffuse: l.diffuse.truncate().to_array(),
+            specular: l.specular.truncate().to_array(),
+            attenuation: [1.0, 0.0, 0.0],
+            spot: None,
+            orbit_rad_per_sec: lueur_core::scene::LIGHT_ORBIT_RAD_PER_SEC,
+        })
+        .collect();
+    SceneDesc {
+        lights,
+        objects: vec![ObjectDesc {
+            mesh: MeshDesc::Obj {
+                path: path.display().to_string(),
+                fit: Some(OBJ_FIT_RADIUS),
+            },
+            material: None,
+            position: [0.0; 3],
+            rotation_deg: [0.0; 3],
+            scale: ScaleDesc::Uniform(1.0),
+            textures: None,
+            spin_rad_per_sec: Some(lueur_core::scene::MODEL_SPIN_RAD_PER_SEC),
+        }],
+        ..SceneDesc::default()
     }
 }
 
@@ -51,6 +110,9 @@ pub enum AppError {
     /// A GL object could not be made.
     #[error("{0}")]
     Gl(String),
+    /// The scene file could not be read or is wrong.
+    #[error("{0}")]
+    Scene(String),
 }
 
 /// The running viewer.
@@ -59,8 +121,8 @@ pub struct App {
     pub world: World,
     /// Settings, camera, time, input.
     pub res: Resources,
-    /// The TP scene's entities.
-    pub scene: TpScene,
+    /// The entities the viewer drives (model, lights, terrain).
+    pub scene: SceneEntities,
     /// The renderer.
     pub renderer: Renderer,
     /// The last extracted frame.
@@ -69,6 +131,7 @@ pub struct App {
     pub messages: Vec<String>,
     viewport: UVec2,
     shader_reloads: u32,
+    split: Option<Command>,
 }
 
 impl App {
@@ -83,21 +146,62 @@ impl App {
         };
         let mut renderer = Renderer::new(gl, shaders)?;
         let mut messages = Vec::new();
-        let catalog = load_catalog(
-            &mut renderer,
-            &options.assets_dir,
-            options.detail,
-            &mut messages,
-        )
-        .map_err(AppError::Gl)?;
         let mut world = World::new();
-        let scene = spawn_tp_scene(&mut world, &catalog);
-        let mut res = Resources {
-            catalog: Some(catalog),
-            ..Resources::default()
-        };
+        let mut res = Resources::default();
         res.settings.max_tess_level = renderer.limits().max_tess_gen_level;
         res.settings.clamp_tess_levels();
+        let mut split = None;
+        let scene = match &options.scene {
+            None => {
+                let catalog = load_catalog(
+                    &mut renderer,
+                    &options.assets_dir,
+                    options.detail,
+                    &mut messages,
+                )
+                .map_err(AppError::Gl)?;
+                let tp = spawn_tp_scene(&mut world, &catalog);
+                res.catalog = Some(catalog);
+                SceneEntities {
+                    model: Some(tp.model),
+                    lights: tp.lights.to_vec(),
+                    terrain: tp.terrain,
+                }
+            }
+            Some(source) => {
+                let (desc, path) = match source {
+                    SceneSource::File(path) => {
+                        let text = std::fs::read_to_string(path)
+                            .map_err(|e| AppError::Scene(format!("{}: {e}", path.display())))?;
+                        let desc = parse_scene(&text, &path.display().to_string())
+                            .map_err(|e| AppError::Scene(e.to_string()))?;
+                        (desc, path)
+                    }
+                    SceneSource::Obj(path) => (obj_scene(path), path),
+                };
+                let scene_dir = path
+                    .parent()
+                    .map(std::path::Path::to_path_buf)
+                    .unwrap_or_default();
+                // A scene pays only for what it declares: programs are
+                // specialised to the features its entities use.
+                renderer.mode = ShaderMode::Specialized;
+                split = desc.split.clone();
+                load_scene(
+                    &mut world,
+                    &mut res,
+                    &mut renderer,
+                    &desc,
+                    vec![scene_dir, options.assets_dir.clone()],
+                    &mut messages,
+                )
+                .map_err(|e| AppError::Scene(format!("{}: {e}", path.display())))?
+            }
+        };
+        let split = match options.split.clone().or(split) {
+            Some(k) => Some(split_command(&k).map_err(AppError::Scene)?),
+            None => None,
+        };
         let mut app = Self {
             world,
             res,
@@ -107,10 +211,14 @@ impl App {
             messages,
             viewport: UVec2::new(1, 1),
             shader_reloads: 0,
+            split,
         };
         // Apply the selection and animation systems once so the first
-        // frame shows the scene's state.
+        // frame shows the scene's state, and build its programs now: a
+        // shader that does not compile is a start-up error.
         app.step(0.0);
+        app.extract();
+        app.renderer.prepare(&app.frame, false)?;
         Ok(app)
     }
 
@@ -169,10 +277,35 @@ impl App {
         );
     }
 
-    /// Extracts and draws the frame into `target`.
+    /// Extracts and draws the frame into `target`. With a split view, the
+    /// left half shows the current modes and the right half the same
+    /// scene with the split key's mode toggled.
     pub fn render(&mut self, target: Target<'_>) {
-        self.extract();
-        self.renderer.render(&self.frame, target);
+        let Some(command) = self.split else {
+            self.extract();
+            self.renderer.render(&self.frame, target);
+            return;
+        };
+        let full = self.viewport;
+        let left = UVec2::new(full.x / 2, full.y);
+        let right = UVec2::new(full.x - left.x, full.y);
+        let mut other = self.res.settings.clone();
+        toggle_mode(&mut other, command);
+        for (settings, size, origin) in [
+            (self.res.settings.clone(), left, UVec2::ZERO),
+            (other, right, UVec2::new(left.x, 0)),
+        ] {
+            extract_frame(
+                &self.world,
+                &settings,
+                &self.res.camera,
+                &self.res.light_model,
+                size,
+                &mut self.frame,
+            );
+            self.frame.origin = origin;
+            self.renderer.render(&self.frame, target);
+        }
     }
 
     /// The state report of `--print-state`.

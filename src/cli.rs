@@ -14,7 +14,7 @@ use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE, parse_input_word};
 use lueur_gl::{Offscreen, OffscreenSpec, Target};
 use lueur_platform::{DevicePreference, Flow, WindowApp, WindowOptions, run_window};
 
-use crate::app::{App, AppOptions};
+use crate::app::{App, AppOptions, SceneSource};
 use crate::hud::Hud;
 use crate::watch::ShaderWatcher;
 
@@ -61,6 +61,17 @@ pub struct Cli {
     /// Present without waiting for vsync (to measure).
     #[arg(long)]
     pub no_vsync: bool,
+    /// A scene file (RON) to show instead of the TP scene.
+    #[arg(long)]
+    pub scene: Option<PathBuf>,
+    /// A Wavefront OBJ model to show, centred and scaled to fit, under the
+    /// TP's three lights.
+    #[arg(long, conflicts_with = "scene")]
+    pub obj: Option<PathBuf>,
+    /// Split the view: the right half shows the mode this key toggles
+    /// (one of p r y d n g f2 slash f3), the left half the current one.
+    #[arg(long)]
+    pub split: Option<String>,
     /// Hide the panel (for measuring, or for clean screenshots).
     #[arg(long)]
     pub no_hud: bool,
@@ -166,6 +177,19 @@ fn app_options(cli: &Cli) -> anyhow::Result<AppOptions> {
         }
         o.shader_dir = Some(s.clone());
     }
+    if let Some(scene) = &cli.scene {
+        if !scene.is_file() {
+            bail!("--scene {}: no such file", scene.display());
+        }
+        o.scene = Some(SceneSource::File(scene.clone()));
+    }
+    if let Some(obj) = &cli.obj {
+        if !obj.is_file() {
+            bail!("--obj {}: no such file", obj.display());
+        }
+        o.scene = Some(SceneSource::Obj(obj.clone()));
+    }
+    o.split = cli.split.clone();
     Ok(o)
 }
 
@@ -215,6 +239,31 @@ fn now_secs() -> u64 {
     std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
         .map_or(0, |d| d.as_secs())
+}
+
+/// The viewer's `main`: parses the command line, runs, and turns an error
+/// into a one-line message and a failure status. The example scenes pass
+/// their scene file (in `assets/scenes/`), used unless the command line
+/// names a scene or a model.
+pub fn main(default_scene: Option<&str>) -> std::process::ExitCode {
+    env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn")).init();
+    let mut cli = Cli::parse();
+    if let Some(file) = default_scene {
+        if cli.scene.is_none() && cli.obj.is_none() {
+            cli.scene = Some(
+                crate::assets::default_assets_dir()
+                    .join("scenes")
+                    .join(file),
+            );
+        }
+    }
+    match run(cli) {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("viewer: error: {e:#}");
+            std::process::ExitCode::FAILURE
+        }
+    }
 }
 
 /// Runs the viewer with these arguments.

@@ -209,7 +209,10 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
                 Command::ToggleBlinn,
                 events,
             );
-            let model_material = app.world.get::<&Material>(app.scene.model).ok().map(|m| *m);
+            let model_material = match app.scene.model {
+                Some(e) => app.world.get::<&Material>(e).ok().map(|m| *m),
+                None => app.world.query::<&Material>().iter().next().copied(),
+            };
             if let Some(m) = model_material {
                 let mut shininess = m.shininess;
                 let (lo, hi) = lueur_core::settings::limits::SHININESS;
@@ -288,7 +291,9 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
             );
             let slide = app
                 .world
-                .get::<&TextureSet>(app.scene.model)
+                .query::<&TextureSet>()
+                .iter()
+                .next()
                 .map_or(0.0, |t| t.slide_offset);
             ui.horizontal(|ui| {
                 toggle(ui, s.time_running, "time runs", Command::ToggleTime, events);

@@ -11,6 +11,7 @@ pub mod app;
 pub mod assets;
 pub mod cli;
 pub mod hud;
+pub mod scene_load;
 pub mod watch;
 
 pub use app::{App, AppError, AppOptions};

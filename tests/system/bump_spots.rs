@@ -173,7 +173,7 @@ fn spot_stage(app: &mut lueur::App, angle_deg: f32, exponent: f32, style: SpotSt
         .renderer
         .add_mesh(&lueur_mesh::plane(10.0, 64))
         .expect("plane");
-    let _ = app.world.despawn(app.scene.model);
+    let _ = app.world.despawn(app.scene.model.unwrap());
     app.world.spawn((
         plane,
         Transform {
@@ -388,7 +388,7 @@ fn spot_and_shininess_extremes_are_finite_and_agree_with_the_reference() {
     app.res.settings.spots = false;
     for shininess in [0.0, 1e-6, 1e6] {
         app.world
-            .get::<&mut Material>(app.scene.model)
+            .get::<&mut Material>(app.scene.model.unwrap())
             .unwrap()
             .shininess = shininess;
         render_extreme(&mut app, &format!("extreme-shininess-{shininess}"));
@@ -401,7 +401,7 @@ fn a_light_on_or_inside_the_surface_and_a_mid_grey_normal_texel_are_finite() {
     let mut app = tp_app(&ctx);
     app.res.settings.model = ModelKind::Sphere;
     // Light 1 exactly on the sphere's surface, light 2 at its centre.
-    let lights = app.scene.lights;
+    let lights = app.scene.lights.clone();
     app.world.get::<&mut LightRig>(lights[1]).unwrap().home = Vec3::new(0.0, 0.0, 5.0);
     app.world.get::<&mut LightRig>(lights[2]).unwrap().home = Vec3::ZERO;
     let frame = render_extreme(&mut app, "extreme-light-on-surface");

@@ -191,7 +191,7 @@ fn the_three_lights_add_up() {
         Illumination::Phong,
         Specular::Phong,
     );
-    let lights = app.scene.lights;
+    let lights = app.scene.lights.clone();
     let saved: Vec<Light> = lights
         .iter()
         .map(|e| *app.world.get::<&Light>(*e).unwrap())
@@ -290,7 +290,10 @@ fn rasterised_sphere_normals_match_the_ray_cast_even_with_non_uniform_scale() {
     // from the model matrix (not its inverse transpose), or from before
     // the last rotation, fails.
     {
-        let mut m = app.world.get::<&mut Model>(app.scene.model).unwrap();
+        let mut m = app
+            .world
+            .get::<&mut Model>(app.scene.model.unwrap())
+            .unwrap();
         m.scale = Vec3::new(6.0, 2.5, 4.0);
         m.user_rotation = Quat::from_axis_angle(Vec3::new(1.0, 1.0, 0.0).normalize(), 0.6);
     }

@@ -42,6 +42,6 @@ fn tp_block_sizes_are_the_full_std140_sizes() {
     // The course skeleton uploads 260/68/20 bytes of these 272/80/32-byte blocks.
     assert_eq!(
         (s.light_source, s.material, s.light_model, s.vars),
-        (272, 80, 32, 48)
+        (272, 80, 32, 64)
     );
 }

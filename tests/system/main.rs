@@ -9,6 +9,7 @@ mod docs;
 mod illumination;
 mod layout;
 mod reload;
+mod scenes;
 mod support;
 mod terrain;
 mod textures;

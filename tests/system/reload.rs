@@ -83,8 +83,8 @@ fn a_broken_shader_keeps_the_last_good_program_and_a_fixed_one_is_used() {
     std::fs::write(&frag, &halved).unwrap();
     assert!(app.reload_shaders(), "{:?}", app.renderer.last_error());
     assert!(app.renderer.last_error().is_none());
-    assert_ne!(app.renderer.main_program_id(), program, "a new program");
     let dimmer = render_rgba8(&mut app, 96, 96);
+    assert_ne!(app.renderer.main_program_id(), program, "a new program");
     let lum = |p: &[u8]| p.chunks_exact(4).map(|c| c[1] as u32).sum::<u32>();
     assert!(lum(&dimmer) < lum(&good), "the new program is used");
     let _ = std::fs::remove_dir_all(dir);

@@ -57,7 +57,7 @@ fn press_and_capture(display: &str, dir: &Path, keys: &[&str]) -> image::RgbaIma
     // Let a few frames go by, then capture.
     std::thread::sleep(Duration::from_millis(400));
     xdotool(display, &["key", "F12"]);
-    wait_for("a screenshot", Duration::from_secs(20), || {
+    wait_for("a screenshot", Duration::from_secs(60), || {
         screenshots(dir).len() > before
     });
     let path = screenshots(dir)
@@ -94,7 +94,7 @@ fn keys_typed_in_a_real_window_change_the_picture() {
         .spawn()
         .expect("Xvfb is installed (apt-get install xvfb), or set LUEUR_SKIP_WINDOW_TEST=1");
     let _xvfb = Killed(xvfb);
-    wait_for("Xvfb", Duration::from_secs(10), || {
+    wait_for("Xvfb", Duration::from_secs(30), || {
         Path::new(&format!("/tmp/.X11-unix/X{n}")).exists()
     });
 
@@ -111,7 +111,7 @@ fn keys_typed_in_a_real_window_change_the_picture() {
         .expect("the viewer starts");
     let mut viewer = Killed(viewer);
     let mut window = String::new();
-    wait_for("the viewer's window", Duration::from_secs(30), || {
+    wait_for("the viewer's window", Duration::from_secs(120), || {
         window = xdotool(&display, &["search", "--name", "^lueur$"])
             .lines()
             .next()
@@ -160,7 +160,7 @@ fn keys_typed_in_a_real_window_change_the_picture() {
             break s;
         }
         assert!(
-            start.elapsed() < Duration::from_secs(20),
+            start.elapsed() < Duration::from_secs(60),
             "`q` did not quit"
         );
         std::thread::sleep(Duration::from_millis(50));

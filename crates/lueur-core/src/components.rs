@@ -128,16 +128,33 @@ pub struct LightRig {
 }
 
 /// Colour and normal textures, and how they slide.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct TextureSet {
     /// Colour texture and its `iTexCoul` number.
     pub color: Option<TextureSlot>,
     /// Normal texture and its `iTexNorm` number.
     pub normal: Option<TextureSlot>,
+    /// Texture shown where the surface is unlit (`iTexNuit`).
+    pub night: Option<TextureSlot>,
+    /// Discard colour texels with `length(rgb) < 0.5` (the TP's rule).
+    pub discard_dark: bool,
     /// Slide speed in texture widths per second along `s`.
     pub slide_per_sec: f64,
     /// Current slide offset, wrapped to `[0, 1)` (`tempsGlissement`).
     pub slide_offset: f64,
+}
+
+impl Default for TextureSet {
+    fn default() -> Self {
+        Self {
+            color: None,
+            normal: None,
+            night: None,
+            discard_dark: true,
+            slide_per_sec: 0.0,
+            slide_offset: 0.0,
+        }
+    }
 }
 
 /// A texture bound to a texture set.

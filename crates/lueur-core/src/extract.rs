@@ -50,6 +50,8 @@ pub struct DrawItem {
     pub color_texture: Option<TextureId>,
     /// Normal texture to bind, if any.
     pub normal_texture: Option<TextureId>,
+    /// Night texture to bind, if any.
+    pub night_texture: Option<TextureId>,
 }
 
 /// The terrain to draw with the tessellation shaders.
@@ -92,6 +94,9 @@ pub struct LightMarker {
 pub struct FrameData {
     /// Viewport in pixels.
     pub viewport: UVec2,
+    /// Bottom-left corner of the viewport in the target, in pixels (a
+    /// split view draws two frames side by side).
+    pub origin: UVec2,
     /// World → camera (`matrVisu`).
     pub view: Mat4,
     /// Camera → clip (`matrProj`).
@@ -162,7 +167,9 @@ fn global_vars(settings: &Settings, spots_present: bool) -> GpuVarsUnif {
         utilise_tangentes: (settings.bump_mode == BumpMode::TangentSpace) as u32,
         tess_level_inner: settings.tess_inner as f32,
         tess_level_outer: settings.tess_outer as f32,
-        _pad: 0,
+        i_tex_nuit: 0,
+        jeter_fonces: 1,
+        _pad: [0; 3],
     }
 }
 
@@ -184,6 +191,8 @@ fn textured_vars(base: GpuVarsUnif, textures: Option<&TextureSet>) -> GpuVarsUni
         temps_glissement: t.slide_offset.rem_euclid(1.0) as f32 % 1.0,
         i_tex_coul: t.color.map_or(0, |s| s.number),
         i_tex_norm: t.normal.map_or(0, |s| s.number),
+        i_tex_nuit: t.night.map_or(0, |s| s.number),
+        jeter_fonces: t.discard_dark as u32,
         ..base
     }
 }
@@ -198,6 +207,7 @@ pub fn extract_frame(
     out: &mut FrameData,
 ) {
     out.viewport = viewport;
+    out.origin = UVec2::ZERO;
     out.view = camera.view();
     out.projection = camera.projection(settings.projection, viewport.x, viewport.y);
     out.eye = camera.eye();
@@ -241,6 +251,7 @@ pub fn extract_frame(
             slot,
             color_texture: textures.and_then(|t| t.color.map(|s| s.id)),
             normal_texture: textures.and_then(|t| t.normal.map(|s| s.id)),
+            night_texture: textures.and_then(|t| t.night.map(|s| s.id)),
         });
     }
 

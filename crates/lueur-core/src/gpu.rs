@@ -195,8 +195,12 @@ pub struct GpuVarsUnif {
     pub tess_level_inner: f32,
     /// `float TessLevelOuter`.
     pub tess_level_outer: f32,
+    /// `int iTexNuit`: the night texture, 0 = none.
+    pub i_tex_nuit: i32,
+    /// `bool jeterFonces`: discard texels with `length(rgb) < 0.5`.
+    pub jeter_fonces: u32,
     /// The block's size is rounded up to a multiple of 16 bytes.
-    pub _pad: u32,
+    pub _pad: [u32; 3],
 }
 
 const _: () = {
@@ -211,7 +215,9 @@ const _: () = {
     assert!(offset_of!(GpuVarsUnif, utilise_tangentes) == 32);
     assert!(offset_of!(GpuVarsUnif, tess_level_inner) == 36);
     assert!(offset_of!(GpuVarsUnif, tess_level_outer) == 40);
-    assert!(size_of::<GpuVarsUnif>() == 48);
+    assert!(offset_of!(GpuVarsUnif, i_tex_nuit) == 44);
+    assert!(offset_of!(GpuVarsUnif, jeter_fonces) == 48);
+    assert!(size_of::<GpuVarsUnif>() == 64);
 };
 
 /// The members of each block with their Rust offsets, in the names the

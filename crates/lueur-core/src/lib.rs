@@ -13,6 +13,7 @@ pub mod components;
 pub mod extract;
 pub mod gpu;
 pub mod scene;
+pub mod scene_file;
 pub mod settings;
 pub mod state;
 pub mod systems;

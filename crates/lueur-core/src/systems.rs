@@ -98,22 +98,39 @@ pub fn apply_commands(
     }
 }
 
+/// Applies a command that only changes how the scene is drawn (the ones
+/// a split view compares); returns false for any other command.
+pub fn toggle_mode(s: &mut Settings, command: Command) -> bool {
+    match command {
+        Command::CycleIllumination => s.illumination = s.illumination.next(),
+        Command::ToggleBlinn => s.specular = s.specular.next(),
+        Command::ToggleSpots => s.spots = !s.spots,
+        Command::ToggleSpotStyle => s.spot_style = s.spot_style.next(),
+        Command::ToggleShowNormals => s.show_normals = !s.show_normals,
+        Command::ToggleWireframe => s.wireframe = !s.wireframe,
+        Command::ToggleBumpMode => s.bump_mode = s.bump_mode.next(),
+        Command::ToggleProjection => s.projection = s.projection.next(),
+        Command::ToggleTerrainLighting => s.terrain_lit = !s.terrain_lit,
+        _ => return false,
+    }
+    true
+}
+
 fn apply_command(
     world: &mut World,
     settings: &mut Settings,
     camera: &mut Camera,
     command: Command,
 ) {
+    if toggle_mode(settings, command) {
+        return;
+    }
     let s = settings;
     match command {
         Command::Quit => s.quit_requested = true,
         Command::ToggleAxes => s.show_axes = !s.show_axes,
         Command::ToggleTessellation => s.show_terrain = !s.show_terrain,
         Command::ReloadShaders => s.reload_requested = true,
-        Command::CycleIllumination => s.illumination = s.illumination.next(),
-        Command::ToggleSpots => s.spots = !s.spots,
-        Command::ToggleBlinn => s.specular = s.specular.next(),
-        Command::ToggleSpotStyle => s.spot_style = s.spot_style.next(),
         Command::ShininessUp => scale_shininess(world, limits::SHININESS_FACTOR),
         Command::ShininessDown => scale_shininess(world, 1.0 / limits::SHININESS_FACTOR),
         Command::SpotAngleUp => step_spots(world, limits::SPOT_ANGLE_STEP_DEG, 0.0),
@@ -135,9 +152,6 @@ fn apply_command(
             s.tess_inner = s.step_tess_level(s.tess_inner, -1);
             s.tess_outer = s.step_tess_level(s.tess_outer, -1);
         }
-        Command::ToggleProjection => s.projection = s.projection.next(),
-        Command::ToggleWireframe => s.wireframe = !s.wireframe,
-        Command::ToggleShowNormals => s.show_normals = !s.show_normals,
         Command::ResetView => reset_view(world, camera),
         Command::ResetTime => {
             for t in world.query_mut::<&mut TextureSet>() {
@@ -146,9 +160,7 @@ fn apply_command(
         }
         Command::ToggleTime => s.time_running = !s.time_running,
         Command::ToggleAutoRotate => s.auto_rotate = !s.auto_rotate,
-        Command::ToggleBumpMode => s.bump_mode = s.bump_mode.next(),
         Command::ToggleHelp => s.show_help = !s.show_help,
-        Command::ToggleTerrainLighting => s.terrain_lit = !s.terrain_lit,
         Command::ToggleTerrainLod => {
             for t in world.query_mut::<&mut Terrain>() {
                 t.distance_lod = !t.distance_lod;
@@ -156,6 +168,8 @@ fn apply_command(
             }
         }
         Command::Screenshot => s.screenshot_requested = true,
+        // Handled by toggle_mode above.
+        _ => {}
     }
 }
 

@@ -73,6 +73,10 @@ pub struct Features {
     pub normal_texture: bool,
     /// `utiliseTangentes`.
     pub tangents: bool,
+    /// A night texture is used.
+    pub night_texture: bool,
+    /// `jeterFonces`.
+    pub discard_dark: bool,
 }
 
 impl Features {
@@ -87,6 +91,8 @@ impl Features {
             color_texture: vars.i_tex_coul != 0,
             normal_texture: vars.i_tex_norm != 0,
             tangents: vars.utilise_tangentes != 0,
+            night_texture: vars.i_tex_nuit != 0,
+            discard_dark: vars.jeter_fonces != 0,
         }
     }
 
@@ -107,6 +113,11 @@ impl Features {
                 (self.normal_texture as i32).to_string(),
             ),
             ("SPEC_TANGENTES".into(), b(self.tangents)),
+            (
+                "SPEC_TEXNUIT".into(),
+                (self.night_texture as i32).to_string(),
+            ),
+            ("SPEC_JETER".into(), b(self.discard_dark)),
         ]
     }
 }
@@ -119,6 +130,20 @@ pub enum ShaderMode {
     Uniform,
     /// One program per combination of switches, with the others compiled out.
     Specialized,
+}
+
+impl ShaderMode {
+    /// The mode a renderer starts in: specialised on a software rasteriser,
+    /// which runs both sides of every branch on a uniform (the bench
+    /// measures the same picture at a third to a sixth of the frame time
+    /// on llvmpipe), the spec's uniform branching on a GPU.
+    pub fn for_driver(driver: &DriverInfo) -> Self {
+        if driver.is_software() {
+            Self::Specialized
+        } else {
+            Self::Uniform
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -137,6 +162,11 @@ enum ProgramKey {
         // from its first draws: after filled frames, a wireframe draw with
         // the same program emits garbage lines. A program per mode avoids it.
         wireframe: bool,
+        // Lit or coloured by height (F3) is compiled in, in both modes: it
+        // is lueur's switch, not the spec's, and a software rasteriser runs
+        // both sides of a branch on a uniform, so the unused lighting would
+        // cost every fragment of the height-coloured terrain.
+        lit: bool,
     },
     Unlit,
 }
@@ -188,8 +218,10 @@ impl ProgramKey {
                 features,
                 feedback,
                 wireframe: _,
+                lit,
             } => {
                 add_common(*lights, features, &mut defines);
+                defines.push(("ECLAIRE_TERRAIN".into(), lit.to_string()));
                 ProgramSpec {
                     name: "terrain",
                     stages: vec![
@@ -277,6 +309,8 @@ pub struct RenderStats {
     pub uniform_writes: u32,
     /// Draw calls issued.
     pub draw_calls: u32,
+    /// Texture binds made for the meshes.
+    pub texture_binds: u32,
 }
 
 /// Draws frames.
@@ -301,11 +335,13 @@ pub struct Renderer {
     patch_grid: u32,
     limits: Limits,
     scratch: Vec<u8>,
-    /// How lit programs read the switches.
+    /// How lit programs read the switches ([`ShaderMode::for_driver`] at
+    /// creation).
     pub mode: ShaderMode,
     /// Texture filtering.
     filter: TextureFilter,
     stats: RenderStats,
+    last_mesh_program: Option<u32>,
     timer: Option<glow::Query>,
     timer_pending: bool,
 }
@@ -323,6 +359,7 @@ impl Renderer {
     /// the shaders do not compile: there is nothing to fall back on yet.
     pub fn new(gl: Arc<glow::Context>, shaders: ShaderLibrary) -> Result<Self, ShaderError> {
         let limits = Limits::query(&gl);
+        let mode = ShaderMode::for_driver(&limits.driver);
         let white = GpuTexture::upload(
             &gl,
             &solid_texture([255, 255, 255, 255]),
@@ -392,23 +429,14 @@ impl Renderer {
             patch_grid: 0,
             limits,
             scratch: Vec::new(),
-            mode: ShaderMode::Uniform,
+            mode,
             filter: TextureFilter::Mipmapped,
             stats: RenderStats::default(),
+            last_mesh_program: None,
             timer: None,
             timer_pending: false,
         };
-        for key in [
-            ProgramKey::Main {
-                lights: 3,
-                aov: false,
-                features: None,
-                feedback: false,
-            },
-            ProgramKey::Unlit,
-        ] {
-            r.ensure_program(key)?;
-        }
+        r.ensure_program(ProgramKey::Unlit)?;
         Ok(r)
     }
 
@@ -530,6 +558,30 @@ impl Renderer {
         Ok(())
     }
 
+    /// The switches compiled into each lit-mesh program built so far:
+    /// `None` for the spec's uniform-driven program.
+    pub fn mesh_program_features(&self) -> Vec<Option<Features>> {
+        self.programs
+            .keys()
+            .filter_map(|k| match k {
+                ProgramKey::Main {
+                    features,
+                    feedback: false,
+                    ..
+                } => Some(*features),
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// Whether the terrain program has been built (a scene without a
+    /// terrain never builds it).
+    pub fn has_terrain_program(&self) -> bool {
+        self.programs
+            .keys()
+            .any(|k| matches!(k, ProgramKey::Terrain { .. }))
+    }
+
     /// What the last frame cost and wrote.
     pub fn stats(&self) -> RenderStats {
         self.stats
@@ -557,25 +609,11 @@ impl Renderer {
         Some(ns as f64 * 1e-6)
     }
 
-    /// The GL name of the program currently used for lit meshes (tests
-    /// use it to see whether a reload replaced it).
+    /// The GL name of the program that drew the last frame's first mesh
+    /// (tests use it to see whether a reload replaced it).
     pub fn main_program_id(&self) -> Option<u32> {
-        self.programs
-            .iter()
-            .find(|(k, _)| {
-                matches!(
-                    k,
-                    ProgramKey::Main {
-                        aov: false,
-                        feedback: false,
-                        features: None,
-                        ..
-                    }
-                )
-            })
-            .map(|(_, p)| p.raw.0.get())
+        self.last_mesh_program
     }
-
     /// The uniform block sizes of the main program, from the driver.
     pub fn block_sizes(&mut self, lights: usize) -> Result<BlockSizes, ShaderError> {
         let key = ProgramKey::Main {
@@ -633,6 +671,7 @@ impl Renderer {
             features: (self.mode == ShaderMode::Specialized).then(|| Features::of(vars)),
             feedback,
             wireframe: frame.wireframe,
+            lit: frame.terrain.is_some_and(|t| t.lit),
         }
     }
 
@@ -731,32 +770,60 @@ impl Renderer {
             .raw
     }
 
+    /// The program whose block sizes the frame's uploads follow: the
+    /// first mesh's (every lit program declares the same blocks), or the
+    /// terrain's, or the uniform-driven one for an empty frame.
+    fn sizes_key(&self, frame: &FrameData, aov: bool) -> ProgramKey {
+        match (frame.draws.first(), &frame.terrain) {
+            (Some(d), _) => self.main_key(frame, &frame.vars[d.slot as usize], aov),
+            (None, Some(t)) => self.terrain_key(frame, &frame.vars[t.slot as usize], false),
+            (None, None) => self.main_key(frame, &GpuVarsUnif::default(), aov),
+        }
+    }
+
+    /// Builds every program `frame` needs (into a target with AOVs or
+    /// not); the first error is returned, the programs that built are kept.
+    pub fn prepare(&mut self, frame: &FrameData, aov: bool) -> Result<(), ShaderError> {
+        // A handful of distinct programs, however many draws.
+        let mut keys: Vec<ProgramKey> = Vec::new();
+        let mut add = |k: ProgramKey| {
+            if !keys.contains(&k) {
+                keys.push(k);
+            }
+        };
+        for d in &frame.draws {
+            add(self.main_key(frame, &frame.vars[d.slot as usize], aov));
+        }
+        if let Some(t) = &frame.terrain {
+            add(self.terrain_key(frame, &frame.vars[t.slot as usize], false));
+        }
+        add(self.sizes_key(frame, aov));
+        let mut first_error = None;
+        for key in keys {
+            if let Err(e) = self.ensure_program(key) {
+                first_error.get_or_insert(e);
+            }
+        }
+        first_error.map_or(Ok(()), Err)
+    }
+
     /// Draws a frame. A zero-sized target draws nothing.
     pub fn render(&mut self, frame: &FrameData, target: Target<'_>) {
-        let (w, h) = target.size();
+        let (tw, th) = target.size();
+        let w = frame.viewport.x.min(tw.saturating_sub(frame.origin.x));
+        let h = frame.viewport.y.min(th.saturating_sub(frame.origin.y));
         if w == 0 || h == 0 {
             return;
         }
         let aov = matches!(target, Target::Offscreen(o) if o.spec.aov);
         // Build what this frame needs before touching the pipeline state.
-        let mut keys: Vec<ProgramKey> = frame
-            .draws
-            .iter()
-            .map(|d| self.main_key(frame, &frame.vars[d.slot as usize], aov))
-            .collect();
-        if let Some(t) = &frame.terrain {
-            keys.push(self.terrain_key(frame, &frame.vars[t.slot as usize], false));
-        }
-        keys.push(self.main_key(frame, &GpuVarsUnif::default(), aov));
-        for key in keys {
-            if let Err(e) = self.ensure_program(key) {
-                log::error!("{e}");
-                self.last_error = Some(e.to_string());
-            }
+        if let Err(e) = self.prepare(frame, aov) {
+            log::error!("{e}");
+            self.last_error = Some(e.to_string());
         }
         let sizes = self
             .programs
-            .get(&self.main_key(frame, &GpuVarsUnif::default(), aov))
+            .get(&self.sizes_key(frame, aov))
             .map(|p| block_sizes(&self.gl, p))
             .unwrap_or_default();
         let gl = Arc::clone(&self.gl);
@@ -770,15 +837,18 @@ impl Renderer {
                     gl.draw_buffers(&o.draw_buffers());
                 }
             }
-            gl.viewport(0, 0, w as i32, h as i32);
             gl.enable(glow::DEPTH_TEST);
             gl.depth_func(glow::LESS);
             gl.disable(glow::CULL_FACE);
             gl.disable(glow::BLEND);
-            // A panel drawn over the last frame may have left these set.
-            gl.disable(glow::SCISSOR_TEST);
+            // A panel drawn over the last frame may have left this changed.
             gl.depth_mask(true);
             gl.color_mask(true, true, true, true);
+            let (x, y) = (frame.origin.x as i32, frame.origin.y as i32);
+            gl.viewport(x, y, w as i32, h as i32);
+            // Clear only this frame's rectangle: a split view draws two.
+            gl.enable(glow::SCISSOR_TEST);
+            gl.scissor(x, y, w as i32, h as i32);
             let c = frame.clear_color;
             gl.clear_color(c[0], c[1], c[2], c[3]);
             gl.clear(glow::COLOR_BUFFER_BIT | glow::DEPTH_BUFFER_BIT);
@@ -787,6 +857,7 @@ impl Renderer {
                     gl.clear_buffer_f32_slice(glow::COLOR, i, &[0.0; 4]);
                 }
             }
+            gl.disable(glow::SCISSOR_TEST);
         }
         let layout = self.upload_blocks(frame, sizes);
         // SAFETY: polygon mode is plain state.
@@ -808,8 +879,17 @@ impl Renderer {
         if let Some(t) = &frame.terrain {
             self.draw_terrain(frame, t, sizes, layout, None);
         }
-        self.stats.draw_calls =
-            self.draw_meshes(frame, sizes, layout, aov) + u32::from(frame.terrain.is_some());
+        self.last_mesh_program = frame
+            .draws
+            .first()
+            .and_then(|d| {
+                self.programs
+                    .get(&self.main_key(frame, &frame.vars[d.slot as usize], aov))
+            })
+            .map(|p| p.raw.0.get());
+        let (draws, texture_binds) = self.draw_meshes(frame, sizes, layout, aov);
+        self.stats.draw_calls = draws + u32::from(frame.terrain.is_some());
+        self.stats.texture_binds = texture_binds;
         // SAFETY: plain state.
         unsafe {
             gl.polygon_mode(glow::FRONT_AND_BACK, glow::FILL);
@@ -856,8 +936,10 @@ impl Renderer {
         sizes: BlockSizes,
         layout: (usize, usize, usize),
         aov: bool,
-    ) -> u32 {
+    ) -> (u32, u32) {
         let mut draws = 0;
+        let mut texture_binds = 0;
+        let mut bound: [Option<glow::Texture>; 4] = [None; 4];
         let gl = &self.gl;
         let mut current: Option<ProgramKey> = None;
         for d in &frame.draws {
@@ -885,21 +967,32 @@ impl Renderer {
                     false,
                     &d.normal_matrix.to_cols_array(),
                 );
-                gl.active_texture(glow::TEXTURE0);
-                gl.bind_texture(
-                    glow::TEXTURE_2D,
-                    Some(self.texture_or(d.color_texture, &self.white)),
-                );
-                gl.active_texture(glow::TEXTURE1);
-                gl.bind_texture(
-                    glow::TEXTURE_2D,
-                    Some(self.texture_or(d.normal_texture, &self.flat_normal)),
-                );
+            }
+            // Only the units this draw samples, and only when they change:
+            // a scene without textures binds none.
+            let vars = &frame.vars[d.slot as usize];
+            let wanted = [
+                (vars.i_tex_coul != 0).then(|| self.texture_or(d.color_texture, &self.white)),
+                (vars.i_tex_norm != 0)
+                    .then(|| self.texture_or(d.normal_texture, &self.flat_normal)),
+                None,
+                (vars.i_tex_nuit != 0).then(|| self.texture_or(d.night_texture, &self.white)),
+            ];
+            for (unit, texture) in wanted.into_iter().enumerate() {
+                if texture.is_some() && texture != bound[unit] {
+                    // SAFETY: binds a texture of this context to a unit below GL_MAX_TEXTURE_IMAGE_UNITS.
+                    unsafe {
+                        gl.active_texture(glow::TEXTURE0 + unit as u32);
+                        gl.bind_texture(glow::TEXTURE_2D, texture);
+                    }
+                    bound[unit] = texture;
+                    texture_binds += 1;
+                }
             }
             mesh.draw(gl);
             draws += 1;
         }
-        draws
+        (draws, texture_binds)
     }
 
     fn ensure_patches(&mut self, half_size: f32, patches: u32) {

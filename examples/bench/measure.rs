@@ -1,0 +1,402 @@
+//! What one configuration costs and how far its picture is from a ground
+//! truth. Cost is the wall clock of whole frames (systems, extraction,
+//! upload, draw, MSAA resolve, `glFinish`) after a warm-up, with the CPU
+//! parts timed separately; error is measured in linear RGB (lueur lights
+//! the stored values directly, so the framebuffer holds linear values)
+//! against a ground truth rendered with 4×4 supersampling.
+
+use std::sync::Arc;
+use std::time::Instant;
+
+use anyhow::Context as _;
+use glam::{Mat4, Vec3};
+use lueur::App;
+use lueur_gl::{ColorFormat, Offscreen, OffscreenSpec, Target};
+
+/// Seconds per simulated frame: nothing animates in the measured states,
+/// so the pictures of every timed frame are the same.
+pub const DT: f64 = 1.0 / 60.0;
+
+/// The background every frame is cleared to (`extract::CLEAR_COLOR`).
+pub const BACKGROUND: [f32; 3] = [0.2, 0.2, 0.2];
+
+/// How many frames to run.
+#[derive(Clone, Copy, Debug)]
+pub struct Runs {
+    /// Frames run and thrown away first (programs build on first use).
+    pub warmup: usize,
+    /// Frames timed.
+    pub frames: usize,
+}
+
+/// Median and spread of a sample.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Spread {
+    /// Median.
+    pub median: f64,
+    /// 25th percentile.
+    pub p25: f64,
+    /// 75th percentile.
+    pub p75: f64,
+    /// 95th percentile.
+    pub p95: f64,
+    /// Largest value.
+    pub max: f64,
+}
+
+impl Spread {
+    /// The spread of `values` (all zero when empty).
+    pub fn of(values: &[f64]) -> Self {
+        if values.is_empty() {
+            return Self::default();
+        }
+        let mut v = values.to_vec();
+        v.sort_by(f64::total_cmp);
+        let pick = |q: f64| v[((v.len() - 1) as f64 * q).round() as usize];
+        Self {
+            median: pick(0.5),
+            p25: pick(0.25),
+            p75: pick(0.75),
+            p95: pick(0.95),
+            max: v[v.len() - 1],
+        }
+    }
+}
+
+/// What a configuration cost per frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Cost {
+    /// Frames timed.
+    pub frames: usize,
+    /// Whole frame, wall clock up to `glFinish`, in milliseconds.
+    pub frame_ms: Spread,
+    /// `GL_TIME_ELAPSED` of the draw, on a real GPU only.
+    pub gpu_ms: Option<f64>,
+    /// Median CPU time of the systems (`systems::update`), µs.
+    pub systems_us: f64,
+    /// Median CPU time of the extraction, µs.
+    pub extract_us: f64,
+    /// Median CPU time of building and writing the uniform buffers, µs.
+    pub upload_us: f64,
+    /// Median of the per-frame sum systems + extract + upload, µs.
+    pub cpu_us: f64,
+    /// Median CPU time of `Renderer::render` less the upload: state
+    /// changes and draw calls handed to the driver, µs.
+    pub submit_us: f64,
+    /// Draw calls of the last frame.
+    pub draw_calls: u32,
+    /// Uniform-buffer writes of the last frame.
+    pub uniform_writes: u32,
+    /// Bytes those writes carried.
+    pub uniform_bytes: usize,
+}
+
+/// A picture read back from a target: linear RGB, top row first.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Picture {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// One RGB triple per pixel.
+    pub rgb: Vec<[f32; 3]>,
+}
+
+/// An offscreen target of the app's size.
+pub fn target(app: &App, width: u32, height: u32, samples: u32) -> anyhow::Result<Offscreen> {
+    let spec = OffscreenSpec {
+        width,
+        height,
+        color: ColorFormat::Rgba8,
+        aov: false,
+        samples,
+    };
+    Offscreen::new(app.renderer.gl(), spec).map_err(anyhow::Error::msg)
+}
+
+/// Runs `runs.warmup + runs.frames` frames of the app's current state
+/// into `target` and times the last `runs.frames`.
+pub fn measure(app: &mut App, target: &Offscreen, runs: Runs) -> Cost {
+    let gl = Arc::clone(app.renderer.gl());
+    app.set_viewport(target.spec.width, target.spec.height);
+    let timer =
+        !app.renderer.limits().driver.is_software() && app.renderer.enable_gpu_timer().is_ok();
+    let n = runs.frames.max(1);
+    let (mut frame, mut systems, mut extract, mut upload, mut cpu, mut submit, mut gpu) = (
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+    );
+    for i in 0..runs.warmup + n {
+        let t0 = Instant::now();
+        app.step(DT);
+        let t1 = Instant::now();
+        app.extract();
+        let t2 = Instant::now();
+        app.renderer.render(&app.frame, Target::Offscreen(target));
+        let t3 = Instant::now();
+        target.resolve(&gl);
+        lueur_gl::renderer::finish(&gl);
+        let t4 = Instant::now();
+        let gpu_ms = if timer {
+            app.renderer.gpu_time_ms()
+        } else {
+            None
+        };
+        if i < runs.warmup {
+            continue;
+        }
+        let up = app.renderer.stats().upload_secs;
+        let us = |d: std::time::Duration| d.as_secs_f64() * 1e6;
+        frame.push((t4 - t0).as_secs_f64() * 1e3);
+        systems.push(us(t1 - t0));
+        extract.push(us(t2 - t1));
+        upload.push(up * 1e6);
+        cpu.push(us(t2 - t0) + up * 1e6);
+        submit.push((us(t3 - t2) - up * 1e6).max(0.0));
+        gpu.extend(gpu_ms);
+    }
+    Cost {
+        frames: n,
+        frame_ms: Spread::of(&frame),
+        gpu_ms: (!gpu.is_empty()).then(|| Spread::of(&gpu).median),
+        systems_us: Spread::of(&systems).median,
+        extract_us: Spread::of(&extract).median,
+        upload_us: Spread::of(&upload).median,
+        cpu_us: Spread::of(&cpu).median,
+        submit_us: Spread::of(&submit).median,
+        draw_calls: app.renderer.stats().draw_calls,
+        uniform_writes: app.renderer.stats().uniform_writes,
+        uniform_bytes: app.renderer.stats().uniform_bytes,
+    }
+}
+
+/// One untimed frame of the app's current state into `target`.
+pub fn frame(app: &mut App, target: &Offscreen) {
+    app.step(DT);
+    app.extract();
+    app.renderer.render(&app.frame, Target::Offscreen(target));
+    target.resolve(app.renderer.gl());
+    lueur_gl::renderer::finish(app.renderer.gl());
+}
+
+/// The last frame drawn into `target`, in linear RGB.
+pub fn read(app: &App, target: &Offscreen) -> Picture {
+    let px = target.read_rgba8(app.renderer.gl());
+    Picture {
+        width: target.spec.width,
+        height: target.spec.height,
+        rgb: px
+            .chunks_exact(4)
+            .map(|c| [c[0], c[1], c[2]].map(|v| f32::from(v) / 255.0))
+            .collect(),
+    }
+}
+
+/// Renders the app's current state once into a float target and reads it
+/// back (no 8-bit rounding), for searches that compare pictures.
+pub fn render_float(app: &mut App, target: &Offscreen) -> Picture {
+    app.set_viewport(target.spec.width, target.spec.height);
+    app.step(0.0);
+    app.render(Target::Offscreen(target));
+    let px = target.read_color_f32(app.renderer.gl());
+    Picture {
+        width: target.spec.width,
+        height: target.spec.height,
+        rgb: px.iter().map(|p| [p[0], p[1], p[2]]).collect(),
+    }
+}
+
+/// A float target of this size, for [`render_float`] and the ground truth.
+pub fn float_target(app: &App, width: u32, height: u32) -> anyhow::Result<Offscreen> {
+    let spec = OffscreenSpec {
+        width,
+        height,
+        color: ColorFormat::Rgba32F,
+        aov: false,
+        samples: 0,
+    };
+    Offscreen::new(app.renderer.gl(), spec).map_err(anyhow::Error::msg)
+}
+
+/// A supersampled picture: each pixel the box-filtered mean of
+/// `factor × factor` sub-samples, and how many of them the scene covered.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GroundTruth {
+    /// The picture, background included where not covered.
+    pub picture: Picture,
+    /// Covered sub-samples per pixel, `0..=factor²`.
+    pub coverage: Vec<u16>,
+    /// Sub-samples per pixel.
+    pub samples: u16,
+}
+
+impl GroundTruth {
+    /// Pixels entirely inside the scene's objects: shading knobs are
+    /// compared there, so edge aliasing (the same for every variant) does
+    /// not swamp the shading error.
+    pub fn interior(&self) -> Vec<bool> {
+        self.coverage.iter().map(|&c| c == self.samples).collect()
+    }
+
+    /// Pixels the objects touch at all: edge antialiasing and texture
+    /// holes are compared there.
+    pub fn footprint(&self) -> Vec<bool> {
+        self.coverage.iter().map(|&c| c > 0).collect()
+    }
+}
+
+/// Clip-space transform that blows tile (`tx`, `ty`) of an `n × n` grid
+/// (ty = 0 at the top) up to the whole viewport.
+fn tile_matrix(tx: u32, ty: u32, n: u32) -> Mat4 {
+    let n_f = n as f32;
+    let cx = -1.0 + (2.0 * tx as f32 + 1.0) / n_f;
+    let cy = 1.0 - (2.0 * ty as f32 + 1.0) / n_f;
+    Mat4::from_translation(Vec3::new(-n_f * cx, -n_f * cy, 0.0))
+        * Mat4::from_scale(Vec3::new(n_f, n_f, 1.0))
+}
+
+/// Renders the app's current state at `factor`× the resolution in each
+/// direction, as `factor²` tiles of `width × height` (the projection is
+/// narrowed to each tile, so memory stays that of one frame), and box
+/// filters it down. Uncovered sub-samples are found by clearing to −1
+/// (the lit shaders clamp to [0, 1]) and count as the background.
+pub fn supersampled(
+    app: &mut App,
+    width: u32,
+    height: u32,
+    factor: u32,
+) -> anyhow::Result<GroundTruth> {
+    let gl = Arc::clone(app.renderer.gl());
+    let t = float_target(app, width, height).context("ground-truth target")?;
+    app.set_viewport(width, height);
+    app.step(0.0);
+    app.extract();
+    let projection = app.frame.projection;
+    let clear = app.frame.clear_color;
+    let (w, h) = (width as usize, height as usize);
+    let f = factor as usize;
+    let mut sum = vec![[0.0f64; 3]; w * h];
+    let mut coverage = vec![0u16; w * h];
+    for ty in 0..factor {
+        for tx in 0..factor {
+            app.frame.projection = tile_matrix(tx, ty, factor) * projection;
+            app.frame.clear_color = [-1.0; 4];
+            app.renderer.render(&app.frame, Target::Offscreen(&t));
+            let px = t.read_color_f32(&gl);
+            for (j, row) in px.chunks_exact(w).enumerate() {
+                let y = (ty as usize * h + j) / f;
+                for (i, p) in row.iter().enumerate() {
+                    let x = (tx as usize * w + i) / f;
+                    let k = y * w + x;
+                    let covered = p[3] >= 0.0;
+                    let c = if covered {
+                        [p[0], p[1], p[2]]
+                    } else {
+                        BACKGROUND
+                    };
+                    for (s, v) in sum[k].iter_mut().zip(c) {
+                        *s += f64::from(v);
+                    }
+                    coverage[k] += u16::from(covered);
+                }
+            }
+        }
+    }
+    app.frame.projection = projection;
+    app.frame.clear_color = clear;
+    t.delete(&gl);
+    let n = (f * f) as f64;
+    Ok(GroundTruth {
+        picture: Picture {
+            width,
+            height,
+            rgb: sum.iter().map(|s| s.map(|v| (v / n) as f32)).collect(),
+        },
+        coverage,
+        samples: (f * f) as u16,
+    })
+}
+
+/// Error of a picture against a reference, in linear RGB, over the
+/// pixels of a mask. Each of R, G, B of each pixel is one sample.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ErrorStats {
+    /// Root of the mean squared channel error.
+    pub rmse: f64,
+    /// 99th percentile of the absolute channel error.
+    pub p99: f64,
+    /// Largest absolute channel error.
+    pub max: f64,
+    /// Pixels compared.
+    pub pixels: usize,
+}
+
+/// The statistics of a list of absolute errors.
+pub fn error_of(mut errors: Vec<f32>, pixels: usize) -> ErrorStats {
+    if errors.is_empty() {
+        return ErrorStats::default();
+    }
+    let sq: f64 = errors.iter().map(|&e| f64::from(e) * f64::from(e)).sum();
+    let rmse = (sq / errors.len() as f64).sqrt();
+    let k = ((errors.len() - 1) as f64 * 0.99).round() as usize;
+    let (_, p99, _) = errors.select_nth_unstable_by(k, f32::total_cmp);
+    let p99 = f64::from(*p99);
+    let max = errors.iter().copied().fold(0.0f32, f32::max);
+    ErrorStats {
+        rmse,
+        p99,
+        max: f64::from(max),
+        pixels,
+    }
+}
+
+/// Compares `picture` with `reference` wherever `mask` is true.
+pub fn compare(picture: &Picture, reference: &[[f32; 3]], mask: &[bool]) -> ErrorStats {
+    let mut errors = Vec::new();
+    let mut pixels = 0;
+    for ((p, r), &m) in picture.rgb.iter().zip(reference).zip(mask) {
+        if m {
+            pixels += 1;
+            errors.extend((0..3).map(|c| (p[c] - r[c]).abs()));
+        }
+    }
+    error_of(errors, pixels)
+}
+
+/// Largest channel difference between two pictures, in 8-bit steps.
+pub fn max_steps(a: &Picture, b: &Picture) -> f64 {
+    a.rgb
+        .iter()
+        .zip(&b.rgb)
+        .flat_map(|(x, y)| (0..3).map(move |c| (x[c] - y[c]).abs()))
+        .fold(0.0f32, f32::max) as f64
+        * 255.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tiles_cover_clip_space_exactly_once() {
+        let n = 4;
+        let m = tile_matrix(1, 0, n);
+        // The top-left corner of tile (1, 0) goes to the viewport's top left.
+        let corner = m * glam::Vec4::new(-0.5, 1.0, 0.0, 1.0);
+        assert!((corner.x + 1.0).abs() < 1e-6 && (corner.y - 1.0).abs() < 1e-6);
+        let far = m * glam::Vec4::new(0.0, 0.5, 0.0, 1.0);
+        assert!((far.x - 1.0).abs() < 1e-6 && (far.y + 1.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn error_statistics() {
+        let e = error_of(vec![0.0, 0.0, 0.3, 0.4], 1);
+        assert!((e.rmse - 0.25).abs() < 1e-6);
+        assert!((e.max - 0.4).abs() < 1e-6);
+    }
+}

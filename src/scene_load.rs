@@ -1,0 +1,476 @@
+//! From a scene description to entities: meshes are generated or read
+//! (OBJ), textures read, each once however many objects share it; every
+//! file is looked for beside the scene file, then in the asset folder. A
+//! file that cannot be read is reported and replaced (a fallback texture,
+//! a default material) or skipped (a broken OBJ), never a panic.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use glam::{EulerRot, Quat, Vec3, Vec4};
+use hecs::{Entity, World};
+use lueur_core::scene_file::{CubeUvDesc, MeshDesc, SceneDesc, TexturesDesc};
+use lueur_core::systems::Resources;
+use lueur_core::{
+    Camera, Light, LightRig, Material, Mesh, Model, Spot, Terrain, TextureId, TextureSet,
+    TextureSlot, Transform,
+};
+use lueur_gl::Renderer;
+use lueur_mesh::{CubeUv, MeshData, ObjMaterial};
+
+/// The entities of a loaded scene that the viewer drives.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SceneEntities {
+    /// The entity SPACE and left drags turn, if any.
+    pub model: Option<Entity>,
+    /// The lights, in order.
+    pub lights: Vec<Entity>,
+    /// The terrain, if any.
+    pub terrain: Option<Entity>,
+}
+
+/// Triangles above which loading a model prints its progress.
+const BIG_MODEL_TRIANGLES: usize = 1_000_000;
+
+struct Loader<'a> {
+    renderer: &'a mut Renderer,
+    dirs: Vec<PathBuf>,
+    messages: &'a mut Vec<String>,
+    meshes: HashMap<String, Vec<(Mesh, Option<ObjMaterial>)>>,
+    textures: HashMap<PathBuf, TextureId>,
+}
+
+fn rgb(c: [f32; 3]) -> Vec4 {
+    Vec4::new(c[0], c[1], c[2], 1.0)
+}
+
+fn material_of(m: &lueur_core::scene_file::MaterialDesc) -> Material {
+    Material {
+        emission: rgb(m.emission),
+        ambient: rgb(m.ambient),
+        diffuse: rgb(m.diffuse),
+        specular: rgb(m.specular),
+        shininess: m.shininess,
+    }
+}
+
+fn obj_material(m: &ObjMaterial) -> Material {
+    Material {
+        emission: Vec4::new(0.0, 0.0, 0.0, 1.0),
+        ambient: rgb(m.ambient),
+        diffuse: rgb(m.diffuse),
+        specular: rgb(m.specular),
+        shininess: m.shininess,
+    }
+}
+
+/// A saturated colour of hue `h` in [0, 1) (for grid cells).
+fn hue(h: f32) -> [f32; 3] {
+    let k = |n: f32| {
+        let k = (n + h * 6.0) % 6.0;
+        1.0 - k.min(4.0 - k).clamp(0.0, 1.0)
+    };
+    [k(5.0), k(3.0), k(1.0)]
+}
+
+impl Loader<'_> {
+    fn find(&self, file: &str) -> Result<PathBuf, String> {
+        let p = Path::new(file);
+        if p.is_absolute() && p.exists() {
+            return Ok(p.to_path_buf());
+        }
+        let tried: Vec<PathBuf> = if p.is_absolute() {
+            // A path from another machine: try its file name here.
+            let name = p.file_name().map(PathBuf::from).unwrap_or_default();
+            self.dirs.iter().map(|d| d.join(&name)).collect()
+        } else {
+            self.dirs.iter().map(|d| d.join(p)).collect()
+        };
+        tried.iter().find(|t| t.is_file()).cloned().ok_or_else(|| {
+            let places: Vec<String> = tried.iter().map(|t| t.display().to_string()).collect();
+            format!("{file}: not found (looked for {})", places.join(", "))
+        })
+    }
+
+    fn texture(&mut self, file: &str, heightmap: bool) -> Result<TextureId, String> {
+        let path = match self.find(file) {
+            Ok(p) => p,
+            Err(e) => {
+                self.messages
+                    .push(format!("{e}; showing the fallback texture"));
+                return self.renderer.add_texture(&lueur_mesh::fallback_texture());
+            }
+        };
+        if let Some(id) = self.textures.get(&path) {
+            return Ok(*id);
+        }
+        let data = match lueur_mesh::load_texture(&path) {
+            Ok(d) => d,
+            Err(e) => {
+                self.messages
+                    .push(format!("{e}; showing the fallback texture"));
+                lueur_mesh::fallback_texture()
+            }
+        };
+        let id = if heightmap {
+            self.renderer.add_heightmap(&data)?
+        } else {
+            self.renderer.add_texture(&data)?
+        };
+        self.textures.insert(path, id);
+        Ok(id)
+    }
+
+    fn texture_set(&mut self, t: &TexturesDesc) -> Result<TextureSet, String> {
+        let mut slot = |file: &Option<String>| -> Result<Option<TextureSlot>, String> {
+            file.as_deref()
+                .map(|f| {
+                    self.texture(f, false)
+                        .map(|id| TextureSlot { id, number: 1 })
+                })
+                .transpose()
+        };
+        Ok(TextureSet {
+            color: slot(&t.color)?,
+            normal: slot(&t.normal)?,
+            night: slot(&t.night)?,
+            discard_dark: t.discard_dark,
+            slide_per_sec: t.slide_per_sec,
+            slide_offset: 0.0,
+        })
+    }
+
+    fn mesh(&mut self, desc: &MeshDesc) -> Result<Vec<(Mesh, Option<ObjMaterial>)>, String> {
+        let key = format!("{desc:?}");
+        if let Some(m) = self.meshes.get(&key) {
+            return Ok(m.clone());
+        }
+        let parts: Vec<(MeshData, Option<ObjMaterial>)> = match desc {
+            MeshDesc::Cube { uv } => vec![(
+                lueur_mesh::cube(match uv {
+                    CubeUvDesc::Whole => CubeUv::Whole,
+                    CubeUvDesc::WorldMap => CubeUv::WorldMap,
+                }),
+                None,
+            )],
+            MeshDesc::Sphere {
+                radius,
+                slices,
+                stacks,
+            } => vec![(lueur_mesh::sphere(*radius, *slices, *stacks), None)],
+            MeshDesc::Torus {
+                major_radius,
+                minor_radius,
+                major_segments,
+                minor_segments,
+            } => vec![(
+                lueur_mesh::torus(
+                    *major_radius,
+                    *minor_radius,
+                    *major_segments,
+                    *minor_segments,
+                ),
+                None,
+            )],
+            MeshDesc::Cylinder {
+                radius,
+                height,
+                slices,
+                stacks,
+            } => vec![(
+                lueur_mesh::cylinder(*radius, *height, *slices, *stacks),
+                None,
+            )],
+            MeshDesc::Cone {
+                radius,
+                height,
+                slices,
+                stacks,
+            } => vec![(lueur_mesh::cone(*radius, *height, *slices, *stacks), None)],
+            MeshDesc::Teapot { subdivisions } => vec![(lueur_mesh::teapot(*subdivisions), None)],
+            MeshDesc::Plane {
+                half_size,
+                divisions,
+            } => vec![(lueur_mesh::plane(*half_size, *divisions), None)],
+            MeshDesc::Obj { path, fit } => self.obj(path, *fit)?,
+        };
+        let mut out = Vec::with_capacity(parts.len());
+        for (data, material) in parts {
+            out.push((self.renderer.add_mesh(&data)?, material));
+        }
+        self.meshes.insert(key, out.clone());
+        Ok(out)
+    }
+
+    fn obj(
+        &mut self,
+        file: &str,
+        fit: Option<f32>,
+    ) -> Result<Vec<(MeshData, Option<ObjMaterial>)>, String> {
+        let path = match self.find(file) {
+            Ok(p) => p,
+            Err(e) => {
+                self.messages.push(format!("{e}; the object is left out"));
+                return Ok(Vec::new());
+            }
+        };
+        let size_mb = std::fs::metadata(&path).map_or(0.0, |m| m.len() as f64 / 1e6);
+        let start = Instant::now();
+        if size_mb > 20.0 {
+            let m = format!("loading {} ({size_mb:.0} MB)…", path.display());
+            eprintln!("viewer: {m}");
+            self.messages.push(m);
+        }
+        let model = match lueur_mesh::load_obj(&path) {
+            Ok(m) => m,
+            Err(e) => {
+                self.messages.push(format!("{e}; the object is left out"));
+                return Ok(Vec::new());
+            }
+        };
+        self.messages.extend(model.warnings.iter().cloned());
+        let triangles: usize = model.meshes.iter().map(|m| m.data.triangle_count()).sum();
+        if triangles >= BIG_MODEL_TRIANGLES || size_mb > 20.0 {
+            let m = format!(
+                "loaded {}: {triangles} triangles in {:.1} s",
+                path.display(),
+                start.elapsed().as_secs_f64()
+            );
+            eprintln!("viewer: {m}");
+            self.messages.push(m);
+        }
+        let mut parts: Vec<(MeshData, Option<ObjMaterial>)> = model
+            .meshes
+            .into_iter()
+            .map(|m| (m.data, m.material))
+            .collect();
+        if let Some(radius) = fit {
+            fit_meshes(&mut parts, radius);
+        }
+        Ok(parts)
+    }
+}
+
+/// Centres the parts together and scales them so the half diagonal of
+/// their bounding box is `radius`.
+fn fit_meshes(parts: &mut [(MeshData, Option<ObjMaterial>)], radius: f32) {
+    let (mut lo, mut hi) = (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY));
+    for (m, _) in parts.iter() {
+        let (a, b) = m.bounds();
+        lo = lo.min(Vec3::from(a));
+        hi = hi.max(Vec3::from(b));
+    }
+    let half = (hi - lo).length() * 0.5;
+    if !half.is_finite() || half <= 0.0 {
+        return;
+    }
+    let (centre, k) = ((lo + hi) * 0.5, radius / half);
+    for (m, _) in parts.iter_mut() {
+        for p in &mut m.positions {
+            *p = ((Vec3::from(*p) - centre) * k).to_array();
+        }
+    }
+}
+
+fn transform(position: [f32; 3], rotation_deg: [f32; 3], scale: [f32; 3]) -> Transform {
+    let [x, y, z] = rotation_deg.map(f32::to_radians);
+    Transform {
+        translation: Vec3::from(position),
+        rotation: Quat::from_euler(EulerRot::XYZ, x, y, z),
+        scale: Vec3::from(scale),
+    }
+}
+
+/// Spawns `desc` into `world`, sets the camera and the modes, and uploads
+/// what it needs. Files are looked for in `dirs`, in order.
+pub fn load_scene(
+    world: &mut World,
+    res: &mut Resources,
+    renderer: &mut Renderer,
+    desc: &SceneDesc,
+    dirs: Vec<PathBuf>,
+    messages: &mut Vec<String>,
+) -> Result<SceneEntities, String> {
+    let mut l = Loader {
+        renderer,
+        dirs,
+        messages,
+        meshes: HashMap::new(),
+        textures: HashMap::new(),
+    };
+    let c = &desc.camera;
+    res.camera = Camera {
+        theta_deg: c.theta_deg,
+        phi_deg: c.phi_deg,
+        distance: c.distance,
+        target: Vec3::from(c.target),
+        fovy_deg: c.fovy_deg,
+        near: c.near,
+        far: c.far,
+        ..Camera::default()
+    };
+    res.light_model.ambient = rgb(desc.light_model.ambient);
+    res.light_model.two_side = desc.light_model.two_side;
+    desc.modes.apply(&mut res.settings)?;
+
+    let mut entities = SceneEntities::default();
+    for light in &desc.lights {
+        let home = Vec3::from(light.position);
+        let spot_dir = light
+            .spot
+            .as_ref()
+            .map_or(Vec3::NEG_Z, |s| Vec3::from(s.direction));
+        let [kc, kl, kq] = light.attenuation;
+        let components = (
+            Light {
+                ambient: rgb(light.ambient),
+                diffuse: rgb(light.diffuse),
+                specular: rgb(light.specular),
+                position: home.extend(1.0),
+                constant_attenuation: kc,
+                linear_attenuation: kl,
+                quadratic_attenuation: kq,
+            },
+            LightRig {
+                home,
+                home_spot_direction: spot_dir,
+                initial: home,
+                initial_spot_direction: spot_dir,
+                orbit_rad: 0.0,
+                orbit_rad_per_sec: light.orbit_rad_per_sec,
+            },
+        );
+        let e = world.spawn(components);
+        if let Some(s) = &light.spot {
+            let _ = world.insert_one(
+                e,
+                Spot {
+                    direction: spot_dir,
+                    exponent: s.exponent,
+                    angle_deg: s.angle_deg,
+                },
+            );
+        }
+        entities.lights.push(e);
+    }
+
+    let materials: HashMap<&str, Material> = desc
+        .materials
+        .iter()
+        .map(|(k, v)| (k.as_str(), material_of(v)))
+        .collect();
+    for o in &desc.objects {
+        let named = o
+            .material
+            .as_deref()
+            .and_then(|m| materials.get(m))
+            .copied();
+        let textures = o.textures.as_ref().map(|t| l.texture_set(t)).transpose()?;
+        for (mesh, obj_mat) in l.mesh(&o.mesh)? {
+            let material = named
+                .or(obj_mat.as_ref().map(obj_material))
+                .unwrap_or_default();
+            let t = transform(o.position, o.rotation_deg, o.scale.axes());
+            let e = world.spawn((mesh, t, material));
+            if let Some(ts) = textures {
+                let _ = world.insert_one(e, ts);
+            }
+            if let Some(speed) = o.spin_rad_per_sec {
+                let _ = world.insert_one(
+                    e,
+                    Model {
+                        user_rotation: t.rotation,
+                        spin_rad: 0.0,
+                        spin_rad_per_sec: speed,
+                        scale: t.scale,
+                    },
+                );
+                entities.model.get_or_insert(e);
+            }
+        }
+    }
+
+    for g in &desc.grids {
+        let mut meshes = Vec::with_capacity(g.meshes.len());
+        for m in &g.meshes {
+            meshes.push(l.mesh(m)?.first().map(|(m, _)| *m));
+        }
+        let [nx, ny, nz] = g.count;
+        let total = (nx * ny * nz).max(1);
+        let extent = Vec3::new(nx as f32 - 1.0, ny as f32 - 1.0, nz as f32 - 1.0) * g.spacing * 0.5;
+        let mut cells = Vec::with_capacity(total as usize);
+        let mut i = 0u32;
+        for z in 0..nz {
+            for y in 0..ny {
+                for x in 0..nx {
+                    let Some(mesh) = meshes[i as usize % meshes.len()] else {
+                        i += 1;
+                        continue;
+                    };
+                    let p = Vec3::new(x as f32, y as f32, z as f32) * g.spacing - extent
+                        + Vec3::from(g.center);
+                    let c = hue(i as f32 / total as f32);
+                    let material = Material {
+                        diffuse: Vec4::new(c[0], c[1], c[2], 1.0),
+                        ambient: Vec4::new(c[0], c[1], c[2], 1.0) * 0.3,
+                        shininess: 20.0 + (i % 7) as f32 * 15.0,
+                        ..Material::default()
+                    };
+                    let angle = (i as f32 * 0.618_034).fract() * std::f32::consts::TAU;
+                    let t = Transform {
+                        translation: p,
+                        rotation: Quat::from_rotation_y(angle),
+                        scale: Vec3::from(g.scale.axes()),
+                    };
+                    cells.push((mesh, t, material));
+                    i += 1;
+                }
+            }
+        }
+        world.spawn_batch(cells);
+    }
+
+    if let Some(t) = &desc.terrain {
+        let heightmap = l.texture(&t.heightmap, true)?;
+        let color = t
+            .color
+            .as_deref()
+            .map(|f| l.texture(f, false))
+            .transpose()?;
+        let e = world.spawn((
+            Terrain {
+                half_size: t.half_size,
+                patches: t.patches,
+                height_scale: t.height_scale,
+                heightmap,
+                distance_lod: t.distance_lod,
+            },
+            Transform::default(),
+            Material::default(),
+            TextureSet {
+                color: color.map(|id| TextureSlot { id, number: 1 }),
+                ..TextureSet::default()
+            },
+        ));
+        entities.terrain = Some(e);
+    }
+    Ok(entities)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hues_are_saturated_colours() {
+        assert_eq!(hue(0.0), [1.0, 0.0, 0.0]);
+        let g = hue(1.0 / 3.0);
+        assert!(g[1] > 0.99 && g[0] < 0.01 && g[2] < 0.01, "{g:?}");
+        for i in 0..100 {
+            let c = hue(i as f32 / 100.0);
+            assert!(c.iter().all(|v| (0.0..=1.0).contains(v)));
+            assert!(c.iter().cloned().fold(0.0, f32::max) > 0.99);
+        }
+    }
+}

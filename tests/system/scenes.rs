@@ -1,0 +1,357 @@
+//! Scenes that declare what they need: every example scene loads and
+//! renders headless without a warning; a scene pays only for what it
+//! declares (its number of lights in the block and the loop, no spot,
+//! texture or terrain code or binding when it has none) yet draws the same
+//! picture as the spec's uniform-driven program; scene errors name the
+//! file, line and column; user OBJ models load with computed normals, a
+//! fallback material and clear messages, big ones with a progress message.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use lueur::app::{App, AppOptions, SceneSource};
+use lueur_gl::ShaderMode;
+
+use crate::support::*;
+use crate::viewer_cli::run_viewer;
+
+pub const SCENES: &[&str] = &["earth", "spots", "terrain", "gallery", "stress"];
+
+fn scene_path(name: &str) -> PathBuf {
+    lueur::assets::default_assets_dir()
+        .join("scenes")
+        .join(format!("{name}.ron"))
+}
+
+fn scene_app(ctx: &lueur_gl::Headless, source: SceneSource) -> App {
+    let options = AppOptions {
+        scene: Some(source),
+        ..AppOptions::default()
+    };
+    App::new(Arc::clone(&ctx.gl), &options).expect("the scene loads")
+}
+
+fn drawn_fraction(px: &[u8]) -> f64 {
+    let n = px
+        .chunks_exact(4)
+        .filter(|p| p[..3].iter().any(|&c| c.abs_diff(51) > 3))
+        .count();
+    n as f64 / (px.len() / 4) as f64
+}
+
+#[test]
+fn every_example_scene_loads_and_renders_without_a_warning() {
+    let ctx = context();
+    for name in SCENES {
+        let mut app = scene_app(&ctx, SceneSource::File(scene_path(name)));
+        assert!(app.messages.is_empty(), "{name}: {:?}", app.messages);
+        app.step(0.016);
+        let px = render_rgba8(&mut app, 160, 100);
+        let f = drawn_fraction(&px);
+        assert!(
+            f > 0.1,
+            "{name}: only {:.1} % of the picture is drawn",
+            f * 100.0
+        );
+        assert!(
+            app.renderer.last_error().is_none(),
+            "{name}: {:?}",
+            app.renderer.last_error()
+        );
+    }
+}
+
+#[test]
+fn a_scene_pays_only_for_what_it_declares() {
+    let ctx = context();
+    // The Earth: one light, a colour and a night texture, no spot, no
+    // normal map, no terrain.
+    let mut app = scene_app(&ctx, SceneSource::File(scene_path("earth")));
+    let _ = render_rgba8(&mut app, 64, 64);
+    assert_eq!(app.frame.light_count, 1);
+    let features = app.renderer.mesh_program_features();
+    assert!(!features.is_empty());
+    for f in &features {
+        let f = f.expect("a scene's programs are specialised");
+        assert!(!f.spot && !f.normal_texture && !f.tangents, "{f:?}");
+        assert!(f.color_texture && f.night_texture, "{f:?}");
+    }
+    assert!(!app.renderer.has_terrain_program());
+    assert_eq!(
+        app.renderer.block_sizes(1).expect("sizes").light_source,
+        5 * 16 + 32
+    );
+    assert_eq!(
+        app.renderer.block_sizes(1).expect("sizes").light_source,
+        5 * 16 + 32
+    );
+    // Colour and night textures: the one object binds two units.
+    assert_eq!(app.renderer.stats().texture_binds, 2);
+
+    // The stress scene: 10,000 objects, no textures at all.
+    let mut app = scene_app(&ctx, SceneSource::File(scene_path("stress")));
+    let _ = render_rgba8(&mut app, 64, 64);
+    assert_eq!(app.frame.draws.len(), 10_000);
+    assert_eq!(app.renderer.stats().texture_binds, 0);
+    assert_eq!(
+        app.renderer.stats().uniform_writes,
+        3,
+        "one write per uniform buffer per frame"
+    );
+    assert!(
+        app.renderer
+            .mesh_program_features()
+            .iter()
+            .all(|f| f.is_some_and(|f| !f.color_texture && !f.spot))
+    );
+}
+
+#[test]
+fn specialised_and_uniform_programs_draw_the_same_picture() {
+    let ctx = context();
+    for name in ["gallery", "spots", "earth", "terrain"] {
+        let mut app = scene_app(&ctx, SceneSource::File(scene_path(name)));
+        app.step(0.0);
+        app.renderer.mode = ShaderMode::Specialized;
+        let special = render_rgba8(&mut app, 200, 120);
+        app.renderer.mode = ShaderMode::Uniform;
+        let uniform = render_rgba8(&mut app, 200, 120);
+        let worst = special
+            .iter()
+            .zip(&uniform)
+            .map(|(a, b)| a.abs_diff(*b))
+            .max()
+            .unwrap_or(0);
+        assert!(worst <= 1, "{name}: the two programs differ by {worst}/255");
+        assert!(drawn_fraction(&special) > 0.1);
+    }
+    // And the TP, in both modes, through a few of its states.
+    let mut app = tp_app(&ctx);
+    for keys in ["", "p", "t e", "y d r", "m m t", "9"] {
+        for e in lueur_core::commands::parse_input_sequence(keys).unwrap() {
+            app.push_input(e);
+        }
+        app.step(0.0);
+        app.renderer.mode = ShaderMode::Specialized;
+        let special = render_rgba8(&mut app, 160, 120);
+        app.renderer.mode = ShaderMode::Uniform;
+        let uniform = render_rgba8(&mut app, 160, 120);
+        let worst = special
+            .iter()
+            .zip(&uniform)
+            .map(|(a, b)| a.abs_diff(*b))
+            .max()
+            .unwrap_or(0);
+        assert!(
+            worst <= 1,
+            "TP `{keys}`: the two programs differ by {worst}/255"
+        );
+    }
+}
+
+#[test]
+fn the_split_view_shows_both_spot_styles_side_by_side() {
+    let ctx = context();
+    let mut app = scene_app(&ctx, SceneSource::File(scene_path("spots")));
+    app.step(0.0);
+    let (w, h) = (320u32, 160u32);
+    let px = render_rgba8(&mut app, w, h);
+    let half = |x0: u32| -> Vec<u8> {
+        (0..h)
+            .flat_map(|y| (x0..x0 + w / 2).flat_map(move |x| [(y * w + x) as usize]))
+            .flat_map(|i| px[i * 4..i * 4 + 3].to_vec())
+            .collect()
+    };
+    let (left, right) = (half(0), half(w / 2));
+    assert!(drawn_fraction_rgb(&left) > 0.3 && drawn_fraction_rgb(&right) > 0.3);
+    // The Direct3D half spreads the same light wider: more lit pixels.
+    let lit = |v: &[u8]| {
+        v.chunks_exact(3)
+            .filter(|p| p.iter().map(|&c| c as u32).sum::<u32>() > 200)
+            .count()
+    };
+    assert!(
+        lit(&right) > lit(&left),
+        "Direct3D half {} lit pixels, OpenGL half {}",
+        lit(&right),
+        lit(&left)
+    );
+}
+
+fn drawn_fraction_rgb(px: &[u8]) -> f64 {
+    let n = px
+        .chunks_exact(3)
+        .filter(|p| p.iter().any(|&c| c.abs_diff(51) > 3))
+        .count();
+    n as f64 / (px.len() / 3) as f64
+}
+
+fn temp_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("lueur-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn scene_errors_name_the_file_line_and_column() {
+    let dir = temp_dir("bad-scene");
+    let bad = dir.join("bad.ron");
+    std::fs::write(
+        &bad,
+        "(\n    lights: [\n        (positon: (0, 0, 0)),\n    ],\n)\n",
+    )
+    .unwrap();
+    let out = run_viewer(&[
+        "--headless",
+        "--scene",
+        bad.to_str().unwrap(),
+        "--out",
+        dir.join("x.png").to_str().unwrap(),
+    ]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("bad.ron:3:"), "{err}");
+    assert!(err.contains("positon"), "{err}");
+    assert!(!err.contains("panicked"));
+
+    std::fs::write(
+        &bad,
+        "(objects: [(mesh: Cube(), material: Some(\"gold\"))])",
+    )
+    .unwrap();
+    let out = run_viewer(&[
+        "--headless",
+        "--scene",
+        bad.to_str().unwrap(),
+        "--out",
+        dir.join("x.png").to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("objects[0]") && err.contains("gold"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+fn write_obj(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn user_models_load_with_normals_fallbacks_and_clear_messages() {
+    let ctx = context();
+    let dir = temp_dir("objs");
+    // No normals, no texture coordinates, a missing MTL.
+    let obj = write_obj(
+        &dir,
+        "pyramid.obj",
+        "mtllib missing.mtl\nv 0 1 0\nv -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nusemtl stone\nf 1 3 2\nf 1 4 3\nf 1 5 4\nf 1 2 5\nf 2 3 4 5\n",
+    );
+    let mut app = scene_app(&ctx, SceneSource::Obj(obj));
+    let all = app.messages.join("\n");
+    assert!(all.contains("missing.mtl"), "{all}");
+    app.res.settings.show_axes = false;
+    app.step(0.0);
+    let frame = render_aov(&mut app, 128, 128, lueur_gl::ColorFormat::Rgba8);
+    let covered: Vec<usize> = frame.covered().collect();
+    assert!(
+        covered.len() > 1_000,
+        "the fitted model covers {} pixels",
+        covered.len()
+    );
+    for &i in &covered {
+        let n = frame.normal[i];
+        let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        assert!((len - 1.0).abs() < 1e-3, "normal {n:?}");
+    }
+    // The default material, lit like the TP model.
+    let reference = phong_reference(&frame, &lighting(&app, 0));
+    let c = compare(
+        "obj-pyramid",
+        128,
+        128,
+        &frame.color,
+        &reference,
+        TWO_STEPS,
+        MAX_BAD_FRACTION,
+    );
+    assert!(c.good_fraction() >= 1.0 - MAX_BAD_FRACTION, "{c:?}");
+
+    // A texture path from another machine, and an MTL that exists.
+    std::fs::write(dir.join("box.mtl"), "newmtl red\nKd 0.9 0.1 0.1\nKa 0.2 0 0\nKs 0.5 0.5 0.5\nNs 30\nmap_Kd /home/someone/else/wall.png\n").unwrap();
+    let obj = write_obj(
+        &dir,
+        "box.obj",
+        "mtllib box.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl red\nf 1/1 2/2 3/3 4/4\n",
+    );
+    let app = scene_app(&ctx, SceneSource::Obj(obj));
+    let all = app.messages.join("\n");
+    assert!(all.contains("wall.png"), "{all}");
+    let material = app
+        .world
+        .query::<&lueur_core::Material>()
+        .iter()
+        .next()
+        .copied()
+        .unwrap();
+    assert!((material.diffuse.x - 0.9).abs() < 1e-6 && (material.shininess - 30.0).abs() < 1e-6);
+
+    // A broken OBJ: a message, no object, no panic.
+    let obj = write_obj(&dir, "broken.obj", "v 0 0 0\nv 1 0 0\nf 1 2 99\n");
+    let app = scene_app(&ctx, SceneSource::Obj(obj));
+    assert!(
+        app.messages.iter().any(|m| m.contains("broken.obj")),
+        "{:?}",
+        app.messages
+    );
+    assert_eq!(app.world.query::<&lueur_core::Mesh>().iter().count(), 0);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn a_model_of_a_million_triangles_loads_with_a_progress_message() {
+    let ctx = context();
+    let dir = temp_dir("big-obj");
+    let (nx, nz) = (708usize, 708usize);
+    let mut text = String::with_capacity(40 * 1024 * 1024);
+    for z in 0..=nz {
+        for x in 0..=nx {
+            let h = ((x as f32 * 0.05).sin() * (z as f32 * 0.05).cos()) * 3.0;
+            text.push_str(&format!("v {x} {h:.3} {z}\n"));
+        }
+    }
+    let at = |x: usize, z: usize| z * (nx + 1) + x + 1;
+    for z in 0..nz {
+        for x in 0..nx {
+            text.push_str(&format!(
+                "f {} {} {}\nf {} {} {}\n",
+                at(x, z),
+                at(x, z + 1),
+                at(x + 1, z + 1),
+                at(x, z),
+                at(x + 1, z + 1),
+                at(x + 1, z)
+            ));
+        }
+    }
+    let obj = write_obj(&dir, "terrain.obj", &text);
+    drop(text);
+    let mut app = scene_app(&ctx, SceneSource::Obj(obj));
+    let triangles = 2 * nx * nz;
+    assert!(triangles >= 1_000_000);
+    assert!(
+        app.messages
+            .iter()
+            .any(|m| m.contains(&format!("{triangles} triangles"))),
+        "{:?}",
+        app.messages
+    );
+    app.step(0.0);
+    let px = render_rgba8(&mut app, 96, 96);
+    assert!(drawn_fraction(&px) > 0.1);
+    let _ = std::fs::remove_dir_all(dir);
+}
