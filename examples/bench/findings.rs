@@ -80,11 +80,7 @@ fn density(rows: &[Row], s: &mut String) {
         } else {
             "so on this machine Gouraud with a dense mesh is the cheaper way to a given error"
         };
-        let _ = write!(
-            s,
-            "Gouraud vs Phong: {}; {verdict}. ",
-            parts.join("; ")
-        );
+        let _ = write!(s, "Gouraud vs Phong: {}; {verdict}. ", parts.join("; "));
     }
 }
 

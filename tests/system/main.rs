@@ -6,6 +6,7 @@
 
 mod bump_spots;
 mod docs;
+mod extremes;
 mod illumination;
 mod layout;
 mod reload;

@@ -76,27 +76,19 @@ fn keys_typed_in_a_real_window_change_the_picture() {
         eprintln!("skipped: LUEUR_SKIP_WINDOW_TEST is set");
         return;
     }
-    let n = (20..200)
-        .find(|n| !Path::new(&format!("/tmp/.X{n}-lock")).exists())
-        .expect("a free display number");
-    let display = format!(":{n}");
-    let xvfb = Command::new("Xvfb")
-        .args([
-            display.as_str(),
-            "-screen",
-            "0",
-            "800x600x24",
-            "-nolisten",
-            "tcp",
-        ])
-        .stdout(Stdio::null())
+    // Xvfb picks a free display itself and writes its number once it is ready.
+    let mut xvfb = Command::new("Xvfb")
+        .args(["-displayfd", "1", "-screen", "0", "800x600x24", "-nolisten", "tcp"])
+        .stdout(Stdio::piped())
         .stderr(Stdio::null())
         .spawn()
         .expect("Xvfb is installed (apt-get install xvfb), or set LUEUR_SKIP_WINDOW_TEST=1");
+    let mut line = String::new();
+    let stdout = xvfb.stdout.take().expect("Xvfb's stdout");
+    std::io::BufRead::read_line(&mut std::io::BufReader::new(stdout), &mut line).expect("Xvfb reports its display");
     let _xvfb = Killed(xvfb);
-    wait_for("Xvfb", Duration::from_secs(30), || {
-        Path::new(&format!("/tmp/.X11-unix/X{n}")).exists()
-    });
+    let display = format!(":{}", line.trim());
+    assert!(display.len() > 1, "Xvfb did not start");
 
     let dir = std::env::temp_dir().join(format!("lueur-window-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
@@ -106,12 +98,15 @@ fn keys_typed_in_a_real_window_change_the_picture() {
         .current_dir(&dir)
         .env("DISPLAY", &display)
         .stdout(Stdio::null())
-        .stderr(Stdio::piped())
+        .stderr(Stdio::null())
         .spawn()
         .expect("the viewer starts");
     let mut viewer = Killed(viewer);
     let mut window = String::new();
     wait_for("the viewer's window", Duration::from_secs(120), || {
+        if let Ok(Some(status)) = viewer.0.try_wait() {
+            panic!("the viewer exited before opening its window: {status}");
+        }
         window = xdotool(&display, &["search", "--name", "^lueur$"])
             .lines()
             .next()
