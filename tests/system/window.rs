@@ -78,14 +78,23 @@ fn keys_typed_in_a_real_window_change_the_picture() {
     }
     // Xvfb picks a free display itself and writes its number once it is ready.
     let mut xvfb = Command::new("Xvfb")
-        .args(["-displayfd", "1", "-screen", "0", "800x600x24", "-nolisten", "tcp"])
+        .args([
+            "-displayfd",
+            "1",
+            "-screen",
+            "0",
+            "800x600x24",
+            "-nolisten",
+            "tcp",
+        ])
         .stdout(Stdio::piped())
         .stderr(Stdio::null())
         .spawn()
         .expect("Xvfb is installed (apt-get install xvfb), or set LUEUR_SKIP_WINDOW_TEST=1");
     let mut line = String::new();
     let stdout = xvfb.stdout.take().expect("Xvfb's stdout");
-    std::io::BufRead::read_line(&mut std::io::BufReader::new(stdout), &mut line).expect("Xvfb reports its display");
+    std::io::BufRead::read_line(&mut std::io::BufReader::new(stdout), &mut line)
+        .expect("Xvfb reports its display");
     let _xvfb = Killed(xvfb);
     let display = format!(":{}", line.trim());
     assert!(display.len() > 1, "Xvfb did not start");
