@@ -426,3 +426,55 @@ fn a_light_on_or_inside_the_surface_and_a_mid_grey_normal_texel_are_finite() {
         render_extreme(&mut app, &format!("extreme-mid-grey-{}", mode.label()));
     }
 }
+
+#[test]
+fn colour_and_normal_textures_together_match_the_reference() {
+    // E12: any colour texture with any normal map: the lit, bumped colour
+    // times the texel.
+    let ctx = context();
+    let mut app = tp_app(&ctx);
+    app.res.settings.model = ModelKind::Teapot;
+    app.res.settings.illumination = Illumination::Phong;
+    for (color, normal) in [
+        (
+            lueur_core::settings::ColorTexture::Wall,
+            NormalTexture::Wall,
+        ),
+        (
+            lueur_core::settings::ColorTexture::Metal,
+            NormalTexture::Circuit,
+        ),
+        (
+            lueur_core::settings::ColorTexture::Mosaic,
+            NormalTexture::Stone,
+        ),
+    ] {
+        app.res.settings.color_texture = color;
+        app.res.settings.normal_texture = normal;
+        app.step(0.0);
+        let frame = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba8);
+        let bumped = bump_reference(&frame, &lighting(&app, 0), BumpMode::Simplified);
+        let reference: Vec<Option<[f32; 4]>> = bumped
+            .iter()
+            .zip(&frame.texel_color)
+            .map(|(b, t)| {
+                b.filter(|_| t[3] > 0.5)
+                    .map(|b| [b[0] * t[0], b[1] * t[1], b[2] * t[2], 1.0])
+            })
+            .collect();
+        let name = format!("colour-and-bump-{}-{}", color.label(), normal.label());
+        let c = compare(
+            &name,
+            SIZE,
+            SIZE,
+            &frame.color,
+            &reference,
+            TWO_STEPS,
+            MAX_BAD_FRACTION,
+        );
+        assert!(
+            c.compared > 3_000 && c.good_fraction() >= 1.0 - MAX_BAD_FRACTION,
+            "{name}: {c:?}"
+        );
+    }
+}

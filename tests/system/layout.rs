@@ -45,3 +45,21 @@ fn tp_block_sizes_are_the_full_std140_sizes() {
         (272, 80, 32, 64)
     );
 }
+
+#[test]
+fn every_frame_uploads_the_full_blocks_in_one_write_per_buffer() {
+    let ctx = context();
+    let mut app = tp_app(&ctx);
+    let _ = crate::support::render_rgba8(&mut app, 32, 32);
+    let stats = app.renderer.stats();
+    let sizes = app.renderer.block_sizes(3).expect("block sizes");
+    // LightSource and LightModel whole, and at least one draw's
+    // FrontMaterial and varsUnif.
+    let least = sizes.light_source + sizes.light_model + sizes.material + sizes.vars;
+    assert!(
+        stats.uniform_bytes >= least,
+        "{} bytes written, the blocks need {least}",
+        stats.uniform_bytes
+    );
+    assert_eq!(stats.uniform_writes, 3);
+}

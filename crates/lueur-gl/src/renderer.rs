@@ -728,6 +728,7 @@ impl Renderer {
             self.scratch[at..at + std::mem::size_of::<GpuVarsUnif>()]
                 .copy_from_slice(bytemuck::bytes_of(v));
         }
+        bytes += self.scratch.len();
         // SAFETY: as above; the bindings below address ranges inside this buffer.
         unsafe {
             gl.bind_buffer(glow::UNIFORM_BUFFER, Some(self.draw_buffer));
