@@ -78,19 +78,7 @@ fn every_normal_map_with_every_light_kind_matches_the_cpu_reference() {
                     style.label(),
                     specular.label()
                 );
-                let c = compare(
-                    &name,
-                    SIZE,
-                    SIZE,
-                    &frame.color,
-                    &reference,
-                    TWO_STEPS,
-                    MAX_BAD_FRACTION,
-                );
-                assert!(
-                    c.compared > 5_000 && c.good_fraction() >= 1.0 - MAX_BAD_FRACTION,
-                    "{name}: {c:?}"
-                );
+                let c = assert_matches(&name, SIZE, &frame.color, &reference, 5_000);
                 let sampled = frame
                     .covered()
                     .filter(|&i| frame.texel_normal[i][3] > 0.5)
@@ -122,19 +110,8 @@ fn tangent_space_bump_matches_its_reference_and_differs_from_the_simplification(
         let frame = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba8);
         let l = lighting(&app, 0);
         let name = format!("bump-tangent-{}", model.label());
-        let c = compare(
-            &name,
-            SIZE,
-            SIZE,
-            &frame.color,
-            &bump_reference(&frame, &l, BumpMode::TangentSpace),
-            TWO_STEPS,
-            MAX_BAD_FRACTION,
-        );
-        assert!(
-            c.compared > 3_000 && c.good_fraction() >= 1.0 - MAX_BAD_FRACTION,
-            "{name}: {c:?}"
-        );
+        let tangent = bump_reference(&frame, &l, BumpMode::TangentSpace);
+        assert_matches(&name, SIZE, &frame.color, &tangent, 3_000);
         let simplified = bump_reference(&frame, &l, BumpMode::Simplified);
         let c = compare(
             &format!("{name}-vs-simplified"),
@@ -277,16 +254,14 @@ fn the_cone_edge_is_where_the_formula_puts_it_hard_for_opengl_soft_for_direct3d(
             }
         }
         // And the whole picture matches the reference.
-        let c = compare(
+        let reference = phong_reference(&frame, &lighting(&app, 0));
+        assert_matches(
             &format!("cone-{name}"),
             SIZE,
-            SIZE,
             &frame.color,
-            &phong_reference(&frame, &lighting(&app, 0)),
-            TWO_STEPS,
-            MAX_BAD_FRACTION,
+            &reference,
+            5_000,
         );
-        assert!(c.good_fraction() >= 1.0 - MAX_BAD_FRACTION, "{name}: {c:?}");
     }
 }
 
@@ -308,19 +283,7 @@ fn render_extreme(app: &mut lueur::App, name: &str) -> AovFrame {
             "{name}: the CPU reference gives {e:?}"
         );
     }
-    let c = compare(
-        name,
-        SIZE,
-        SIZE,
-        &frame.color,
-        &reference,
-        TWO_STEPS,
-        MAX_BAD_FRACTION,
-    );
-    assert!(
-        c.compared > 1_000 && c.good_fraction() >= 1.0 - MAX_BAD_FRACTION,
-        "{name}: {c:?}"
-    );
+    assert_matches(name, SIZE, &frame.color, &reference, 1_000);
     frame
 }
 
@@ -454,27 +417,8 @@ fn colour_and_normal_textures_together_match_the_reference() {
         app.step(0.0);
         let frame = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba8);
         let bumped = bump_reference(&frame, &lighting(&app, 0), BumpMode::Simplified);
-        let reference: Vec<Option<[f32; 4]>> = bumped
-            .iter()
-            .zip(&frame.texel_color)
-            .map(|(b, t)| {
-                b.filter(|_| t[3] > 0.5)
-                    .map(|b| [b[0] * t[0], b[1] * t[1], b[2] * t[2], 1.0])
-            })
-            .collect();
+        let reference = times_texel(&bumped, &frame);
         let name = format!("colour-and-bump-{}-{}", color.label(), normal.label());
-        let c = compare(
-            &name,
-            SIZE,
-            SIZE,
-            &frame.color,
-            &reference,
-            TWO_STEPS,
-            MAX_BAD_FRACTION,
-        );
-        assert!(
-            c.compared > 3_000 && c.good_fraction() >= 1.0 - MAX_BAD_FRACTION,
-            "{name}: {c:?}"
-        );
+        assert_matches(&name, SIZE, &frame.color, &reference, 3_000);
     }
 }

@@ -25,19 +25,7 @@ fn finite_in_unit_range(frame: &AovFrame, name: &str) {
 
 fn matches_reference(app: &lueur::App, frame: &AovFrame, name: &str) {
     let reference = phong_reference(frame, &lighting(app, 0));
-    let c = compare(
-        name,
-        SIZE,
-        SIZE,
-        &frame.color,
-        &reference,
-        TWO_STEPS,
-        MAX_BAD_FRACTION,
-    );
-    assert!(
-        c.compared > 500 && c.good_fraction() >= 1.0 - MAX_BAD_FRACTION,
-        "{name}: {c:?}"
-    );
+    assert_matches(name, SIZE, &frame.color, &reference, 500);
 }
 
 fn mean_covered(frame: &AovFrame) -> f32 {

@@ -30,21 +30,7 @@ fn phong_and_blinn_match_the_cpu_reference_on_every_model() {
             let frame = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba8);
             let reference = phong_reference(&frame, &lighting(&app, 0));
             let name = format!("phong-{}-{}", model.label(), specular.label());
-            let c = compare(
-                &name,
-                SIZE,
-                SIZE,
-                &frame.color,
-                &reference,
-                TWO_STEPS,
-                MAX_BAD_FRACTION,
-            );
-            assert!(
-                c.compared > 5_000,
-                "{name}: the model covers only {} pixels",
-                c.compared
-            );
-            assert!(c.good_fraction() >= 1.0 - MAX_BAD_FRACTION, "{name}: {c:?}");
+            assert_matches(&name, SIZE, &frame.color, &reference, 5_000);
         }
     }
 }

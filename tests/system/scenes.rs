@@ -270,16 +270,7 @@ fn user_models_load_with_normals_fallbacks_and_clear_messages() {
     }
     // The default material, lit like the TP model.
     let reference = phong_reference(&frame, &lighting(&app, 0));
-    let c = compare(
-        "obj-pyramid",
-        128,
-        128,
-        &frame.color,
-        &reference,
-        TWO_STEPS,
-        MAX_BAD_FRACTION,
-    );
-    assert!(c.good_fraction() >= 1.0 - MAX_BAD_FRACTION, "{c:?}");
+    assert_matches("obj-pyramid", 128, &frame.color, &reference, 1_000);
 
     // A texture path from another machine, and an MTL that exists.
     std::fs::write(dir.join("box.mtl"), "newmtl red\nKd 0.9 0.1 0.1\nKa 0.2 0 0\nKs 0.5 0.5 0.5\nNs 30\nmap_Kd /home/someone/else/wall.png\n").unwrap();

@@ -229,6 +229,44 @@ pub fn compare(
     c
 }
 
+/// Compares a square render with its reference at the lighting
+/// tolerance ([`TWO_STEPS`] on all but [`MAX_BAD_FRACTION`] of the
+/// pixels) and asserts that, and that at least `min_pixels` were compared.
+pub fn assert_matches(
+    name: &str,
+    size: u32,
+    actual: &[[f32; 4]],
+    reference: &[Option<[f32; 4]>],
+    min_pixels: usize,
+) -> Comparison {
+    let c = compare(
+        name,
+        size,
+        size,
+        actual,
+        reference,
+        TWO_STEPS,
+        MAX_BAD_FRACTION,
+    );
+    assert!(
+        c.compared > min_pixels && c.good_fraction() >= 1.0 - MAX_BAD_FRACTION,
+        "{name}: {c:?}"
+    );
+    c
+}
+
+/// `reference` times the colour texel the GPU sampled, where it sampled one.
+pub fn times_texel(reference: &[Option<[f32; 4]>], frame: &AovFrame) -> Vec<Option<[f32; 4]>> {
+    reference
+        .iter()
+        .zip(&frame.texel_color)
+        .map(|(r, t)| {
+            r.filter(|_| t[3] > 0.5)
+                .map(|r| [r[0] * t[0], r[1] * t[1], r[2] * t[2], 1.0])
+        })
+        .collect()
+}
+
 /// The CPU reference colour of every covered pixel of an AOV frame, for
 /// a Phong-lit, untextured draw.
 pub fn phong_reference(frame: &AovFrame, lighting: &Lighting) -> Vec<Option<[f32; 4]>> {

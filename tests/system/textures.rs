@@ -200,30 +200,9 @@ fn textures_modulate_the_lighting_in_phong_and_gouraud() {
         app.res.settings.color_texture = ColorTexture::Wall;
         app.step(0.0);
         let frame = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba8);
-        let l = lighting(&app, 0);
-        let reference: Vec<Option<[f32; 4]>> = (0..frame.color.len())
-            .map(|i| {
-                let (p, n, t) = (frame.position[i], frame.normal[i], frame.texel_color[i]);
-                (p[3] > 0.5 && t[3] > 0.5).then(|| {
-                    let lit = l.shade(Vec3::new(p[0], p[1], p[2]), Vec3::new(n[0], n[1], n[2]));
-                    [lit.x * t[0], lit.y * t[1], lit.z * t[2], 1.0]
-                })
-            })
-            .collect();
+        let reference = times_texel(&phong_reference(&frame, &lighting(&app, 0)), &frame);
         let name = format!("lit-texture-phong-{}", model.label());
-        let c = compare(
-            &name,
-            SIZE,
-            SIZE,
-            &frame.color,
-            &reference,
-            TWO_STEPS,
-            MAX_BAD_FRACTION,
-        );
-        assert!(
-            c.compared > 3_000 && c.good_fraction() >= 1.0 - MAX_BAD_FRACTION,
-            "{name}: {c:?}"
-        );
+        assert_matches(&name, SIZE, &frame.color, &reference, 3_000);
 
         // Gouraud: the textured picture is the untextured one times the texel.
         app.res.settings.illumination = Illumination::Gouraud;
