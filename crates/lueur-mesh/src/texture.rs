@@ -15,6 +15,11 @@ use image::{ImageError, ImageFormat, ImageReader, Limits};
 /// Largest accepted width or height, in pixels.
 pub const MAX_TEXTURE_SIDE: u32 = 16384;
 
+/// Largest accepted image, in pixels (8192², 256 MB once decoded to
+/// RGBA8): a small corrupt file may declare a huge image, and decoding it
+/// would take seconds and hundreds of megabytes before failing.
+pub const MAX_TEXTURE_PIXELS: u64 = 8192 * 8192;
+
 /// An RGBA8 image, rows bottom-up: row 0 is the bottom of the picture
 /// (v ≈ 0), so that v = 1 is its top, as OpenGL expects.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -80,7 +85,7 @@ pub enum TextureError {
     /// A side exceeds [`MAX_TEXTURE_SIDE`], or decoding would need more
     /// memory than such an image.
     #[error(
-        "texture {name}: the image is {width}×{height}; at most {MAX_TEXTURE_SIDE} pixels on a side (and the memory that takes) are accepted"
+        "texture {name}: the image is {width}×{height}; at most {MAX_TEXTURE_SIDE} pixels on a side and {MAX_TEXTURE_PIXELS} pixels in all are accepted"
     )]
     TooLarge {
         /// The file.
@@ -140,7 +145,7 @@ pub fn decode_texture(bytes: &[u8], name: &str) -> Result<TextureData, TextureEr
     let mut limits = Limits::default();
     limits.max_image_width = Some(MAX_TEXTURE_SIDE);
     limits.max_image_height = Some(MAX_TEXTURE_SIDE);
-    limits.max_alloc = Some(u64::from(MAX_TEXTURE_SIDE).pow(2) * 8);
+    limits.max_alloc = Some(MAX_TEXTURE_PIXELS * 8);
     reader.limits(limits);
     let image = reader.decode().map_err(|error| match error {
         ImageError::Unsupported(e) => TextureError::UnsupportedFormat {
@@ -186,7 +191,10 @@ fn check_dimensions(name: &str, width: u32, height: u32) -> Result<(), TextureEr
             width,
             height,
         })
-    } else if width > MAX_TEXTURE_SIDE || height > MAX_TEXTURE_SIDE {
+    } else if width > MAX_TEXTURE_SIDE
+        || height > MAX_TEXTURE_SIDE
+        || u64::from(width) * u64::from(height) > MAX_TEXTURE_PIXELS
+    {
         Err(TextureError::TooLarge {
             name,
             width,
@@ -502,6 +510,10 @@ mod tests {
             "{error}"
         );
         assert!(error.to_string().contains("wide.png"));
+        // Both sides in range, but 101 million pixels: refused from the
+        // header, before any decoding (the fuzzer's slow input).
+        let error = decode_texture(&png_with_size(8217, 12296), "huge.png").unwrap_err();
+        assert!(matches!(error, TextureError::TooLarge { width: 8217, .. }), "{error}");
     }
 
     #[test]
