@@ -4,7 +4,7 @@
 //! in a window; and how the frame cost scales with entities, resolution
 //! and lights.
 //!
-//! Run it (about 8 minutes on 2 cores with llvmpipe):
+//! Run it (5 to 10 minutes on 2 cores with llvmpipe):
 //!     cargo build --release --examples && cargo run --release --example bench -- --out bench/
 //! It writes `bench/results.md` (every table), `bench/results.csv` (one
 //! line per configuration), `bench/pareto.svg` (cost against error, one
@@ -12,7 +12,10 @@
 //! `<!-- bench:start -->` and `<!-- bench:end -->`. `--quick` is a smoke
 //! run of a minute (it leaves the README alone), `--frames N` sets the
 //! frames timed after warm-up (60), `--no-window` skips the viewer under
-//! Xvfb. The window numbers come from `target/release/examples/viewer`,
+//! Xvfb, `--no-profile` the `perf` samples of the budget states, `--only
+//! budgets,density` runs some sections and `--shaders DIR` measures another
+//! shader folder (both leave the README alone). The window numbers come
+//! from `target/release/examples/viewer`,
 //! which `cargo build --release --examples` builds. The pure functions
 //! are tested by `cargo test --example bench`.
 //!
@@ -226,7 +229,7 @@ impl Plan {
                 NormalTexture::ALL[1..].to_vec()
             },
             levels: pick(vec![1, 2, 4, 8, 16, 32, 64], vec![1, 8, 64]),
-            lod_levels: pick(vec![4, 8, 16, 32, 64], vec![16]),
+            lod_levels: pick(vec![4, 8, 16, 32], vec![16]),
             terrain_grid: if quick { 256 } else { 1024 },
             filter_scenes: if quick {
                 vec![("cube + checkerboard", "t t x", 5.0)]
@@ -234,7 +237,8 @@ impl Plan {
                 vec![
                     ("cube + checkerboard", "t t x", 5.0),
                     ("sphere + Earth", "m m t x", 5.0),
-                    ("far cube + checkerboard (scale 1.25)", "t t x", 1.25),
+                    ("far sphere + Earth (scale 1.25)", "m m t x", 1.25),
+                    ("far cube + metal (scale 1.25)", "t t t t x", 1.25),
                 ]
             },
             msaa_scenes: if quick {
@@ -277,6 +281,10 @@ impl Plan {
     /// Progress steps, in the order the sections take them.
     fn total(&self) -> u64 {
         let states = budget_states().len();
+        let textured = budget_states()
+            .iter()
+            .filter(|s| s.keys.split_whitespace().any(|k| k == "t"))
+            .count();
         let density = 3 * (1 + 2 * self.densities.len());
         let specular = self.exponents.len() * 5;
         let bump = self.bump_models.len() * self.maps.len() * 3;
@@ -284,7 +292,7 @@ impl Plan {
         let filter = self.filter_scenes.len() * (1 + TextureFilter::ALL.len());
         let msaa = self.msaa_scenes.len() * (1 + self.samples.len());
         let steps = [
-            ("budgets", 2 * states + 1),
+            ("budgets", 2 * states + 1 + 2 * textured),
             ("window", states),
             ("density", density),
             ("specular", specular),
@@ -444,6 +452,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         bail!("--only {bad}: expected some of {}", SECTIONS.join(", "));
     }
     let load_before = report::load_average();
+    let cpu_at_start = report::CpuTicks::now();
     let ctx = lueur_gl::create_headless(pref).context("headless OpenGL 4.5 context")?;
     let mut options = AppOptions::default();
     if let Some(dir) = &cli.shaders {
@@ -496,8 +505,13 @@ fn run(cli: Cli) -> anyhow::Result<()> {
     }
     b.progress.finish_and_clear();
 
-    let load = (load_before, report::load_average());
-    let machine = report::Machine::probe(&b.ctx.driver, b.plan.runs, started.elapsed(), load);
+    let machine = report::Machine::probe(
+        &b.ctx.driver,
+        b.plan.runs,
+        started.elapsed(),
+        load_before,
+        cpu_at_start,
+    );
     let summary = report::Report {
         machine: &machine,
         rows: &b.rows,
@@ -599,8 +613,13 @@ fn budgets(b: &mut Bench) -> anyhow::Result<()> {
             ..Row::new(Section::ShaderMode, state.name, "specialised")
         });
         b.tick(state.name);
+        if state.keys.split_whitespace().any(|k| k == "t") {
+            attribute_textures(b, &state, &t)?;
+        }
     }
-    b.app.renderer.mode = ShaderMode::Uniform;
+    // Everything after this runs in the renderer's default mode for this
+    // driver, as the viewer does.
+    b.app.renderer.mode = ShaderMode::for_driver(&b.ctx.driver);
 
     // The floor under every state: clear, axes, light markers, no model.
     set_state(&mut b.app, "")?;
@@ -615,6 +634,54 @@ fn budgets(b: &mut Bench) -> anyhow::Result<()> {
     });
     b.tick("floor");
     t.delete(&b.gl());
+    Ok(())
+}
+
+/// What a textured state's frame owes to its textures, in the
+/// renderer's default mode: the same state without the TP's discard of
+/// dark texels (a different picture: the holes close), and with linear
+/// instead of trilinear filtering. Measurements to explain a miss, not
+/// candidate fixes.
+fn attribute_textures(b: &mut Bench, state: &BudgetState, t: &Offscreen) -> anyhow::Result<()> {
+    b.app.renderer.mode = ShaderMode::for_driver(&b.ctx.driver);
+    let model = model_entity(&b.app)?;
+    let cases = [
+        (
+            "without the discard of dark texels",
+            false,
+            TextureFilter::Mipmapped,
+        ),
+        (
+            "linear instead of trilinear filtering",
+            true,
+            TextureFilter::Linear,
+        ),
+    ];
+    for (variant, discard, filter) in cases {
+        set_state(&mut b.app, &state.keys)?;
+        b.app.renderer.set_texture_filter(filter);
+        let set = b
+            .app
+            .world
+            .query_one_mut::<&mut lueur_core::TextureSet>(model)
+            .map_err(|e| anyhow::anyhow!("the TP model's textures: {e}"))?;
+        set.discard_dark = discard;
+        let cost = measure(&mut b.app, t, b.plan.runs);
+        b.rows.push(Row {
+            keys: state.keys.clone(),
+            size: SIZE,
+            cost: Some(cost),
+            ..Row::new(Section::Cause, state.name, variant)
+        });
+        b.tick(&format!("{} {variant}", state.name));
+    }
+    let set = b
+        .app
+        .world
+        .query_one_mut::<&mut lueur_core::TextureSet>(model)
+        .map_err(|e| anyhow::anyhow!("the TP model's textures: {e}"))?;
+    set.discard_dark = true;
+    b.app.renderer.set_texture_filter(TextureFilter::Mipmapped);
     Ok(())
 }
 
@@ -642,15 +709,19 @@ fn window(b: &mut Bench) -> anyhow::Result<()> {
         b.progress.inc(states.len() as u64);
         return Ok(());
     }
-    let stale = std::env::current_exe()
-        .and_then(|me| Ok((me.metadata()?.modified()?, viewer.metadata()?.modified()?)))
-        .is_ok_and(|(me, v)| v < me);
-    if stale {
-        b.notes.push(
-            "The viewer binary is older than the bench's: rebuild both with \
-             `cargo build --release --examples` before trusting the window column."
-                .into(),
-        );
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let sources = newest_source(&root.join("src"))
+        .max(newest_source(&root.join("crates")))
+        .max(newest_source(&root.join("examples").join("viewer.rs")));
+    let built = viewer.metadata().and_then(|m| m.modified()).ok();
+    if let (Some(src), Some(built)) = (sources, built) {
+        if src > built {
+            b.notes.push(
+                "The viewer binary is older than the sources: rebuild it with \
+                 `cargo build --release --examples` before trusting the window column."
+                    .into(),
+            );
+        }
     }
     let frames = b.plan.runs.warmup + b.plan.runs.frames + 1;
     let (w, h) = SIZE;
@@ -710,6 +781,24 @@ fn window(b: &mut Bench) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// The newest modification time of the Rust files under `path`, tests
+/// and benches left out (the viewer is not built from them).
+fn newest_source(path: &std::path::Path) -> Option<std::time::SystemTime> {
+    let meta = std::fs::metadata(path).ok()?;
+    if meta.is_file() {
+        let rust = path.extension().is_some_and(|e| e == "rs");
+        return rust.then(|| meta.modified().ok()).flatten();
+    }
+    std::fs::read_dir(path)
+        .ok()?
+        .filter_map(|e| e.ok())
+        .filter(|e| {
+            !["target", "tests", "benches", "fuzz"].contains(&&*e.file_name().to_string_lossy())
+        })
+        .filter_map(|e| newest_source(&e.path()))
+        .max()
+}
+
 /// Reads `frames: N  median: X ms  p95: Y ms …` from the viewer's stderr.
 fn parse_viewer_stats(text: &str) -> Option<WindowTime> {
     let line = text.lines().rev().find(|l| l.contains("median:"))?;
@@ -764,7 +853,7 @@ fn density(b: &mut Bench) -> anyhow::Result<()> {
                     size: SIZE,
                     cost: Some(cost),
                     error: Some(error),
-                    truth: "Phong, 1024 segments (teapot 128), 4×4 supersampled; interior pixels"
+                    truth: "Phong, 1024 segments (teapot 128), 4×4 supersampled; interior pixels off occlusion edges"
                         .into(),
                     triangles: Some(frame_triangles(&b.app)),
                     note: if model == ModelKind::Teapot {
@@ -853,7 +942,7 @@ fn specular(b: &mut Bench) -> anyhow::Result<()> {
                 error: Some(error),
                 value: Some(f64::from(exponent)),
                 note: "exponent used".into(),
-                truth: "Phong specular, 1024-segment sphere, 4×4 supersampled; interior pixels"
+                truth: "Phong specular, 1024-segment sphere, 4×4 supersampled; interior pixels off occlusion edges"
                     .into(),
                 ..Row::new(Section::Specular, model.label(), variant)
             });
@@ -1058,6 +1147,39 @@ fn tessellation(b: &mut Bench) -> anyhow::Result<()> {
             });
             b.tick(&format!("terrain {variant} {level}"));
         }
+    }
+    // Distance LOD at level 64 is probed, not swept: on llvmpipe one frame
+    // takes over a second, and 70 of them would be a tenth of the bench.
+    if !b.plan.lod_levels.contains(&64) && !b.plan.lod_levels.is_empty() {
+        let terrain = set_terrain(&mut b.app, true, lod_patches)?;
+        set_state(&mut b.app, "9 x")?;
+        b.app.res.settings.tess_inner = 64;
+        b.app.res.settings.tess_outer = 64;
+        let one = measure(
+            &mut b.app,
+            &t,
+            Runs {
+                warmup: 1,
+                frames: 1,
+            },
+        );
+        let (triangles, vertices) = b.app.renderer.capture_terrain(&b.app.frame)?;
+        let view = terrain::TerrainView {
+            half_size: terrain.half_size,
+            height_scale: terrain.height_scale,
+            eye: b.app.frame.eye,
+            fovy_deg: b.app.res.camera.fovy_deg,
+            viewport_height: h,
+        };
+        let e = terrain::height_error(&vertices, &map, view, b.plan.terrain_grid);
+        let grid = b.plan.terrain_grid * b.plan.terrain_grid;
+        b.notes.push(format!(
+            "Distance LOD at level 64 is left out of the sweep: it generates {triangles} triangles, \
+             one frame took {:.0} ms, and the transform-feedback capture covered {:.0} % of the \
+             terrain's height samples.",
+            one.frame_ms.median,
+            100.0 * (grid - e.uncovered) as f64 / grid as f64
+        ));
     }
     set_terrain(&mut b.app, false, 1)?;
     t.delete(&b.gl());

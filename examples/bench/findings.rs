@@ -14,74 +14,105 @@ fn pct(a: f64, b: f64) -> f64 {
     100.0 * (a - b) / b
 }
 
+/// The rows no cheaper row beats on error, cheapest first.
+fn front(mut points: Vec<&Row>) -> Vec<&Row> {
+    points.retain(|r| r.ms().is_finite() && r.rmse().is_finite());
+    points.sort_by(|a, b| a.ms().total_cmp(&b.ms()));
+    let mut best = f64::INFINITY;
+    points
+        .into_iter()
+        .filter(|r| {
+            let keep = r.rmse() < best;
+            best = best.min(r.rmse());
+            keep
+        })
+        .collect()
+}
+
 fn density(rows: &[Row], s: &mut String) {
     let mut parts = Vec::new();
-    let (mut compared, mut cheaper_phong) = (0, 0);
     let mut scenes: Vec<&str> = Vec::new();
     for r in of(rows, Section::Density) {
         if !scenes.contains(&r.scene.as_str()) {
             scenes.push(&r.scene);
         }
     }
+    let (mut gouraud_then_phong, mut phong_only, mut models) = (0, 0, 0);
     for scene in scenes {
-        let pick = |v: &str| -> Vec<&Row> {
-            let mut x: Vec<&Row> = of(rows, Section::Density)
-                .filter(|r| r.scene == scene && r.variant == v)
-                .collect();
-            x.sort_by(|a, b| a.param.total_cmp(&b.param));
-            x
-        };
-        let (g, p) = (pick("gouraud"), pick("phong"));
-        let (Some(g_best), Some(p_best)) = (g.last(), p.last()) else {
-            continue;
-        };
-        let unit = if g_best.note.contains("subdivisions") {
-            " subdivisions"
+        let f = front(
+            of(rows, Section::Density)
+                .filter(|r| r.scene == scene)
+                .collect(),
+        );
+        let Some(first) = f.first() else { continue };
+        let unit = if first.note.contains("subdivisions") {
+            "subdivisions"
         } else {
-            " segments"
+            "segments"
         };
-        compared += 1;
-        match p.iter().find(|r| r.rmse() <= g_best.rmse()) {
-            Some(m) => {
-                cheaper_phong += usize::from(m.ms() < g_best.ms());
-                parts.push(format!(
-                "on the {scene}, Phong at {}{unit} (RMSE {:.4}, {:.2} ms) is already as close to the truth as Gouraud at {}{unit} (RMSE {:.4}, {:.2} ms)",
-                m.param,
-                m.rmse(),
-                m.ms(),
-                g_best.param,
-                g_best.rmse(),
-                g_best.ms()
-            ))
+        // Runs of the same shading along the front.
+        let mut runs: Vec<Vec<&Row>> = Vec::new();
+        for r in f {
+            match runs.last_mut() {
+                Some(run) if run[0].variant == r.variant => run.push(r),
+                _ => runs.push(vec![r]),
             }
-            None => parts.push(format!(
-                "on the {scene}, Gouraud at {}{unit} (RMSE {:.4}) stays ahead of Phong at any density measured (best {:.4})",
-                g_best.param,
-                g_best.rmse(),
-                p_best.rmse()
-            )),
         }
-        let ratio: Vec<f64> = g.iter().zip(&p).map(|(a, b)| b.ms() / a.ms()).collect();
-        if let (Some(lo), Some(hi)) = (
-            ratio.iter().copied().reduce(f64::min),
-            ratio.iter().copied().reduce(f64::max),
-        ) {
-            parts.push(format!(
-                "Phong costs {lo:.1}–{hi:.1}× Gouraud's frame there"
-            ));
+        let text: Vec<String> = runs
+            .iter()
+            .map(|run| {
+                let (a, b) = (run[0], run[run.len() - 1]);
+                let name = if a.variant == "gouraud" {
+                    "Gouraud"
+                } else {
+                    "Phong"
+                };
+                if run.len() == 1 {
+                    format!(
+                        "{name} at {} {unit} ({:.1} ms, RMSE {:.4})",
+                        a.param,
+                        a.ms(),
+                        a.rmse()
+                    )
+                } else {
+                    format!(
+                        "{name} at {}–{} {unit} ({:.1}–{:.1} ms, RMSE {:.4}–{:.4})",
+                        a.param,
+                        b.param,
+                        a.ms(),
+                        b.ms(),
+                        a.rmse(),
+                        b.rmse()
+                    )
+                }
+            })
+            .collect();
+        models += 1;
+        let kinds: Vec<&str> = runs.iter().map(|r| r[0].variant.as_str()).collect();
+        if kinds == ["gouraud", "phong"] {
+            gouraud_then_phong += 1;
         }
+        if kinds == ["phong"] {
+            phong_only += 1;
+        }
+        parts.push(format!("on the {scene}, {}", text.join(", then ")));
     }
-    if !parts.is_empty() {
-        let verdict = if cheaper_phong == compared && compared > 0 {
-            "so per-fragment lighting is the better buy on every model: density fixes \
-             Gouraud's highlights only slowly, and Phong's remaining error is the silhouette"
-        } else if cheaper_phong > 0 {
-            "so per-fragment lighting is the better buy on some models, not all"
-        } else {
-            "so on this machine Gouraud with a dense mesh is the cheaper way to a given error"
-        };
-        let _ = write!(s, "Gouraud vs Phong: {}; {verdict}. ", parts.join("; "));
+    if parts.is_empty() {
+        return;
     }
+    let verdict = if gouraud_then_phong == models {
+        "so on this rasteriser a denser Gouraud mesh is the cheaper way to moderate \
+         accuracy, and per-fragment lighting is worth its cost only for the last factor"
+    } else if phong_only == models {
+        "so per-fragment lighting is the better buy at every cost"
+    } else {
+        "so which shading is the better buy depends on the model and the accuracy wanted"
+    };
+    let _ = write!(
+        s,
+        "Gouraud vs Phong, the cheapest way to each error (the Pareto front): {}; {verdict}. ",
+        parts.join("; ")
+    );
 }
 
 fn specular(rows: &[Row], s: &mut String) {
@@ -250,40 +281,64 @@ fn tessellation(rows: &[Row], s: &mut String) {
 
 fn filtering(rows: &[Row], s: &mut String) {
     let mut parts = Vec::new();
-    let mut scenes: Vec<&str> = Vec::new();
+    let mut scenes: Vec<(&str, f64)> = Vec::new();
     for r in of(rows, Section::Filtering) {
-        if !scenes.contains(&r.scene.as_str()) {
-            scenes.push(&r.scene);
+        if !scenes.iter().any(|(n, _)| *n == r.scene) {
+            scenes.push((&r.scene, r.param));
         }
     }
-    for scene in scenes {
+    let (mut near_mip, mut far_mip, mut near, mut far) = (0, 0, 0, 0);
+    let mut extra: Vec<f64> = Vec::new();
+    for &(scene, scale) in &scenes {
         let pick =
             |v: &str| of(rows, Section::Filtering).find(|r| r.scene == scene && r.variant == v);
-        if let (Some(n), Some(l), Some(m)) = (pick("nearest"), pick("linear"), pick("mipmapped")) {
-            parts.push(format!(
-                "{scene}: nearest {:.4} / linear {:.4} / trilinear {:.4} RMSE at {:.2} / {:.2} / {:.2} ms",
-                n.rmse(),
-                l.rmse(),
-                m.rmse(),
-                n.ms(),
-                l.ms(),
-                m.ms()
-            ));
+        let (Some(n), Some(l), Some(m)) = (pick("nearest"), pick("linear"), pick("mipmapped"))
+        else {
+            continue;
+        };
+        parts.push(format!(
+            "{scene}: nearest / linear / trilinear {:.4} / {:.4} / {:.4}",
+            n.rmse(),
+            l.rmse(),
+            m.rmse()
+        ));
+        extra.push(pct(m.ms(), l.ms()));
+        let mip_best = m.rmse() < n.rmse().min(l.rmse());
+        if scale < f64::from(lueur_core::scene::MODEL_SCALE) {
+            far += 1;
+            far_mip += usize::from(mip_best);
+        } else {
+            near += 1;
+            near_mip += usize::from(mip_best);
         }
     }
-    if !parts.is_empty() {
-        let _ = write!(
-            s,
-            "Texture filtering against a supersampled truth ({}): the best filter is \
-             the one the minification asks for, and trilinear over-blurs where the \
-             texture is not minified. ",
-            parts.join("; ")
-        );
+    if parts.is_empty() {
+        return;
     }
+    let verdict = if far > 0 && far_mip == far && near_mip == 0 {
+        "trilinear filtering pays off only where the texture is minified (the far \
+         models); close up it over-blurs, and linear is both cheaper and closer"
+    } else if far_mip + near_mip == far + near {
+        "trilinear filtering is the closest everywhere measured"
+    } else if far_mip + near_mip == 0 {
+        "trilinear filtering is never the closest here: the TP's textures are seen \
+         close to 1:1, where its blur costs more accuracy than it saves from aliasing"
+    } else {
+        "which filter is closest depends on the scene"
+    };
+    let _ = write!(
+        s,
+        "Texture filtering, RMSE against a supersampled truth ({}): {verdict}; \
+         trilinear costs {:+.0} to {:+.0} % against linear. ",
+        parts.join("; "),
+        extra.iter().copied().fold(f64::INFINITY, f64::min),
+        extra.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+    );
 }
 
 fn msaa(rows: &[Row], s: &mut String) {
     let mut parts = Vec::new();
+    let mut worst = 0.0f64;
     let mut scenes: Vec<&str> = Vec::new();
     for r in of(rows, Section::Msaa) {
         if !scenes.contains(&r.scene.as_str()) {
@@ -293,6 +348,7 @@ fn msaa(rows: &[Row], s: &mut String) {
     for scene in scenes {
         let pick = |v: &str| of(rows, Section::Msaa).find(|r| r.scene == scene && r.variant == v);
         if let (Some(off), Some(x4)) = (pick("off"), pick("4×")) {
+            worst = worst.max(pct(x4.ms(), off.ms()));
             parts.push(format!(
                 "{scene} {:+.0} % time for RMSE {:.4} → {:.4}",
                 pct(x4.ms(), off.ms()),
@@ -302,12 +358,13 @@ fn msaa(rows: &[Row], s: &mut String) {
         }
     }
     if !parts.is_empty() {
-        let _ = write!(
-            s,
-            "MSAA 4× on a software rasteriser: {}; it only helps the edges (footprint \
-             RMSE), so it is worth it for stills and teaching pictures, not for frame rate. ",
-            parts.join("; ")
-        );
+        let verdict = if worst < 25.0 {
+            "cheap enough to leave on"
+        } else {
+            "it only helps the edges, so on a software rasteriser it is worth it for \
+             stills and teaching pictures, not for frame rate"
+        };
+        let _ = write!(s, "MSAA 4×: {}; {verdict}. ", parts.join("; "));
     }
 }
 
@@ -328,12 +385,15 @@ fn shaders(rows: &[Row], s: &mut String) {
         savings.iter().copied().fold(f64::INFINITY, f64::min),
         savings.iter().copied().fold(f64::NEG_INFINITY, f64::max),
     );
+    let gaining = savings.iter().filter(|&&v| v > 10.0).count();
     let _ = write!(
         s,
         "Specialised shaders draw the same picture as the spec's uniform branching \
-         (at most {steps:.0} 8-bit step apart over every budget state) and take \
-         {lo:.0} to {hi:.0} % off the frame: on a software rasteriser a branch on a \
-         uniform is not free, both sides of it run. "
+         (at most {steps:.0} 8-bit step apart over every budget state) and take up to \
+         {hi:.0} % off the frame ({gaining} of {} states gain more than 10 %, the least \
+         {lo:.0} %): on a software rasteriser a branch on a uniform is not free, both \
+         sides of it run. ",
+        savings.len()
     );
 }
 
@@ -368,10 +428,82 @@ fn budgets(
     let _ = write!(
         s,
         "Budgets: {headless} of {n} states are within budget headless with the spec's \
-         uniform branching, {spec} of {n} with specialised shaders, and {window} of {n} \
-         in the window, which runs the renderer's default on this driver, {default}",
+         uniform branching, {spec} of {n} with specialised shaders (the renderer's \
+         default on this driver is {default})",
         n = states.len()
     );
+    if states.iter().any(|r| r.window.is_some()) {
+        let _ = write!(s, ", {window} of {n} in the window", n = states.len());
+    }
+    let chosen = |r: &Row| -> Option<Row> {
+        if specialised_default {
+            of(rows, Section::ShaderMode)
+                .find(|x| x.scene == r.scene)
+                .cloned()
+        } else {
+            Some(r.clone())
+        }
+    };
+    let missed: Vec<Row> = states
+        .iter()
+        .filter_map(|r| chosen(r))
+        .filter(|r| r.ms() > r.budget_ms.unwrap_or(f64::INFINITY))
+        .collect();
+    if !missed.is_empty() {
+        let names: Vec<String> = missed
+            .iter()
+            .map(|r| {
+                format!(
+                    "{} {:.1} ms for {:.1}",
+                    r.scene,
+                    r.ms(),
+                    r.budget_ms.unwrap_or(f64::NAN)
+                )
+            })
+            .collect();
+        let shares: Vec<f64> = missed
+            .iter()
+            .filter_map(|r| r.profile.map(|p| p.fragment))
+            .collect();
+        let _ = write!(s, "; still over in the default mode: {}", names.join(", "));
+        if let (Some(lo), Some(hi)) = (
+            shares.iter().copied().reduce(f64::min),
+            shares.iter().copied().reduce(f64::max),
+        ) {
+            let _ = write!(
+                s,
+                ", which spend {lo:.0}–{hi:.0} % of their CPU samples in llvmpipe's \
+                 fragment shaders"
+            );
+        }
+        let causes: Vec<(String, f64)> = missed
+            .iter()
+            .filter_map(|r| {
+                let d = of(rows, Section::Cause)
+                    .find(|x| x.scene == r.scene && x.variant.starts_with("without the discard"))?;
+                Some((
+                    format!("{} {:.1} ms without it", r.scene, d.ms()),
+                    (r.ms() - d.ms()) / r.ms(),
+                ))
+            })
+            .collect();
+        if !causes.is_empty() {
+            let share = causes.iter().map(|c| c.1).fold(0.0f64, f64::max);
+            let list: Vec<String> = causes.into_iter().map(|c| c.0).collect();
+            let _ = write!(
+                s,
+                "; {} of the textured states' time goes to the TP's discard of dark \
+                 texels, which lets the inside of the cube show through and so is part of \
+                 the picture ({})",
+                if share >= 0.25 {
+                    "a large share"
+                } else {
+                    "only a small part"
+                },
+                list.join(", ")
+            );
+        }
+    }
     if let Some(f) = floor {
         let _ = write!(
             s,

@@ -11,7 +11,7 @@ use std::time::Instant;
 use anyhow::Context as _;
 use glam::{Mat4, Vec3};
 use lueur::App;
-use lueur_gl::{ColorFormat, Offscreen, OffscreenSpec, Target};
+use lueur_gl::{Aov, ColorFormat, Offscreen, OffscreenSpec, Target};
 
 /// Seconds per simulated frame: nothing animates in the measured states,
 /// so the pictures of every timed frame are the same.
@@ -233,14 +233,27 @@ pub struct GroundTruth {
     pub coverage: Vec<u16>,
     /// Sub-samples per pixel.
     pub samples: u16,
+    /// Pixels on an occlusion edge: their sub-samples' depths spread over
+    /// more than [`EDGE_SLOPE`] pixel widths, as where the spout passes in
+    /// front of the teapot's body.
+    pub edge: Vec<bool>,
 }
 
+/// Depth spread, in pixel widths at the pixel's depth, above which a
+/// pixel's sub-samples are taken to straddle an occlusion edge (a smooth
+/// surface only spreads that much when seen within 7° of edge-on).
+pub const EDGE_SLOPE: f32 = 8.0;
+
 impl GroundTruth {
-    /// Pixels entirely inside the scene's objects: shading knobs are
-    /// compared there, so edge aliasing (the same for every variant) does
-    /// not swamp the shading error.
+    /// Pixels entirely inside the scene's objects and off their occlusion
+    /// edges: shading knobs are compared there, so edge aliasing (the same
+    /// for every variant) does not swamp the shading error.
     pub fn interior(&self) -> Vec<bool> {
-        self.coverage.iter().map(|&c| c == self.samples).collect()
+        self.coverage
+            .iter()
+            .zip(&self.edge)
+            .map(|(&c, &e)| c == self.samples && !e)
+            .collect()
     }
 
     /// Pixels the objects touch at all: edge antialiasing and texture
@@ -264,7 +277,8 @@ fn tile_matrix(tx: u32, ty: u32, n: u32) -> Mat4 {
 /// direction, as `factor²` tiles of `width × height` (the projection is
 /// narrowed to each tile, so memory stays that of one frame), and box
 /// filters it down. Uncovered sub-samples are found by clearing to −1
-/// (the lit shaders clamp to [0, 1]) and count as the background.
+/// (the lit shaders clamp to [0, 1]) and count as the background; the
+/// camera-space position of each sub-sample (an AOV) finds the edges.
 pub fn supersampled(
     app: &mut App,
     width: u32,
@@ -272,7 +286,17 @@ pub fn supersampled(
     factor: u32,
 ) -> anyhow::Result<GroundTruth> {
     let gl = Arc::clone(app.renderer.gl());
-    let t = float_target(app, width, height).context("ground-truth target")?;
+    let spec = OffscreenSpec {
+        width,
+        height,
+        color: ColorFormat::Rgba32F,
+        aov: true,
+        samples: 0,
+    };
+    let t = Offscreen::new(&gl, spec)
+        .map_err(anyhow::Error::msg)
+        .context("ground-truth target")?;
+    let tan = (app.res.camera.fovy_deg.to_radians() * 0.5).tan();
     app.set_viewport(width, height);
     app.step(0.0);
     app.extract();
@@ -282,18 +306,26 @@ pub fn supersampled(
     let f = factor as usize;
     let mut sum = vec![[0.0f64; 3]; w * h];
     let mut coverage = vec![0u16; w * h];
+    let mut depth = vec![(f32::INFINITY, f32::NEG_INFINITY); w * h];
     for ty in 0..factor {
         for tx in 0..factor {
             app.frame.projection = tile_matrix(tx, ty, factor) * projection;
             app.frame.clear_color = [-1.0; 4];
             app.renderer.render(&app.frame, Target::Offscreen(&t));
             let px = t.read_color_f32(&gl);
+            let pos = t.read_aov(&gl, Aov::Position);
             for (j, row) in px.chunks_exact(w).enumerate() {
                 let y = (ty as usize * h + j) / f;
                 for (i, p) in row.iter().enumerate() {
                     let x = (tx as usize * w + i) / f;
                     let k = y * w + x;
                     let covered = p[3] >= 0.0;
+                    let q = pos[j * w + i];
+                    if q[3] > 0.5 {
+                        let (lo, hi) = &mut depth[k];
+                        *lo = lo.min(-q[2]);
+                        *hi = hi.max(-q[2]);
+                    }
                     let c = if covered {
                         [p[0], p[1], p[2]]
                     } else {
@@ -311,6 +343,13 @@ pub fn supersampled(
     app.frame.clear_color = clear;
     t.delete(&gl);
     let n = (f * f) as f64;
+    let edge = depth
+        .iter()
+        .map(|&(lo, hi)| {
+            let pixel = 2.0 * 0.5 * (lo + hi) * tan / height as f32;
+            hi > lo && hi - lo > EDGE_SLOPE * pixel
+        })
+        .collect();
     Ok(GroundTruth {
         picture: Picture {
             width,
@@ -319,6 +358,7 @@ pub fn supersampled(
         },
         coverage,
         samples: (f * f) as u16,
+        edge,
     })
 }
 

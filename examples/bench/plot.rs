@@ -25,6 +25,8 @@ struct Panel {
     title: &'static str,
     y_desc: &'static str,
     series: Vec<Series>,
+    /// Join each series' points (a sweep); otherwise points only.
+    lines: bool,
 }
 
 /// Which rows go in a panel, how they are grouped into lines (`series`)
@@ -73,6 +75,7 @@ fn panel(
         title,
         y_desc,
         series: out,
+        lines: true,
     }
 }
 
@@ -90,19 +93,22 @@ fn panels(rows: &[Row]) -> Vec<Panel> {
         panel(
             rows,
             Section::Specular,
-            "Phong vs Blinn specular, exponents 10 → 1000",
+            "Phong → Blinn same → Blinn matched exponent",
             "RMSE (linear RGB)",
-            |r| r.variant.clone(),
+            |r| format!("Phong exponent {}", r.param),
             |r| format!("{}", r.param),
         ),
-        panel(
-            rows,
-            Section::Bump,
-            "Bump: simplified vs tangent space",
-            "RMSE (linear RGB)",
-            |r| r.variant.clone(),
-            scene,
-        ),
+        Panel {
+            lines: false,
+            ..panel(
+                rows,
+                Section::Bump,
+                "Bump: simplified vs tangent space, 10 scenes",
+                "RMSE (linear RGB)",
+                |r| r.variant.clone(),
+                scene,
+            )
+        },
         panel(
             rows,
             Section::Tessellation,
@@ -171,9 +177,10 @@ fn draw(path: &Path, rows: &[Row]) -> DrawResult {
             .draw()?;
         for (i, s) in p.series.iter().enumerate() {
             let color = Palette99::pick(i).to_rgba();
+            let line = if p.lines { s.points.len() } else { 0 };
             chart
                 .draw_series(LineSeries::new(
-                    s.points.iter().map(|q| (q.x, q.y)),
+                    s.points.iter().take(line).map(|q| (q.x, q.y)),
                     color.stroke_width(1),
                 ))?
                 .label(s.name.clone())

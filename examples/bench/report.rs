@@ -43,8 +43,10 @@ pub struct Machine {
     pub runs: Runs,
     /// Wall time of the whole bench.
     pub elapsed: Duration,
-    /// One-minute load average before and after the run.
-    pub load: (f64, f64),
+    /// One-minute load average before the run.
+    pub load_before: f64,
+    /// Share of the CPU other processes took during the run.
+    pub others: f64,
 }
 
 /// The one-minute load average (0 where /proc has none).
@@ -53,6 +55,57 @@ pub fn load_average() -> f64 {
         .ok()
         .and_then(|s| s.split_whitespace().next()?.parse().ok())
         .unwrap_or(0.0)
+}
+
+/// CPU time used so far, in clock ticks: by the whole machine, and by
+/// this process with its waited-for children (the viewer, perf).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct CpuTicks {
+    machine_busy: u64,
+    own: u64,
+}
+
+impl CpuTicks {
+    /// Reads /proc (zeros where it is missing).
+    pub fn now() -> Self {
+        let stat = std::fs::read_to_string("/proc/stat").unwrap_or_default();
+        let machine_busy = stat
+            .lines()
+            .next()
+            .map(|l| {
+                // user nice system idle iowait irq softirq steal
+                let v: Vec<u64> = l
+                    .split_whitespace()
+                    .skip(1)
+                    .filter_map(|x| x.parse().ok())
+                    .collect();
+                [0, 1, 2, 5, 6, 7].iter().filter_map(|&i| v.get(i)).sum()
+            })
+            .unwrap_or(0);
+        let me = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
+        // Fields after the command name's closing parenthesis; utime,
+        // stime, cutime, cstime are the 14th to 17th fields overall.
+        let own = me
+            .rsplit_once(')')
+            .map(|(_, rest)| {
+                rest.split_whitespace()
+                    .skip(11)
+                    .take(4)
+                    .filter_map(|x| x.parse::<u64>().ok())
+                    .sum()
+            })
+            .unwrap_or(0);
+        Self { machine_busy, own }
+    }
+
+    /// Share of the machine's CPU that other processes used between
+    /// `start` and `self`, over `secs` seconds on `cores` cores.
+    pub fn others_since(self, start: Self, secs: f64, cores: usize) -> f64 {
+        const TICKS_PER_SEC: f64 = 100.0;
+        let busy = self.machine_busy.saturating_sub(start.machine_busy) as f64;
+        let own = self.own.saturating_sub(start.own) as f64;
+        ((busy - own) / (secs * TICKS_PER_SEC * cores.max(1) as f64)).clamp(0.0, 1.0)
+    }
 }
 
 fn civil_date(unix_secs: u64) -> String {
@@ -70,7 +123,13 @@ fn civil_date(unix_secs: u64) -> String {
 
 impl Machine {
     /// Reads /proc and the driver's strings.
-    pub fn probe(driver: &DriverInfo, runs: Runs, elapsed: Duration, load: (f64, f64)) -> Self {
+    pub fn probe(
+        driver: &DriverInfo,
+        runs: Runs,
+        elapsed: Duration,
+        load_before: f64,
+        cpu_at_start: CpuTicks,
+    ) -> Self {
         let read = |p: &str| std::fs::read_to_string(p).unwrap_or_default();
         let cpuinfo = read("/proc/cpuinfo");
         let cpu = cpuinfo
@@ -86,16 +145,19 @@ impl Machine {
         let now = std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)
             .map_or(0, |d| d.as_secs());
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+        let others = CpuTicks::now().others_since(cpu_at_start, elapsed.as_secs_f64(), cores);
         Self {
             cpu,
-            cores: std::thread::available_parallelism().map_or(1, |n| n.get()),
+            cores,
             memory_gib,
             gl: format!("{}, OpenGL {}", driver.renderer, driver.version),
             kernel: read("/proc/sys/kernel/osrelease").trim().to_string(),
             date: civil_date(now),
             runs,
             elapsed,
-            load,
+            load_before,
+            others,
         }
     }
 
@@ -104,7 +166,8 @@ impl Machine {
             "- CPU: {} ({} logical cores), {:.0} GiB, Linux {}\n\
              - GL: {}\n\
              - Run: {} (UTC), {} frames timed after {} of warm-up per configuration, \
-             the whole bench took {:.1} min; load average {:.2} before, {:.2} after\n",
+             the whole bench took {:.1} min; load average {:.2} before it, and other \
+             processes took {:.0} % of the CPU while it ran{}\n",
             self.cpu,
             self.cores,
             self.memory_gib,
@@ -114,8 +177,13 @@ impl Machine {
             self.runs.frames,
             self.runs.warmup,
             self.elapsed.as_secs_f64() / 60.0,
-            self.load.0,
-            self.load.1
+            self.load_before,
+            100.0 * self.others,
+            if self.others > 0.1 {
+                " (**the timings are inflated by that contention: rerun on a quiet machine**)"
+            } else {
+                ""
+            }
         )
     }
 }
@@ -137,7 +205,8 @@ pub fn csv(rows: &[Row]) -> String {
     let mut s = String::from(
         "section,scene,variant,param,width,height,keys,frames,median_ms,p25_ms,p75_ms,p95_ms,\
          max_ms,gpu_ms,systems_us,extract_us,upload_us,cpu_us,submit_us,draw_calls,triangles,\
-         budget_ms,window_median_ms,window_p95_ms,window_hud_median_ms,rmse,p99,max_error,pixels,truth,value,note\n",
+         budget_ms,window_median_ms,window_p95_ms,window_hud_median_ms,rmse,p99,max_error,pixels,truth,value,note,\
+         perf_fragment_pct,perf_raster_other_pct,perf_vertex_pct,perf_driver_pct,perf_lueur_pct\n",
     );
     for r in rows {
         let c = r.cost;
@@ -175,6 +244,11 @@ pub fn csv(rows: &[Row]) -> String {
             quote(&r.truth),
             opt(r.value),
             quote(&r.note),
+            opt(r.profile.map(|p| p.fragment)),
+            opt(r.profile.map(|p| p.raster_other)),
+            opt(r.profile.map(|p| p.vertex)),
+            opt(r.profile.map(|p| p.driver)),
+            opt(r.profile.map(|p| p.app)),
         ];
         s.push_str(&fields.join(","));
         s.push('\n');
@@ -348,6 +422,34 @@ impl Report<'_> {
             );
         }
         s
+    }
+
+    /// What the textured states owe to their textures.
+    fn cause_table(&self) -> String {
+        let mut s = String::from(
+            "| State | Default mode, ms | Without the discard of dark texels (a different picture), ms | Linear instead of trilinear filtering, ms |\n|---|---|---|---|\n",
+        );
+        let mut any = false;
+        for r in self.of(Section::Budget).filter(|r| r.budget_ms.is_some()) {
+            let pick = |v: &str| self.find(Section::Cause, &r.scene, v);
+            let (Some(d), Some(f)) = (
+                pick("without the discard of dark texels"),
+                pick("linear instead of trilinear filtering"),
+            ) else {
+                continue;
+            };
+            any = true;
+            let base = self.default_mode(r).ms();
+            let delta = |x: &Row| format!("{:.2} ({:+.2})", x.ms(), x.ms() - base);
+            let _ = writeln!(
+                s,
+                "| {} | {base:.2} | {} | {} |",
+                r.scene,
+                delta(d),
+                delta(f)
+            );
+        }
+        if any { s } else { String::new() }
     }
 
     fn cpu_lines(&self) -> String {
@@ -588,7 +690,13 @@ impl Report<'_> {
     }
 
     fn notes_md(&self) -> String {
-        self.notes.iter().map(|n| format!("- {n}\n")).collect()
+        let mut seen: Vec<&str> = Vec::new();
+        for n in self.notes {
+            if !seen.contains(&n.as_str()) {
+                seen.push(n);
+            }
+        }
+        seen.iter().map(|n| format!("- {n}\n")).collect()
     }
 
     /// Every table.
@@ -601,10 +709,23 @@ impl Report<'_> {
         }
         s.push_str("Generated by `cargo run --release --example bench`; see the header of `examples/bench.rs` for what is measured and how.\n\n");
         s.push_str(&self.machine.markdown());
+        let _ = writeln!(
+            s,
+            "- The knob and scaling sections run the renderer's default shaders on this driver: {}.",
+            if self.specialised_default {
+                "specialised variants"
+            } else {
+                "uniform branching"
+            }
+        );
         s.push_str(&self.notes_md());
         let sections = [
             ("Budgets (900×600, vsync off)", self.budget_table()),
             ("Where the time goes (headless)", self.breakdown_table()),
+            (
+                "What the textured states owe to their textures",
+                self.cause_table(),
+            ),
             ("CPU per frame", self.cpu_lines()),
             ("Gouraud vs Phong across mesh density", self.density_table()),
             ("Phong vs Blinn specular (TP sphere)", self.specular_table()),
@@ -649,7 +770,12 @@ impl Report<'_> {
         let dir = out.display().to_string();
         let dir = dir.trim_end_matches('/');
         let mut s = String::new();
-        s.push_str("Regenerated by `cargo run --release --example bench` (about 8 minutes here); every table is in ");
+        let _ = write!(
+            s,
+            "Regenerated by `cargo build --release --examples && cargo run --release --example bench` \
+             ({:.0} minutes on this machine); every table is in ",
+            self.machine.elapsed.as_secs_f64() / 60.0
+        );
         let _ = writeln!(
             s,
             "[`{dir}/results.md`]({dir}/results.md), every number in [`{dir}/results.csv`]({dir}/results.csv).\n"
@@ -732,6 +858,7 @@ mod tests {
         assert_eq!(civil_date(0), "1970-01-01");
         assert_eq!(civil_date(1_781_273_045), "2026-06-12");
         assert_eq!(quote("a,b"), "\"a,b\"");
-        assert_eq!(quote("say \"x\""), "say \"x\"");
+        assert_eq!(quote("say \"x\""), "\"say \"\"x\"\"\"");
+        assert_eq!(quote("plain"), "plain");
     }
 }

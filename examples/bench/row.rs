@@ -11,6 +11,9 @@ pub enum Section {
     Budget,
     /// The budget states with specialised shaders, against the uniform picture.
     ShaderMode,
+    /// A textured budget state with one texture cost taken away, to see
+    /// where its time goes.
+    Cause,
     /// Gouraud vs Phong across mesh density.
     Density,
     /// Phong vs Blinn specular.
@@ -39,6 +42,7 @@ impl Section {
         match self {
             Self::Budget => "budget",
             Self::ShaderMode => "shader-mode",
+            Self::Cause => "cause",
             Self::Density => "density",
             Self::Specular => "specular",
             Self::BlinnMatch => "blinn-match",

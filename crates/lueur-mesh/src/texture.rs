@@ -513,7 +513,10 @@ mod tests {
         // Both sides in range, but 101 million pixels: refused from the
         // header, before any decoding (the fuzzer's slow input).
         let error = decode_texture(&png_with_size(8217, 12296), "huge.png").unwrap_err();
-        assert!(matches!(error, TextureError::TooLarge { width: 8217, .. }), "{error}");
+        assert!(
+            matches!(error, TextureError::TooLarge { width: 8217, .. }),
+            "{error}"
+        );
     }
 
     #[test]
