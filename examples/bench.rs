@@ -649,12 +649,12 @@ fn attribute_textures(b: &mut Bench, state: &BudgetState, t: &Offscreen) -> anyh
         (
             "without the discard of dark texels",
             false,
-            TextureFilter::Mipmapped,
+            TextureFilter::default(),
         ),
         (
-            "linear instead of trilinear filtering",
+            "trilinear instead of linear filtering",
             true,
-            TextureFilter::Linear,
+            TextureFilter::Mipmapped,
         ),
     ];
     for (variant, discard, filter) in cases {
@@ -681,7 +681,7 @@ fn attribute_textures(b: &mut Bench, state: &BudgetState, t: &Offscreen) -> anyh
         .query_one_mut::<&mut lueur_core::TextureSet>(model)
         .map_err(|e| anyhow::anyhow!("the TP model's textures: {e}"))?;
     set.discard_dark = true;
-    b.app.renderer.set_texture_filter(TextureFilter::Mipmapped);
+    b.app.renderer.set_texture_filter(TextureFilter::default());
     Ok(())
 }
 
@@ -1194,13 +1194,13 @@ fn filtering(b: &mut Bench) -> anyhow::Result<()> {
     let (w, h) = SIZE;
     let t = target(&b.app, w, h, 0)?;
     for (scene, keys, scale) in b.plan.filter_scenes.clone() {
-        b.app.renderer.set_texture_filter(TextureFilter::Mipmapped);
+        b.app.renderer.set_texture_filter(TextureFilter::default());
         set_state(&mut b.app, keys)?;
         set_model_scale(&mut b.app, scale)?;
         let truth = supersampled(&mut b.app, w, h, SUPERSAMPLING)?;
         let mask = truth.footprint();
         b.tick(&format!("{scene} ground truth"));
-        for filter in TextureFilter::ALL {
+        for &filter in TextureFilter::ALL {
             b.app.renderer.set_texture_filter(filter);
             set_state(&mut b.app, keys)?;
             let cost = measure(&mut b.app, &t, b.plan.runs);
@@ -1217,7 +1217,7 @@ fn filtering(b: &mut Bench) -> anyhow::Result<()> {
             b.tick(&format!("{scene} {}", filter.label()));
         }
     }
-    b.app.renderer.set_texture_filter(TextureFilter::Mipmapped);
+    b.app.renderer.set_texture_filter(TextureFilter::default());
     set_model_scale(&mut b.app, lueur_core::scene::MODEL_SCALE)?;
     t.delete(&b.gl());
     Ok(())

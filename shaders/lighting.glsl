@@ -131,22 +131,27 @@ vec3 perpendiculaire(vec3 n)
     return normaliserOu(cross(n, aide), vec3(0.0, 0.0, 1.0));
 }
 
-// Appendix D.3. cos(delta) is clamped to [0, 1]: cos(radians(90)) is
-// -4e-8 in float, and pow of a negative base is undefined.
-float facteurSpot(float cosGamma)
+// The cone of Appendix D.3, the same for every light: x = cos(delta),
+// clamped to [0, 1] (cos(radians(90)) is -4e-8 in float, and pow of a
+// negative base is undefined), y = cos(theta_outer) = cos(delta)^(1.01 + c/2).
+vec2 cosinusCone()
 {
     float cosDelta = max(cos(radians(LightSource.spotAngleOuverture)), 0.0);
     float c = max(LightSource.spotExponent, 0.0);
+    float cosOuter = cosDelta > 0.0 ? pow(cosDelta, 1.01 + c / 2.0) : 0.0;
+    return vec2(cosDelta, cosOuter);
+}
+
+float facteurSpot(float cosGamma, vec2 cone)
+{
     if (UTILISE_DIRECT)
     {
-        float cosInner = cosDelta;
-        float cosOuter = cosDelta > 0.0 ? pow(cosDelta, 1.01 + c / 2.0) : 0.0;
-        if (cosInner - cosOuter < LUEUR_MIN_EDGE)
-            return cosGamma > cosInner ? 1.0 : 0.0;
-        return smoothstep(cosOuter, cosInner, cosGamma);
+        if (cone.x - cone.y < LUEUR_MIN_EDGE)
+            return cosGamma > cone.x ? 1.0 : 0.0;
+        return smoothstep(cone.y, cone.x, cosGamma);
     }
-    // Inside the cone cosGamma > cosDelta >= 0, so pow sees a positive base.
-    return cosGamma > cosDelta ? pow(cosGamma, c) : 0.0;
+    // Inside the cone cosGamma > cos(delta) >= 0, so pow sees a positive base.
+    return cosGamma > cone.x ? pow(cosGamma, max(LightSource.spotExponent, 0.0)) : 0.0;
 }
 
 // Never above 1: a light touching the surface cannot amplify to infinity.
@@ -157,9 +162,18 @@ float attenuation(float d)
                      + LightSource.quadraticAttenuation * d * d, 1.0);
 }
 
+// The camera-space direction of light j's spot, towards the light
+// (Appendix D.3), for the vertex shader to pass on: it depends on
+// uniforms only.
+vec3 directionSpot(int j)
+{
+    return normaliserOu(mat3(matrVisu) * -LightSource.spotDirection[j], vec3(0.0));
+}
+
 // Light j's contribution; lumiDir points from the surface to the light
-// (not normalised), N and O are unit vectors.
-vec4 calculerReflexion(int j, vec3 lumiDir, vec3 N, vec3 O)
+// (not normalised), N and O are unit vectors, D is directionSpot(j) and
+// cone is cosinusCone().
+vec4 calculerReflexion(int j, vec3 lumiDir, vec3 N, vec3 O, vec3 D, vec2 cone)
 {
     vec3 L = normaliserOu(lumiDir, vec3(0.0));
     vec4 coul = FrontMaterial.ambient * LightSource.ambient[j];
@@ -174,20 +188,16 @@ vec4 calculerReflexion(int j, vec3 lumiDir, vec3 N, vec3 O)
             coul += FrontMaterial.specular * LightSource.specular[j]
                     * pow(s, max(FrontMaterial.shininess, 0.0));
     }
-    float spot = 1.0;
-    if (UTILISE_SPOT)
-    {
-        vec3 D = normaliserOu(mat3(matrVisu) * -LightSource.spotDirection[j], vec3(0.0));
-        spot = facteurSpot(dot(L, D));
-    }
+    float spot = UTILISE_SPOT ? facteurSpot(dot(L, D), cone) : 1.0;
     return coul * (spot * attenuation(length(lumiDir)));
 }
 
-// The lit colour at camera-space pos; lumiDir[j] = light j - pos.
-vec4 eclairage(vec3 N, vec3 O, vec3 lumiDir[NB_LUMIERES])
+// The lit colour at camera-space pos; lumiDir[j] = light j - pos,
+// spotDir[j] = directionSpot(j), cone = cosinusCone().
+vec4 eclairage(vec3 N, vec3 O, vec3 lumiDir[NB_LUMIERES], vec3 spotDir[NB_LUMIERES], vec2 cone)
 {
     vec4 coul = FrontMaterial.emission + FrontMaterial.ambient * LightModel.ambient;
     for (int j = 0; j < NB_LUMIERES; j++)
-        coul += calculerReflexion(j, lumiDir[j], N, O);
+        coul += calculerReflexion(j, lumiDir[j], N, O, spotDir[j], cone);
     return clamp(coul, 0.0, 1.0);
 }

@@ -17,6 +17,8 @@ in Attribs {
     vec4 tangente;
     vec4 couleur;
     vec4 couleurDos;
+    flat vec3 spotDir[NB_LUMIERES];
+    flat vec2 cone;
 } AttribsIn;
 
 layout(location = 0) out vec4 FragColor;
@@ -53,9 +55,18 @@ void main()
     if (ITEXCOUL != 0)
     {
         texelCoul = texture(laTextureCoul, tc);
+        // A shader that may discard is shaded before its depth test, hidden
+        // fragments included; so a mesh whose dark texels are discarded is
+        // drawn twice: a depth pass that only discards, then the shading of
+        // the fragments it kept, without discard (LUEUR_APRES_PROFONDEUR).
+#ifndef LUEUR_APRES_PROFONDEUR
         if (JETER_FONCES && length(texelCoul.rgb) < 0.5)
             discard;
+#endif
     }
+#ifdef LUEUR_PASSE_PROFONDEUR
+    FragColor = texelCoul;
+#else
 
     bool dos = LightModel.twoSide && !gl_FrontFacing;
     vec3 N = normaliserOu(AttribsIn.normale, vec3(0.0, 0.0, 1.0));
@@ -77,7 +88,7 @@ void main()
             N = modifierNormale(N, texelNorm);
         }
         vec3 O = normaliserOu(AttribsIn.obsVec, vec3(0.0, 0.0, 1.0));
-        coul = eclairage(N, O, AttribsIn.lumiDir);
+        coul = eclairage(N, O, AttribsIn.lumiDir, AttribsIn.spotDir, AttribsIn.cone);
     }
     coul *= texelCoul;
     if (ITEXNUIT != 0)
@@ -98,5 +109,6 @@ void main()
     aovTexelNorm = vec4(texelNorm, ITEXNORM != 0 ? 1.0 : 0.0);
     aovTexelCoul = vec4(texelCoul.rgb, ITEXCOUL != 0 ? 1.0 : 0.0);
     aovTangent = AttribsIn.tangente;
+#endif
 #endif
 }

@@ -9,6 +9,10 @@ layout(location = 2) in vec3 Normal;
 layout(location = 8) in vec4 TexCoord;
 layout(location = 9) in vec4 Tangent; // xyz, w = handedness
 
+// The depth pass and the shading pass of a mesh with discarded texels
+// must put every fragment at the same depth (see main.frag).
+invariant gl_Position;
+
 out Attribs {
     vec3 pos;                   // camera space
     vec3 normale;               // camera space
@@ -18,6 +22,10 @@ out Attribs {
     vec4 tangente;              // camera space, w = handedness
     vec4 couleur;               // Gouraud, front face
     vec4 couleurDos;            // Gouraud, back face (twoSide)
+    // The spots depend on uniforms only: computed here once per vertex
+    // (as Appendix D.3 does), not once per fragment.
+    flat vec3 spotDir[NB_LUMIERES];
+    flat vec2 cone;
 } AttribsOut;
 
 void main()
@@ -33,14 +41,18 @@ void main()
         AttribsOut.lumiDir[j] = (matrVisu * LightSource.position[j]).xyz - pos;
     AttribsOut.texCoord = TexCoord.st;
     AttribsOut.tangente = vec4(mat3(matrVisu * matrModel) * Tangent.xyz, Tangent.w);
+    for (int j = 0; j < NB_LUMIERES; j++)
+        AttribsOut.spotDir[j] = UTILISE_SPOT ? directionSpot(j) : vec3(0.0);
+    AttribsOut.cone = UTILISE_SPOT ? cosinusCone() : vec2(0.0);
 
     if (TYPE_ILLUMINATION == 0)
     {
         vec3 N = normaliserOu(AttribsOut.normale, vec3(0.0, 0.0, 1.0));
         vec3 O = normaliserOu(-pos, vec3(0.0, 0.0, 1.0));
-        AttribsOut.couleur = eclairage(N, O, AttribsOut.lumiDir);
-        AttribsOut.couleurDos = LightModel.twoSide ? eclairage(-N, O, AttribsOut.lumiDir)
-                                                   : AttribsOut.couleur;
+        AttribsOut.couleur = eclairage(N, O, AttribsOut.lumiDir, AttribsOut.spotDir, AttribsOut.cone);
+        AttribsOut.couleurDos = LightModel.twoSide
+            ? eclairage(-N, O, AttribsOut.lumiDir, AttribsOut.spotDir, AttribsOut.cone)
+            : AttribsOut.couleur;
     }
     else
     {

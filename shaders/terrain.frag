@@ -33,9 +33,13 @@ void main()
         N = -N;
     vec3 O = normaliserOu(-AttribsIn.pos, vec3(0.0, 0.0, 1.0));
     vec3 lumiDir[NB_LUMIERES];
+    vec3 spotDir[NB_LUMIERES];
     for (int j = 0; j < NB_LUMIERES; j++)
+    {
         lumiDir[j] = (matrVisu * LightSource.position[j]).xyz - AttribsIn.pos;
-    vec4 coul = eclairage(N, O, lumiDir);
+        spotDir[j] = UTILISE_SPOT ? directionSpot(j) : vec3(0.0);
+    }
+    vec4 coul = eclairage(N, O, lumiDir, spotDir, UTILISE_SPOT ? cosinusCone() : vec2(0.0));
     if (ITEXCOUL != 0)
     {
         vec4 texel = texture(laTextureCoul, AttribsIn.texCoord - vec2(tempsGlissement, 0.0));

@@ -132,6 +132,7 @@ pub struct App {
     viewport: UVec2,
     shader_reloads: u32,
     split: Option<Command>,
+    applied_filter: lueur_core::settings::TextureFilter,
 }
 
 impl App {
@@ -212,6 +213,7 @@ impl App {
             viewport: UVec2::new(1, 1),
             shader_reloads: 0,
             split,
+            applied_filter: lueur_core::settings::TextureFilter::default(),
         };
         // Apply the selection and animation systems once so the first
         // frame shows the scene's state, and build its programs now: a
@@ -241,6 +243,12 @@ impl App {
     pub fn step(&mut self, delta_secs: f64) {
         self.res.input.viewport = self.viewport;
         update(&mut self.world, &mut self.res, delta_secs);
+        // F5 (or the panel) changed the filtering: the renderer follows.
+        // Only a change is applied, so a renderer set directly keeps its filter.
+        if self.res.settings.texture_filter != self.applied_filter {
+            self.applied_filter = self.res.settings.texture_filter;
+            self.renderer.set_texture_filter(self.applied_filter);
+        }
         if std::mem::take(&mut self.res.settings.reload_requested) {
             self.reload_shaders();
         }

@@ -7,7 +7,8 @@ use std::sync::Arc;
 use egui::{Color32, ComboBox, RichText, Slider};
 use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE, key_of};
 use lueur_core::settings::{
-    BumpMode, ColorTexture, Illumination, ModelKind, NormalTexture, Projection, Specular, SpotStyle,
+    BumpMode, ColorTexture, Illumination, ModelKind, NormalTexture, Projection, Specular,
+    SpotStyle, TextureFilter,
 };
 use lueur_core::{Command, InputEvent, Material, SetValue, Spot, TextureSet};
 use winit::event::WindowEvent;
@@ -277,6 +278,15 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
                 NormalTexture::ALL,
                 |t| t.label(),
                 SetValue::NormalTexture,
+                events,
+            );
+            list(
+                ui,
+                "filtering (F5)",
+                s.texture_filter,
+                TextureFilter::ALL,
+                |t| t.label(),
+                SetValue::TextureFilter,
                 events,
             );
             choice(

@@ -427,14 +427,14 @@ impl Report<'_> {
     /// What the textured states owe to their textures.
     fn cause_table(&self) -> String {
         let mut s = String::from(
-            "| State | Default mode, ms | Without the discard of dark texels (a different picture), ms | Linear instead of trilinear filtering, ms |\n|---|---|---|---|\n",
+            "| State | Default mode, ms | Without the discard of dark texels (a different picture), ms | Trilinear instead of linear filtering, ms |\n|---|---|---|---|\n",
         );
         let mut any = false;
         for r in self.of(Section::Budget).filter(|r| r.budget_ms.is_some()) {
             let pick = |v: &str| self.find(Section::Cause, &r.scene, v);
             let (Some(d), Some(f)) = (
                 pick("without the discard of dark texels"),
-                pick("linear instead of trilinear filtering"),
+                pick("trilinear instead of linear filtering"),
             ) else {
                 continue;
             };

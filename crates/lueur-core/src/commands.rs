@@ -5,7 +5,7 @@
 
 use std::fmt;
 
-use crate::settings::{ColorTexture, ModelKind, NormalTexture};
+use crate::settings::{ColorTexture, ModelKind, NormalTexture, TextureFilter};
 
 /// Something the user asks for. Mouse input is an [`InputEvent`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -72,6 +72,8 @@ pub enum Command {
     ToggleAutoRotate,
     /// Simplified ↔ tangent-space bump mapping (beyond the spec).
     ToggleBumpMode,
+    /// Texture filtering: nearest, linear, trilinear (beyond the spec).
+    CycleTextureFilter,
     /// Key help overlay (beyond the spec).
     ToggleHelp,
     /// Terrain lit and textured, or coloured by height (beyond the spec).
@@ -137,6 +139,8 @@ pub enum SetValue {
     ColorTexture(ColorTexture),
     /// The normal texture.
     NormalTexture(NormalTexture),
+    /// Texture filtering.
+    TextureFilter(TextureFilter),
 }
 
 /// A key, the command it sends and what it does.
@@ -353,11 +357,7 @@ pub const KEY_TABLE: &[KeyBinding] = &[
         "Permuter la rotation automatique du modèle",
     ),
     extra("escape", Command::Quit, "Quit"),
-    extra(
-        "f1",
-        Command::ToggleHelp,
-        "Show/hide this key help and the panel",
-    ),
+    extra("f1", Command::ToggleHelp, "Show/hide the key help"),
     extra(
         "f2",
         Command::ToggleBumpMode,
@@ -374,9 +374,14 @@ pub const KEY_TABLE: &[KeyBinding] = &[
         "Terrain: one patch (the course) / 8×8 patches with distance-driven levels",
     ),
     extra(
+        "f5",
+        Command::CycleTextureFilter,
+        "Texture filtering: nearest, linear (the default), trilinear",
+    ),
+    extra(
         "f12",
         Command::Screenshot,
-        "Save a screenshot (PNG, timestamped, in the working directory)",
+        "Save the 3-D view as a PNG (timestamped, in the working directory)",
     ),
 ];
 

@@ -138,6 +138,26 @@ cycling_enum! {
 }
 
 cycling_enum! {
+    /// How textures are filtered (F5, and a knob of the bench).
+    TextureFilter {
+        /// `GL_NEAREST`.
+        Nearest => "nearest",
+        /// `GL_LINEAR` without mipmaps, the course's choice and the default.
+        Linear => "linear",
+        /// `GL_LINEAR_MIPMAP_LINEAR` (trilinear).
+        Mipmapped => "mipmapped",
+    }
+}
+
+// The cycling enums share one derive list, so the default is written out.
+#[allow(clippy::derivable_impls)]
+impl Default for TextureFilter {
+    fn default() -> Self {
+        Self::Linear
+    }
+}
+
+cycling_enum! {
     /// How a normal texture perturbs the normal.
     BumpMode {
         /// The spec's `N = normalize(N + dN)` (Appendix D.2), the default.
@@ -191,6 +211,8 @@ pub struct Settings {
     pub normal_texture: NormalTexture,
     /// How the normal texture is applied (F2).
     pub bump_mode: BumpMode,
+    /// Texture filtering (F5).
+    pub texture_filter: TextureFilter,
     /// Terrain instead of the model (`9`).
     pub show_terrain: bool,
     /// Terrain lit and textured like the model, instead of coloured by
@@ -231,6 +253,7 @@ impl Default for Settings {
             color_texture: ColorTexture::None,
             normal_texture: NormalTexture::None,
             bump_mode: BumpMode::Simplified,
+            texture_filter: TextureFilter::Linear,
             show_terrain: false,
             terrain_lit: false,
             tess_inner: 8,

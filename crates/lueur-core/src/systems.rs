@@ -111,6 +111,7 @@ pub fn toggle_mode(s: &mut Settings, command: Command) -> bool {
         Command::ToggleBumpMode => s.bump_mode = s.bump_mode.next(),
         Command::ToggleProjection => s.projection = s.projection.next(),
         Command::ToggleTerrainLighting => s.terrain_lit = !s.terrain_lit,
+        Command::CycleTextureFilter => s.texture_filter = s.texture_filter.next(),
         _ => return false,
     }
     true
@@ -196,6 +197,7 @@ fn set_value(world: &mut World, s: &mut Settings, value: SetValue) {
         SetValue::Model(m) => s.model = m,
         SetValue::ColorTexture(t) => s.color_texture = t,
         SetValue::NormalTexture(t) => s.normal_texture = t,
+        SetValue::TextureFilter(f) => s.texture_filter = f,
     }
 }
 

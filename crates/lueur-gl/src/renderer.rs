@@ -153,6 +153,7 @@ enum ProgramKey {
         aov: bool,
         features: Option<Features>,
         feedback: bool,
+        pass: MeshPass,
     },
     Terrain {
         lights: usize,
@@ -169,6 +170,25 @@ enum ProgramKey {
         lit: bool,
     },
     Unlit,
+}
+
+/// How a lit mesh is drawn.
+///
+/// A fragment shader that may `discard` (the TP's dark texels) makes the
+/// driver shade every fragment before testing its depth, hidden ones
+/// included. Such meshes are drawn in two passes instead: a depth pass
+/// that only samples the colour texture and discards, then the full
+/// shading, without `discard`, of the fragments whose depth equals the
+/// stored one — each visible pixel is shaded once, and the picture is the
+/// same (`gl_Position` is `invariant`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+enum MeshPass {
+    /// One pass, `discard` where the shader says.
+    Single,
+    /// Depth only: the colour texture's dark texels discarded.
+    Depth,
+    /// Full shading of the depth pass's fragments, no `discard`.
+    Shade,
 }
 
 /// Varyings captured from the main vertex shader (Gouraud colours).
@@ -194,10 +214,16 @@ impl ProgramKey {
                 aov,
                 features,
                 feedback,
+                pass,
             } => {
                 add_common(*lights, features, &mut defines);
                 if *aov {
                     defines.push(("LUEUR_AOV".into(), "1".into()));
+                }
+                match pass {
+                    MeshPass::Single => {}
+                    MeshPass::Depth => defines.push(("LUEUR_PASSE_PROFONDEUR".into(), "1".into())),
+                    MeshPass::Shade => defines.push(("LUEUR_APRES_PROFONDEUR".into(), "1".into())),
                 }
                 ProgramSpec {
                     name: "main",
@@ -430,7 +456,7 @@ impl Renderer {
             limits,
             scratch: Vec::new(),
             mode,
-            filter: TextureFilter::Mipmapped,
+            filter: TextureFilter::default(),
             stats: RenderStats::default(),
             last_mesh_program: None,
             timer: None,
@@ -567,6 +593,7 @@ impl Renderer {
                 ProgramKey::Main {
                     features,
                     feedback: false,
+                    pass: MeshPass::Single | MeshPass::Shade,
                     ..
                 } => Some(*features),
                 _ => None,
@@ -621,6 +648,7 @@ impl Renderer {
             aov: false,
             features: None,
             feedback: false,
+            pass: MeshPass::Single,
         };
         self.ensure_program(key)?;
         Ok(block_sizes(&self.gl, &self.programs[&key]))
@@ -638,6 +666,7 @@ impl Renderer {
             aov: false,
             features: None,
             feedback: false,
+            pass: MeshPass::Single,
         };
         self.ensure_program(key)?;
         let p = &self.programs[&key];
@@ -657,11 +686,31 @@ impl Renderer {
     }
 
     fn main_key(&self, frame: &FrameData, vars: &GpuVarsUnif, aov: bool) -> ProgramKey {
+        self.mesh_key(frame, vars, aov, MeshPass::Single)
+    }
+
+    fn mesh_key(
+        &self,
+        frame: &FrameData,
+        vars: &GpuVarsUnif,
+        aov: bool,
+        pass: MeshPass,
+    ) -> ProgramKey {
         ProgramKey::Main {
             lights: frame.light_count.max(1),
             aov,
             features: (self.mode == ShaderMode::Specialized).then(|| Features::of(vars)),
             feedback: false,
+            pass,
+        }
+    }
+
+    /// The passes a draw takes: two when its shader may discard.
+    fn mesh_passes(vars: &GpuVarsUnif) -> &'static [MeshPass] {
+        if vars.i_tex_coul != 0 && vars.jeter_fonces != 0 {
+            &[MeshPass::Depth, MeshPass::Shade]
+        } else {
+            &[MeshPass::Single]
         }
     }
 
@@ -793,7 +842,10 @@ impl Renderer {
             }
         };
         for d in &frame.draws {
-            add(self.main_key(frame, &frame.vars[d.slot as usize], aov));
+            let vars = &frame.vars[d.slot as usize];
+            for &pass in Self::mesh_passes(vars) {
+                add(self.mesh_key(frame, vars, aov, pass));
+            }
         }
         if let Some(t) = &frame.terrain {
             add(self.terrain_key(frame, &frame.vars[t.slot as usize], false));
@@ -947,31 +999,9 @@ impl Renderer {
             let Some(mesh) = self.meshes.get(d.mesh.0 as usize) else {
                 continue;
             };
-            let key = self.main_key(frame, &frame.vars[d.slot as usize], aov);
-            let Some(p) = self.programs.get(&key) else {
-                continue;
-            };
-            if current != Some(key) {
-                self.set_camera(p, frame);
-                current = Some(key);
-            }
-            self.bind_slot(d.slot, sizes, layout);
-            // SAFETY: uniforms of the program in use; textures of this context.
-            unsafe {
-                gl.uniform_matrix_4_f32_slice(
-                    p.matr_model.as_ref(),
-                    false,
-                    &d.model.to_cols_array(),
-                );
-                gl.uniform_matrix_3_f32_slice(
-                    p.matr_normale.as_ref(),
-                    false,
-                    &d.normal_matrix.to_cols_array(),
-                );
-            }
+            let vars = &frame.vars[d.slot as usize];
             // Only the units this draw samples, and only when they change:
             // a scene without textures binds none.
-            let vars = &frame.vars[d.slot as usize];
             let wanted = [
                 (vars.i_tex_coul != 0).then(|| self.texture_or(d.color_texture, &self.white)),
                 (vars.i_tex_norm != 0)
@@ -990,8 +1020,48 @@ impl Renderer {
                     texture_binds += 1;
                 }
             }
-            mesh.draw(gl);
-            draws += 1;
+            for &pass in Self::mesh_passes(vars) {
+                let key = self.mesh_key(frame, vars, aov, pass);
+                let Some(p) = self.programs.get(&key) else {
+                    continue;
+                };
+                if current != Some(key) {
+                    self.set_camera(p, frame);
+                    current = Some(key);
+                }
+                self.bind_slot(d.slot, sizes, layout);
+                // SAFETY: uniforms of the program in use and plain state.
+                unsafe {
+                    gl.uniform_matrix_4_f32_slice(
+                        p.matr_model.as_ref(),
+                        false,
+                        &d.model.to_cols_array(),
+                    );
+                    gl.uniform_matrix_3_f32_slice(
+                        p.matr_normale.as_ref(),
+                        false,
+                        &d.normal_matrix.to_cols_array(),
+                    );
+                    match pass {
+                        MeshPass::Single => {}
+                        MeshPass::Depth => gl.color_mask(false, false, false, false),
+                        MeshPass::Shade => {
+                            gl.color_mask(true, true, true, true);
+                            gl.depth_func(glow::EQUAL);
+                            gl.depth_mask(false);
+                        }
+                    }
+                }
+                mesh.draw(gl);
+                draws += 1;
+                if pass == MeshPass::Shade {
+                    // SAFETY: plain state, back to the single pass's.
+                    unsafe {
+                        gl.depth_func(glow::LESS);
+                        gl.depth_mask(true);
+                    }
+                }
+            }
         }
         (draws, texture_binds)
     }
@@ -1149,6 +1219,7 @@ impl Renderer {
             aov: false,
             features: None,
             feedback: true,
+            pass: MeshPass::Single,
         };
         self.ensure_program(key)?;
         let sizes = block_sizes(&self.gl, &self.programs[&key]);

@@ -6,31 +6,7 @@
 use glow::HasContext;
 use lueur_mesh::TextureData;
 
-/// How textures are filtered (a quality knob of the bench).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub enum TextureFilter {
-    /// `GL_NEAREST`.
-    Nearest,
-    /// `GL_LINEAR`, no mipmaps.
-    Linear,
-    /// `GL_LINEAR_MIPMAP_LINEAR` (trilinear), the default.
-    #[default]
-    Mipmapped,
-}
-
-impl TextureFilter {
-    /// Every filter, cheapest first.
-    pub const ALL: [TextureFilter; 3] = [Self::Nearest, Self::Linear, Self::Mipmapped];
-
-    /// Short name.
-    pub fn label(self) -> &'static str {
-        match self {
-            Self::Nearest => "nearest",
-            Self::Linear => "linear",
-            Self::Mipmapped => "mipmapped",
-        }
-    }
-}
+pub use lueur_core::settings::TextureFilter;
 
 /// A texture uploaded to the GPU.
 #[derive(Debug)]

@@ -14,6 +14,9 @@ pub fn key_name(key: &Key) -> Option<String> {
         Key::Named(NamedKey::Escape) => Some("escape".into()),
         Key::Named(NamedKey::F1) => Some("f1".into()),
         Key::Named(NamedKey::F2) => Some("f2".into()),
+        Key::Named(NamedKey::F3) => Some("f3".into()),
+        Key::Named(NamedKey::F4) => Some("f4".into()),
+        Key::Named(NamedKey::F5) => Some("f5".into()),
         Key::Named(NamedKey::F12) => Some("f12".into()),
         Key::Character(c) if c.as_str() == "/" => Some("slash".into()),
         Key::Character(c) => Some(c.to_lowercase()),
@@ -100,6 +103,17 @@ mod tests {
             key_name(&Key::Character(SmolStr::new("M"))).as_deref(),
             Some("m")
         );
+        for f in [
+            NamedKey::F1,
+            NamedKey::F2,
+            NamedKey::F3,
+            NamedKey::F4,
+            NamedKey::F5,
+            NamedKey::F12,
+        ] {
+            let name = key_name(&Key::Named(f)).unwrap();
+            assert!(binding(&name).is_some(), "{name} is not bound");
+        }
         let name = key_name(&Key::Character(SmolStr::new("9"))).unwrap();
         assert_eq!(
             binding(&name).map(|b| b.command),
