@@ -11,23 +11,12 @@ use hecs::World;
 use lueur_core::extract::{FrameData, extract_frame};
 use lueur_core::scene::{TpCatalog, spawn_tp_scene};
 use lueur_core::systems::{Resources, update};
-use lueur_core::{Material, Mesh, TextureId, Transform};
-
-/// Handles only: the pure crates never look behind them.
-fn catalog() -> TpCatalog {
-    TpCatalog {
-        meshes: std::array::from_fn(|i| Mesh(i as u32)),
-        cube_world_map: Mesh(6),
-        colors: std::array::from_fn(|i| (i > 0).then_some(TextureId(i as u32))),
-        normals: std::array::from_fn(|i| (i > 0).then_some(TextureId(10 + i as u32))),
-        heightmap: Some(TextureId(20)),
-    }
-}
+use lueur_core::{Material, Transform};
 
 /// The TP scene plus `extra` small cubes on a square grid.
 fn world_with(extra: usize) -> (World, Resources) {
     let mut world = World::new();
-    let catalog = catalog();
+    let catalog = TpCatalog::placeholder();
     spawn_tp_scene(&mut world, &catalog);
     let side = (extra as f32).sqrt().ceil().max(1.0) as usize;
     for i in 0..extra {

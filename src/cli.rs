@@ -199,12 +199,10 @@ pub fn write_png(path: &Path, width: u32, height: u32, rgba: &[u8]) -> anyhow::R
         .with_context(|| format!("cannot write {}", path.display()))
 }
 
-/// `lueur-YYYYMMDD-HHMMSS.png` in UTC, for screenshots.
-pub fn screenshot_name(unix_secs: u64) -> String {
-    let days = (unix_secs / 86_400) as i64;
-    let secs = unix_secs % 86_400;
-    // Civil date from days since 1970-01-01 (proleptic Gregorian).
-    let z = days + 719_468;
+/// The civil date (year, month, day; proleptic Gregorian, UTC) of a
+/// Unix time.
+pub fn civil_date(unix_secs: u64) -> (i64, i64, i64) {
+    let z = (unix_secs / 86_400) as i64 + 719_468;
     let era = z.div_euclid(146_097);
     let doe = z.rem_euclid(146_097);
     let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
@@ -212,7 +210,13 @@ pub fn screenshot_name(unix_secs: u64) -> String {
     let mp = (5 * doy + 2) / 153;
     let d = doy - (153 * mp + 2) / 5 + 1;
     let m = if mp < 10 { mp + 3 } else { mp - 9 };
-    let y = yoe + era * 400 + i64::from(m <= 2);
+    (yoe + era * 400 + i64::from(m <= 2), m, d)
+}
+
+/// `lueur-YYYYMMDD-HHMMSS.png` in UTC, for screenshots.
+pub fn screenshot_name(unix_secs: u64) -> String {
+    let (y, m, d) = civil_date(unix_secs);
+    let secs = unix_secs % 86_400;
     format!(
         "lueur-{y:04}{m:02}{d:02}-{:02}{:02}{:02}.png",
         secs / 3600,

@@ -106,6 +106,15 @@ fn a_scene_pays_only_for_what_it_declares() {
     );
 }
 
+/// The largest difference between two RGBA8 pictures, in 8-bit steps.
+fn largest_step(a: &[u8], b: &[u8]) -> u8 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| x.abs_diff(*y))
+        .max()
+        .unwrap_or(0)
+}
+
 #[test]
 fn specialised_and_uniform_programs_draw_the_same_picture() {
     let ctx = context();
@@ -116,12 +125,7 @@ fn specialised_and_uniform_programs_draw_the_same_picture() {
         let special = render_rgba8(&mut app, 200, 120);
         app.renderer.mode = ShaderMode::Uniform;
         let uniform = render_rgba8(&mut app, 200, 120);
-        let worst = special
-            .iter()
-            .zip(&uniform)
-            .map(|(a, b)| a.abs_diff(*b))
-            .max()
-            .unwrap_or(0);
+        let worst = largest_step(&special, &uniform);
         assert!(worst <= 1, "{name}: the two programs differ by {worst}/255");
         assert!(drawn_fraction(&special) > 0.1);
     }
@@ -136,12 +140,7 @@ fn specialised_and_uniform_programs_draw_the_same_picture() {
         let special = render_rgba8(&mut app, 160, 120);
         app.renderer.mode = ShaderMode::Uniform;
         let uniform = render_rgba8(&mut app, 160, 120);
-        let worst = special
-            .iter()
-            .zip(&uniform)
-            .map(|(a, b)| a.abs_diff(*b))
-            .max()
-            .unwrap_or(0);
+        let worst = largest_step(&special, &uniform);
         assert!(
             worst <= 1,
             "TP `{keys}`: the two programs differ by {worst}/255"

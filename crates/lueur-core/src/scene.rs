@@ -29,6 +29,19 @@ pub struct TpCatalog {
 }
 
 impl TpCatalog {
+    /// Handles numbered in order (meshes 0–6, colours 1–5, normals
+    /// 11–15, heightmap 20) standing for nothing uploaded: for tests and
+    /// benchmarks of the pure crates, which never look behind a handle.
+    pub fn placeholder() -> Self {
+        Self {
+            meshes: std::array::from_fn(|i| Mesh(i as u32)),
+            cube_world_map: Mesh(6),
+            colors: std::array::from_fn(|i| (i > 0).then_some(TextureId(i as u32))),
+            normals: std::array::from_fn(|i| (i > 0).then_some(TextureId(10 + i as u32))),
+            heightmap: Some(TextureId(20)),
+        }
+    }
+
     /// The mesh for a model, with the world-map cube for the Earth.
     pub fn mesh(&self, kind: ModelKind, earth: bool) -> Mesh {
         if kind == ModelKind::Cube && earth {

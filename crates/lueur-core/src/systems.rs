@@ -408,24 +408,14 @@ pub fn update_camera(camera: &mut Camera) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Spot;
     use crate::commands::{KEY_TABLE, parse_input_sequence};
     use crate::scene::{TpScene, spawn_tp_scene};
     use crate::settings::{Illumination, ModelKind, Projection, Specular, SpotStyle};
-    use crate::{Spot, TextureId};
-
-    fn catalog() -> TpCatalog {
-        TpCatalog {
-            meshes: std::array::from_fn(|i| Mesh(i as u32)),
-            cube_world_map: Mesh(6),
-            colors: std::array::from_fn(|i| (i > 0).then_some(TextureId(i as u32))),
-            normals: std::array::from_fn(|i| (i > 0).then_some(TextureId(10 + i as u32))),
-            heightmap: Some(TextureId(20)),
-        }
-    }
 
     fn tp() -> (World, Resources, TpScene) {
         let mut world = World::new();
-        let c = catalog();
+        let c = TpCatalog::placeholder();
         let scene = spawn_tp_scene(&mut world, &c);
         let res = Resources {
             catalog: Some(c),
