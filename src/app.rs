@@ -39,6 +39,9 @@ pub struct AppOptions {
     /// A key whose mode the right half of the view shows (overrides the
     /// scene's `split`).
     pub split: Option<String>,
+    /// Force the shaders' mode (default: the renderer's choice for the
+    /// driver for the TP, specialised programs for a scene).
+    pub shader_mode: Option<ShaderMode>,
 }
 
 impl Default for AppOptions {
@@ -50,6 +53,7 @@ impl Default for AppOptions {
             detail: MeshDetail::default(),
             scene: None,
             split: None,
+            shader_mode: None,
         }
     }
 }
@@ -199,6 +203,9 @@ impl App {
                 .map_err(|e| AppError::Scene(format!("{}: {e}", path.display())))?
             }
         };
+        if let Some(mode) = options.shader_mode {
+            renderer.mode = mode;
+        }
         let split = match options.split.clone().or(split) {
             Some(k) => Some(split_command(&k).map_err(AppError::Scene)?),
             None => None,
@@ -328,6 +335,10 @@ impl App {
                     .map(|d| d.display().to_string()),
                 reloads: self.shader_reloads,
                 last_error: self.renderer.last_error().map(str::to_string),
+                mode: match self.renderer.mode {
+                    ShaderMode::Uniform => "uniform",
+                    ShaderMode::Specialized => "specialized",
+                },
             },
             driver: self.renderer.limits().driver.renderer.clone(),
         }
@@ -343,6 +354,8 @@ pub struct ShaderState {
     pub reloads: u32,
     /// The error of the last failed build, if the last one failed.
     pub last_error: Option<String>,
+    /// How the programs read their switches.
+    pub mode: &'static str,
 }
 
 /// Everything `--print-state` prints.

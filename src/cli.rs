@@ -11,7 +11,7 @@ use anyhow::{Context as _, bail};
 use clap::Parser;
 use lueur_core::InputEvent;
 use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE, parse_input_word};
-use lueur_gl::{Offscreen, OffscreenSpec, Target};
+use lueur_gl::{Offscreen, OffscreenSpec, ShaderMode, Target};
 use lueur_platform::{DevicePreference, Flow, WindowApp, WindowOptions, run_window};
 
 use crate::app::{App, AppOptions, SceneSource};
@@ -72,6 +72,12 @@ pub struct Cli {
     /// (one of p r y d n g f2 slash f3), the left half the current one.
     #[arg(long)]
     pub split: Option<String>,
+    /// How the shaders read their switches: `uniform` (the spec's
+    /// branches on uniforms) or `specialized` (one program per combination,
+    /// the others compiled out). Default: specialised on a software
+    /// rasteriser, where branches cost, and for scene files.
+    #[arg(long, value_parser = parse_shader_mode)]
+    pub shader_mode: Option<ShaderMode>,
     /// Hide the panel (for measuring, or for clean screenshots).
     #[arg(long)]
     pub no_hud: bool,
@@ -84,6 +90,15 @@ pub struct Cli {
     /// Print the key table (Markdown) and exit.
     #[arg(long)]
     pub help_keys: bool,
+}
+
+/// Parses `uniform` or `specialized`.
+pub fn parse_shader_mode(text: &str) -> Result<ShaderMode, String> {
+    match text {
+        "uniform" => Ok(ShaderMode::Uniform),
+        "specialized" | "specialised" => Ok(ShaderMode::Specialized),
+        _ => Err(format!("`{text}`: expected `uniform` or `specialized`")),
+    }
 }
 
 /// Parses `WIDTHxHEIGHT`.
@@ -190,6 +205,7 @@ fn app_options(cli: &Cli) -> anyhow::Result<AppOptions> {
         o.scene = Some(SceneSource::Obj(obj.clone()));
     }
     o.split = cli.split.clone();
+    o.shader_mode = cli.shader_mode;
     Ok(o)
 }
 

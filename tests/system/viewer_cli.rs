@@ -261,6 +261,22 @@ fn every_appendix_a_key_changes_the_state_it_should_and_is_in_the_help() {
         })
         .count();
     assert_eq!(turned_spots, 1, "exactly the nearest spot turns");
+    // The shaders' mode can be forced either way.
+    for mode in ["uniform", "specialized"] {
+        let png = temp_png(mode);
+        let out = run_viewer(&[
+            "--headless",
+            "--size",
+            "64x48",
+            "--shader-mode",
+            mode,
+            "--out",
+            png.to_str().unwrap(),
+            "--print-state",
+        ]);
+        let _ = std::fs::remove_file(png);
+        assert_eq!(at(&state_of(&out), "shaders.mode"), mode);
+    }
     // Every key is in the help.
     let help = run_viewer(&["--help-keys"]);
     let help = String::from_utf8_lossy(&help.stdout);
