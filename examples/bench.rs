@@ -1021,15 +1021,7 @@ fn bump(b: &mut Bench) -> anyhow::Result<()> {
             );
             let f = &b.app.frame;
             let draw = f.draws.first().context("the bump scene draws nothing")?;
-            let slot = draw.slot as usize;
-            let lighting = Lighting::from_blocks(
-                &f.light_source,
-                f.light_count,
-                &f.materials[slot],
-                &f.light_model,
-                &f.vars[slot],
-                f.view,
-            );
+            let lighting = Lighting::from_frame(f, draw.slot as usize);
             let v3 = |p: [f32; 4]| Vec3::new(p[0], p[1], p[2]);
             let mask: Vec<bool> = pos.iter().map(|p| p[3] > 0.5).collect();
             let reference: Vec<[f32; 3]> = (0..pos.len())
@@ -1076,6 +1068,26 @@ fn bump(b: &mut Bench) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// The height error of captured terrain vertices against the heightmap,
+/// seen from the app's camera in a viewport `viewport_height` pixels high.
+fn captured_height_error(
+    app: &App,
+    vertices: &[lueur_gl::TerrainVertex],
+    map: &lueur_mesh::TextureData,
+    terrain: Terrain,
+    viewport_height: u32,
+    grid: usize,
+) -> terrain::HeightError {
+    let view = terrain::TerrainView {
+        half_size: terrain.half_size,
+        height_scale: terrain.height_scale,
+        eye: app.frame.eye,
+        fovy_deg: app.res.camera.fovy_deg,
+        viewport_height,
+    };
+    terrain::height_error(vertices, map, view, grid)
+}
+
 fn set_terrain(app: &mut App, distance_lod: bool, patches: u32) -> anyhow::Result<Terrain> {
     let e = app.scene.terrain.context("the TP scene has no terrain")?;
     let t = app
@@ -1114,14 +1126,7 @@ fn tessellation(b: &mut Bench) -> anyhow::Result<()> {
             b.app.res.settings.tess_outer = level;
             let cost = measure(&mut b.app, &t, b.plan.runs);
             let (triangles, vertices) = b.app.renderer.capture_terrain(&b.app.frame)?;
-            let view = terrain::TerrainView {
-                half_size: terrain.half_size,
-                height_scale: terrain.height_scale,
-                eye: b.app.frame.eye,
-                fovy_deg: b.app.res.camera.fovy_deg,
-                viewport_height: h,
-            };
-            let e = terrain::height_error(&vertices, &map, view, b.plan.terrain_grid);
+            let e = captured_height_error(&b.app, &vertices, &map, terrain, h, b.plan.terrain_grid);
             if e.uncovered > 0 {
                 b.notes.push(format!(
                     "Terrain {variant} level {level}: {} of {} height samples fell between the captured triangles.",
@@ -1164,14 +1169,7 @@ fn tessellation(b: &mut Bench) -> anyhow::Result<()> {
             },
         );
         let (triangles, vertices) = b.app.renderer.capture_terrain(&b.app.frame)?;
-        let view = terrain::TerrainView {
-            half_size: terrain.half_size,
-            height_scale: terrain.height_scale,
-            eye: b.app.frame.eye,
-            fovy_deg: b.app.res.camera.fovy_deg,
-            viewport_height: h,
-        };
-        let e = terrain::height_error(&vertices, &map, view, b.plan.terrain_grid);
+        let e = captured_height_error(&b.app, &vertices, &map, terrain, h, b.plan.terrain_grid);
         let grid = b.plan.terrain_grid * b.plan.terrain_grid;
         b.notes.push(format!(
             "Distance LOD at level 64 is left out of the sweep: it generates {triangles} triangles, \

@@ -192,6 +192,18 @@ fn temp_dir(tag: &str) -> PathBuf {
     d
 }
 
+/// Runs the viewer headless on a scene file, writing into `dir`.
+fn run_scene(scene: &Path, dir: &Path) -> std::process::Output {
+    let out = dir.join("x.png");
+    run_viewer(&[
+        "--headless",
+        "--scene",
+        scene.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ])
+}
+
 #[test]
 fn scene_errors_name_the_file_line_and_column() {
     let dir = temp_dir("bad-scene");
@@ -201,13 +213,7 @@ fn scene_errors_name_the_file_line_and_column() {
         "(\n    lights: [\n        (positon: (0, 0, 0)),\n    ],\n)\n",
     )
     .unwrap();
-    let out = run_viewer(&[
-        "--headless",
-        "--scene",
-        bad.to_str().unwrap(),
-        "--out",
-        dir.join("x.png").to_str().unwrap(),
-    ]);
+    let out = run_scene(&bad, &dir);
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("bad.ron:3:"), "{err}");
@@ -219,13 +225,7 @@ fn scene_errors_name_the_file_line_and_column() {
         "(objects: [(mesh: Cube(), material: Some(\"gold\"))])",
     )
     .unwrap();
-    let out = run_viewer(&[
-        "--headless",
-        "--scene",
-        bad.to_str().unwrap(),
-        "--out",
-        dir.join("x.png").to_str().unwrap(),
-    ]);
+    let out = run_scene(&bad, &dir);
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
         !out.status.success() && err.contains("objects[0]") && err.contains("gold"),

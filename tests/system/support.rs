@@ -100,16 +100,7 @@ pub fn render_rgba8(app: &mut App, width: u32, height: u32) -> Vec<u8> {
 /// The CPU reference of draw `draw`'s lighting, read from the frame's
 /// uniform blocks as the shaders read them.
 pub fn lighting(app: &App, draw: usize) -> Lighting {
-    let f = &app.frame;
-    let slot = f.draws[draw].slot as usize;
-    Lighting::from_blocks(
-        &f.light_source,
-        f.light_count,
-        &f.materials[slot],
-        &f.light_model,
-        &f.vars[slot],
-        f.view,
-    )
+    Lighting::from_frame(&app.frame, app.frame.draws[draw].slot as usize)
 }
 
 /// Result of a per-pixel comparison.

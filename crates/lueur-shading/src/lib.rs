@@ -11,6 +11,7 @@
 #![forbid(unsafe_code)]
 
 use glam::{Mat3, Mat4, Vec3, Vec4};
+use lueur_core::extract::FrameData;
 use lueur_core::gpu::{GpuLightModel, GpuLightSource, GpuMaterial, GpuVarsUnif};
 
 /// Squared length under which a vector counts as zero
@@ -181,6 +182,19 @@ impl Lighting {
                 ls.quadratic_attenuation,
             ],
         }
+    }
+
+    /// The lighting of draw slot `slot` of an extracted frame: what its
+    /// program reads from the uniform blocks.
+    pub fn from_frame(frame: &FrameData, slot: usize) -> Self {
+        Self::from_blocks(
+            &frame.light_source,
+            frame.light_count,
+            &frame.materials[slot],
+            &frame.light_model,
+            &frame.vars[slot],
+            frame.view,
+        )
     }
 
     /// The same lighting with only light `j` (for the additivity test).
