@@ -53,7 +53,7 @@ use lueur::app::{App, AppOptions};
 use lueur::assets::{HEIGHTMAP_FILE, MeshDetail, model_mesh};
 use lueur_core::commands::parse_input_sequence;
 use lueur_core::settings::{BumpMode, ModelKind, NormalTexture, Settings, Specular};
-use lueur_core::{Camera, Light, Material, Mesh, Model, Spot, Terrain, Transform};
+use lueur_core::{Camera, Light, Material, Mesh, Spot, Terrain, Transform};
 use lueur_gl::{Aov, ColorFormat, DevicePreference, Offscreen, OffscreenSpec, ShaderMode};
 use lueur_gl::{Headless, Target, TextureFilter};
 use lueur_shading::{Lighting, bump_tangent_space};
@@ -400,11 +400,11 @@ fn model_entity(app: &App) -> anyhow::Result<hecs::Entity> {
 
 fn set_model_scale(app: &mut App, scale: f32) -> anyhow::Result<()> {
     let e = model_entity(app)?;
-    let model = app
+    let transform = app
         .world
-        .query_one_mut::<&mut Model>(e)
+        .query_one_mut::<&mut Transform>(e)
         .map_err(|e| anyhow::anyhow!("the TP model: {e}"))?;
-    model.scale = Vec3::splat(scale);
+    transform.scale = Vec3::splat(scale);
     Ok(())
 }
 

@@ -12,10 +12,8 @@ use lueur_core::Command;
 use lueur_core::InputEvent;
 use lueur_core::extract::{FrameData, extract_frame};
 use lueur_core::scene::spawn_tp_scene;
-use lueur_core::scene_file::{
-    LightDesc, MeshDesc, ObjectDesc, ScaleDesc, SceneDesc, parse_scene, split_command,
-};
-use lueur_core::systems::toggle_mode;
+use lueur_core::scene_file::{LightDesc, MeshDesc, ObjectDesc, ScaleDesc, SceneDesc, parse_scene};
+use lueur_core::systems::{Requests, split_command, toggle_mode};
 use lueur_gl::ShaderMode;
 
 use crate::scene_load::{SceneEntities, load_scene};
@@ -246,19 +244,22 @@ impl App {
         self.viewport
     }
 
-    /// Runs the systems for `delta_secs`, then a shader reload if `v` asked.
-    pub fn step(&mut self, delta_secs: f64) {
+    /// Runs the systems for `delta_secs`, then a shader reload if `v` asked,
+    /// and returns what the input asked: the app has reloaded the shaders;
+    /// quitting and screenshots are the front door's.
+    pub fn step(&mut self, delta_secs: f64) -> Requests {
         self.res.input.viewport = self.viewport;
-        update(&mut self.world, &mut self.res, delta_secs);
+        let requests = update(&mut self.world, &mut self.res, delta_secs);
         // F5 (or the panel) changed the filtering: the renderer follows.
         // Only a change is applied, so a renderer set directly keeps its filter.
         if self.res.settings.texture_filter != self.applied_filter {
             self.applied_filter = self.res.settings.texture_filter;
             self.renderer.set_texture_filter(self.applied_filter);
         }
-        if std::mem::take(&mut self.res.settings.reload_requested) {
+        if requests.reload_shaders {
             self.reload_shaders();
         }
+        requests
     }
 
     /// Reloads the shaders; on error the last good programs stay and the

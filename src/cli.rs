@@ -9,8 +9,8 @@ use std::time::Instant;
 
 use anyhow::{Context as _, bail};
 use clap::Parser;
-use lueur_core::InputEvent;
 use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE, parse_input_word};
+use lueur_core::{InputEvent, Requests};
 use lueur_gl::{Offscreen, OffscreenSpec, ShaderMode, Target};
 use lueur_platform::{DevicePreference, Flow, WindowApp, WindowOptions, run_window};
 
@@ -329,7 +329,9 @@ pub fn parse_script(text: &str) -> anyhow::Result<Vec<ScriptStep>> {
 }
 
 /// Applies a script: input is queued, waits step the app by `dt`.
-fn play_script(app: &mut App, script: Vec<ScriptStep>, dt: f64) {
+/// Returns what the script's steps asked, for the first frame to act on.
+fn play_script(app: &mut App, script: Vec<ScriptStep>, dt: f64) -> Requests {
+    let mut requests = Requests::default();
     for step in script {
         match step {
             ScriptStep::Input(e) => app.push_input(e),
@@ -338,12 +340,13 @@ fn play_script(app: &mut App, script: Vec<ScriptStep>, dt: f64) {
                 let mut left = secs;
                 while left > 1e-9 {
                     let d = dt.min(left);
-                    app.step(d);
+                    requests |= app.step(d);
                     left -= d;
                 }
             }
         }
     }
+    requests
 }
 
 fn print_messages(app: &App) {
@@ -363,19 +366,21 @@ fn run_headless(cli: &Cli, options: &AppOptions, script: Vec<ScriptStep>) -> any
     let (w, h) = cli.size;
     app.set_viewport(w, h);
     let dt = cli.dt.unwrap_or(0.016);
-    play_script(&mut app, script, dt);
+    let mut requests = play_script(&mut app, script, dt);
     let target = Offscreen::new(&ctx.gl, OffscreenSpec::rgba8(w, h)).map_err(anyhow::Error::msg)?;
     let mut times = Vec::new();
     for _ in 0..cli.frames.unwrap_or(1) {
-        app.step(dt);
+        requests |= app.step(dt);
         if cli.stats {
             let t0 = Instant::now();
             app.render(Target::Offscreen(&target));
             lueur_gl::renderer::finish(&ctx.gl);
             times.push(t0.elapsed().as_secs_f64());
         }
-        take_screenshot_if_asked(&mut app, &target)?;
-        if app.res.settings.quit_requested {
+        if std::mem::take(&mut requests.screenshot) {
+            take_screenshot(&mut app, &target)?;
+        }
+        if requests.quit {
             break;
         }
     }
@@ -393,19 +398,17 @@ fn run_headless(cli: &Cli, options: &AppOptions, script: Vec<ScriptStep>) -> any
     Ok(())
 }
 
-fn take_screenshot_if_asked(app: &mut App, target: &Offscreen) -> anyhow::Result<()> {
-    if std::mem::take(&mut app.res.settings.screenshot_requested) {
-        app.render(Target::Offscreen(target));
-        let name = new_screenshot_path();
-        let gl = Arc::clone(app.renderer.gl());
-        write_png(
-            &name,
-            target.spec.width,
-            target.spec.height,
-            &target.read_rgba8(&gl),
-        )?;
-        eprintln!("viewer: screenshot written to {}", name.display());
-    }
+fn take_screenshot(app: &mut App, target: &Offscreen) -> anyhow::Result<()> {
+    app.render(Target::Offscreen(target));
+    let name = new_screenshot_path();
+    let gl = Arc::clone(app.renderer.gl());
+    write_png(
+        &name,
+        target.spec.width,
+        target.spec.height,
+        &target.read_rgba8(&gl),
+    )?;
+    eprintln!("viewer: screenshot written to {}", name.display());
     Ok(())
 }
 
@@ -418,6 +421,8 @@ struct Windowed {
     times: Vec<f64>,
     frames_seen: u64,
     frames_left: Option<u32>,
+    /// What the start-up script asked, acted on with the first frame.
+    pending: Requests,
 }
 
 impl WindowApp for Windowed {
@@ -456,9 +461,10 @@ impl WindowApp for Windowed {
             }
         }
         self.app.set_viewport(width, height);
-        self.app.step(self.fixed_dt.unwrap_or(delta_secs));
+        let requests =
+            std::mem::take(&mut self.pending) | self.app.step(self.fixed_dt.unwrap_or(delta_secs));
         self.app.render(Target::Default { width, height });
-        if std::mem::take(&mut self.app.res.settings.screenshot_requested) {
+        if requests.screenshot {
             let gl = Arc::clone(self.app.renderer.gl());
             let name = new_screenshot_path();
             match write_png(
@@ -484,7 +490,7 @@ impl WindowApp for Windowed {
                 return Flow::Exit;
             }
         }
-        if self.app.res.settings.quit_requested {
+        if requests.quit {
             Flow::Exit
         } else {
             Flow::Continue
@@ -536,7 +542,7 @@ fn run_windowed(cli: &Cli, options: &AppOptions, script: Vec<ScriptStep>) -> any
             print_messages(&app);
             let size = window.inner_size();
             app.set_viewport(size.width, size.height);
-            play_script(&mut app, script, fixed_dt.unwrap_or(0.016));
+            let pending = play_script(&mut app, script, fixed_dt.unwrap_or(0.016));
             Ok(Box::new(Windowed {
                 app,
                 hud,
@@ -546,6 +552,7 @@ fn run_windowed(cli: &Cli, options: &AppOptions, script: Vec<ScriptStep>) -> any
                 times: Vec::new(),
                 frames_seen: 0,
                 frames_left,
+                pending,
             }))
         }),
     )?;

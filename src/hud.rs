@@ -210,6 +210,8 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
                 Command::ToggleBlinn,
                 events,
             );
+            // The material `h`/`b` change: the selected object's, or with
+            // nothing selected, every one (the first stands for them).
             let model_material = match app.scene.model {
                 Some(e) => app.world.get::<&Material>(e).ok().map(|m| *m),
                 None => app.world.query::<&Material>().iter().next().copied(),

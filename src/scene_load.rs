@@ -13,7 +13,7 @@ use hecs::{Entity, World};
 use lueur_core::scene_file::{CubeUvDesc, MeshDesc, SceneDesc, TexturesDesc};
 use lueur_core::systems::Resources;
 use lueur_core::{
-    Camera, Light, LightRig, Material, Mesh, Model, Spot, Terrain, TextureId, TextureSet,
+    Camera, Light, LightRig, Material, Mesh, Selected, Spin, Spot, Terrain, TextureId, TextureSet,
     TextureSlot, Transform,
 };
 use lueur_gl::Renderer;
@@ -22,7 +22,8 @@ use lueur_mesh::{CubeUv, MeshData, ObjMaterial};
 /// The entities of a loaded scene that the viewer drives.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SceneEntities {
-    /// The entity SPACE and left drags turn, if any.
+    /// The first [`Selected`] entity (the TP's model, or a scene's first
+    /// object that spins): the one the panel's shininess shows.
     pub model: Option<Entity>,
     /// The lights, in order.
     pub lights: Vec<Entity>,
@@ -312,7 +313,7 @@ pub fn load_scene(
     };
     res.light_model.ambient = rgb(desc.light_model.ambient);
     res.light_model.two_side = desc.light_model.two_side;
-    desc.modes.apply(&mut res.settings)?;
+    desc.modes.apply(&mut res.settings);
 
     let mut entities = SceneEntities::default();
     for light in &desc.lights {
@@ -376,16 +377,14 @@ pub fn load_scene(
             if let Some(ts) = textures {
                 let _ = world.insert_one(e, ts);
             }
+            // An object that spins is the one the object keys act on.
             if let Some(speed) = o.spin_rad_per_sec {
-                let _ = world.insert_one(
-                    e,
-                    Model {
-                        user_rotation: t.rotation,
-                        spin_rad: 0.0,
-                        spin_rad_per_sec: speed,
-                        scale: t.scale,
-                    },
-                );
+                let spin = Spin {
+                    rest: t.rotation,
+                    angle_rad: 0.0,
+                    rad_per_sec: speed,
+                };
+                let _ = world.insert(e, (spin, Selected::default()));
                 entities.model.get_or_insert(e);
             }
         }

@@ -5,7 +5,7 @@
 
 use glam::{Quat, Vec3};
 use lueur_core::settings::{Illumination, ModelKind, Specular};
-use lueur_core::{Light, Model};
+use lueur_core::{Light, Selected, Transform};
 use lueur_gl::ColorFormat;
 use lueur_mesh::sphere;
 
@@ -276,12 +276,10 @@ fn rasterised_sphere_normals_match_the_ray_cast_even_with_non_uniform_scale() {
     // from the model matrix (not its inverse transpose), or from before
     // the last rotation, fails.
     {
-        let mut m = app
-            .world
-            .get::<&mut Model>(app.scene.model.unwrap())
-            .unwrap();
-        m.scale = Vec3::new(6.0, 2.5, 4.0);
-        m.user_rotation = Quat::from_axis_angle(Vec3::new(1.0, 1.0, 0.0).normalize(), 0.6);
+        let e = app.scene.model.unwrap();
+        app.world.get::<&mut Transform>(e).unwrap().scale = Vec3::new(6.0, 2.5, 4.0);
+        app.world.get::<&mut Selected>(e).unwrap().user_rotation =
+            Quat::from_axis_angle(Vec3::new(1.0, 1.0, 0.0).normalize(), 0.6);
     }
     app.res.settings.auto_rotate = true;
     app.step(0.9);

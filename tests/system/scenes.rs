@@ -116,6 +116,27 @@ fn largest_step(a: &[u8], b: &[u8]) -> u8 {
 }
 
 #[test]
+fn nine_in_the_gallery_hides_none_of_its_objects() {
+    let ctx = context();
+    let mut app = scene_app(&ctx, SceneSource::File(scene_path("gallery")));
+    app.step(0.0);
+    let before = render_rgba8(&mut app, 200, 120);
+    assert_eq!(app.frame.draws.len(), 9, "the gallery's nine objects");
+    app.push_input(lueur_core::InputEvent::Command(
+        lueur_core::Command::ToggleTessellation,
+    ));
+    app.step(0.0);
+    assert!(app.res.settings.show_terrain);
+    let after = render_rgba8(&mut app, 200, 120);
+    assert_eq!(app.frame.draws.len(), 9, "`9` hid an object of the gallery");
+    assert_eq!(
+        largest_step(&before, &after),
+        0,
+        "a scene without a terrain looks the same with `9`"
+    );
+}
+
+#[test]
 fn specialised_and_uniform_programs_draw_the_same_picture() {
     let ctx = context();
     for name in ["gallery", "spots", "earth", "terrain"] {

@@ -7,7 +7,7 @@
 
 use glam::{Quat, Vec3, Vec4};
 use lueur_core::settings::{ColorTexture, Illumination, ModelKind};
-use lueur_core::{Material, Model, TextureSet};
+use lueur_core::{Material, Selected, TextureSet};
 use lueur_gl::{ColorFormat, TextureFilter};
 use lueur_mesh::TextureData;
 
@@ -31,7 +31,7 @@ fn neutralise_lighting(app: &mut lueur::App) {
 
 fn set_rotation(app: &mut lueur::App, q: Quat) {
     app.world
-        .get::<&mut Model>(app.scene.model.unwrap())
+        .get::<&mut Selected>(app.scene.model.unwrap())
         .unwrap()
         .user_rotation = q;
     app.step(0.0);

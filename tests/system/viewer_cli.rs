@@ -127,7 +127,6 @@ fn every_appendix_a_key_changes_the_state_it_should_and_is_in_the_help() {
     let base = state_after("");
     // key sequence, then (path, expected value after it).
     let cases: Vec<(&str, Vec<(&str, serde_json::Value)>)> = vec![
-        ("q", vec![("settings.quit_requested", json!(true))]),
         ("x", vec![("settings.show_axes", json!(false))]),
         ("9", vec![("settings.show_terrain", json!(true))]),
         ("v", vec![("shaders.reloads", json!(1))]),
@@ -216,6 +215,22 @@ fn every_appendix_a_key_changes_the_state_it_should_and_is_in_the_help() {
             );
         }
     }
+    // `q` ends the run at the first of ten frames: one start-up step and one frame.
+    let png = temp_png("quit");
+    let quit = state_of(&run_viewer(&[
+        "--headless",
+        "--size",
+        "160x120",
+        "--keys",
+        "q",
+        "--frames",
+        "10",
+        "--out",
+        png.to_str().unwrap(),
+        "--print-state",
+    ]));
+    let _ = std::fs::remove_file(png);
+    assert_eq!(quit["frame"], 2, "`q` did not stop the run");
     // `b` divides the shininess.
     let b = at(&state_after("b"), "model.material.shininess")
         .as_f64()

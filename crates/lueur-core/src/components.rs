@@ -181,19 +181,48 @@ pub struct Terrain {
     pub distance_lod: bool,
 }
 
-/// The entity the TP viewer shows and turns (SPACE, left drag).
+/// Turns an entity about its local vertical axis while SPACE is on.
+/// [`crate::systems::spin_objects`] writes its `Transform::rotation`: the
+/// drags' rotation (when it is [`Selected`]), then `rest`, then the spin.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct Model {
-    /// Orientation set by left drags.
-    pub user_rotation: Quat,
-    /// Automatic rotation angle about the vertical axis, in `[0, 2π)`.
-    pub spin_rad: f64,
-    /// Speed of the automatic rotation.
-    pub spin_rad_per_sec: f64,
-    /// Scale applied to the unit-sized meshes (the course uses 5 on
-    /// every axis).
-    pub scale: Vec3,
+pub struct Spin {
+    /// Orientation at angle 0, the one the scene placed it in.
+    pub rest: Quat,
+    /// Current angle, in `[0, 2π)`.
+    pub angle_rad: f64,
+    /// Speed while SPACE is on.
+    pub rad_per_sec: f64,
 }
+
+/// An entity the object keys act on: left drags turn it, `h`/`b` and the
+/// panel change its shininess, and the state report describes it. The TP
+/// selects its model; a scene file selects the objects that spin. With
+/// nothing selected, `h`/`b` change every material and left drags do
+/// nothing.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Selected {
+    /// Rotation added by left drags, in world space (the identity at
+    /// first and after `0`). It turns the entity through its [`Spin`]: a
+    /// selected entity without one keeps its transform.
+    pub user_rotation: Quat,
+}
+
+impl Default for Selected {
+    fn default() -> Self {
+        Self {
+            user_rotation: Quat::IDENTITY,
+        }
+    }
+}
+
+/// The TP's catalog model: `m`, `t` and `e` swap its mesh and textures,
+/// and the TP hides it while the terrain is shown.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct TpModel;
+
+/// Not drawn. Set and cleared by the systems of the scene that hides it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct Hidden;
 
 /// Draw both faces, lighting back faces with the flipped normal.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]

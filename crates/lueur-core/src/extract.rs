@@ -1,8 +1,9 @@
 //! World → frame data. Extraction reads the world once per frame and
 //! copies what drawing needs into plain structs: camera matrices, the
-//! uniform blocks, one draw item per visible mesh and the line overlay.
-//! It is read-only and allocation-free once the buffers have grown; no
-//! GL call and no world query happen after it.
+//! uniform blocks, one draw item per mesh not marked [`Hidden`] and the
+//! line overlay. It is read-only and allocation-free once the buffers have
+//! grown; no GL call and no world query happen after it. It holds no
+//! policy of any scene: what a scene hides, its systems mark.
 
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat3, Mat4, UVec2, Vec3, Vec4};
@@ -10,7 +11,7 @@ use hecs::{Entity, World};
 
 use crate::camera::Camera;
 use crate::components::{
-    Light, Material, Mesh, Model, Spot, Terrain, TextureId, TextureSet, Transform,
+    Hidden, Light, Material, Mesh, Spot, Terrain, TextureId, TextureSet, Transform,
 };
 use crate::gpu::{GpuLightModel, GpuLightSource, GpuMaterial, GpuVarsUnif, MAX_LIGHTS};
 use crate::settings::{BumpMode, Illumination, Settings, Specular, SpotStyle};
@@ -226,19 +227,11 @@ pub fn extract_frame(
     out.materials.clear();
     out.vars.clear();
     out.draws.clear();
-    for (mesh, transform, material, textures, model) in world
-        .query::<(
-            &Mesh,
-            &Transform,
-            Option<&Material>,
-            Option<&TextureSet>,
-            Option<&Model>,
-        )>()
+    for (mesh, transform, material, textures) in world
+        .query::<(&Mesh, &Transform, Option<&Material>, Option<&TextureSet>)>()
+        .without::<&Hidden>()
         .iter()
     {
-        if model.is_some() && settings.show_terrain {
-            continue;
-        }
         let slot = out.materials.len() as u32;
         out.materials
             .push(gpu_material(&material.copied().unwrap_or_default()));

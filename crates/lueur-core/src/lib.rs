@@ -3,8 +3,9 @@
 //! std140 mirrors of the shaders' uniform blocks.
 //!
 //! Nothing here touches OpenGL, windows or files: it depends on hecs and
-//! glam only (plus serde for the state report), so every system is tested
-//! by building a world and stepping it with a fixed `dt`.
+//! glam only (plus serde and ron for the state report and the scene
+//! files), so every system is tested by building a world and stepping it
+//! with a fixed `dt`.
 #![forbid(unsafe_code)]
 
 pub mod camera;
@@ -25,5 +26,5 @@ pub use components::*;
 pub use extract::{DrawItem, FrameData, LineVertex, TerrainDraw};
 pub use gpu::{GpuLightModel, GpuLightSource, GpuMaterial, GpuVarsUnif, MAX_LIGHTS};
 pub use settings::Settings;
-pub use systems::{Input, Resources};
+pub use systems::{Input, Requests, Resources};
 pub use time::Time;

@@ -1,16 +1,18 @@
 //! The TP scene: one model at the origin, three coloured positional
-//! lights and the terrain, with the course's default values. The
-//! meshes and textures come from a [`TpCatalog`] of handles that the
-//! application uploaded, so this module stays free of GL and files.
+//! lights and the terrain, with the course's default values, and the
+//! systems that only this scene runs (the model the keys choose, hidden
+//! while the terrain shows). The meshes and textures come from a
+//! [`TpCatalog`] of handles that the application uploaded, so this module
+//! stays free of GL and files.
 
 use glam::{Quat, Vec3, Vec4};
 use hecs::{Entity, World};
 
 use crate::components::{
-    Light, LightRig, Material, Mesh, Model, Spot, Terrain, TextureId, TextureSet, TextureSlot,
-    Transform,
+    Hidden, Light, LightRig, Material, Mesh, Selected, Spin, Spot, Terrain, TextureId, TextureSet,
+    TextureSlot, TpModel, Transform,
 };
-use crate::settings::{ColorTexture, ModelKind, NormalTexture};
+use crate::settings::{ColorTexture, ModelKind, NormalTexture, Settings};
 
 /// Handles of everything the TP viewer can show.
 #[derive(Clone, Debug, PartialEq)]
@@ -88,6 +90,18 @@ pub const MODEL_SPIN_RAD_PER_SEC: f64 = 0.5;
 /// Speed of the lights' orbit.
 pub const LIGHT_ORBIT_RAD_PER_SEC: f64 = 0.4;
 
+/// The course's spot exponent `c`.
+pub const SPOT_EXPONENT: f32 = 1.0;
+
+/// The course's spot opening angle δ, in degrees.
+pub const SPOT_ANGLE_DEG: f32 = 20.0;
+
+/// Half the side of the course's terrain.
+pub const TERRAIN_HALF_SIZE: f32 = 10.0;
+
+/// Height of the course's terrain for a heightmap texel of 1.
+pub const TERRAIN_HEIGHT_SCALE: f32 = 5.0;
+
 /// Texture slide speed, in texture widths per second: the Earth turns
 /// once every 20 seconds.
 pub const SLIDE_PER_SEC: f64 = 0.05;
@@ -134,8 +148,8 @@ pub fn tp_lights() -> [(Light, Spot); 3] {
             },
             Spot {
                 direction: 4.0 * directions[i].normalize(),
-                exponent: 1.0,
-                angle_deg: 20.0,
+                exponent: SPOT_EXPONENT,
+                angle_deg: SPOT_ANGLE_DEG,
             },
         )
     })
@@ -151,12 +165,13 @@ pub fn spawn_tp_scene(world: &mut World, catalog: &TpCatalog) -> TpScene {
             slide_per_sec: SLIDE_PER_SEC,
             ..TextureSet::default()
         },
-        Model {
-            user_rotation: Quat::IDENTITY,
-            spin_rad: 0.0,
-            spin_rad_per_sec: MODEL_SPIN_RAD_PER_SEC,
-            scale: Vec3::splat(MODEL_SCALE),
+        Spin {
+            rest: Quat::IDENTITY,
+            angle_rad: 0.0,
+            rad_per_sec: MODEL_SPIN_RAD_PER_SEC,
         },
+        Selected::default(),
+        TpModel,
     ));
     let lights = tp_lights().map(|(light, spot)| {
         let home = light.position.truncate();
@@ -176,9 +191,9 @@ pub fn spawn_tp_scene(world: &mut World, catalog: &TpCatalog) -> TpScene {
     let terrain = catalog.heightmap.map(|heightmap| {
         world.spawn((
             Terrain {
-                half_size: 10.0,
+                half_size: TERRAIN_HALF_SIZE,
                 patches: 1,
-                height_scale: 5.0,
+                height_scale: TERRAIN_HEIGHT_SCALE,
                 heightmap,
                 distance_lod: false,
             },
@@ -191,5 +206,47 @@ pub fn spawn_tp_scene(world: &mut World, catalog: &TpCatalog) -> TpScene {
         model,
         lights,
         terrain,
+    }
+}
+
+/// The TP scene's own systems, in their order: the model the keys chose,
+/// then its visibility.
+pub fn update_tp_scene(world: &mut World, settings: &Settings, catalog: &TpCatalog) {
+    select_model(world, settings, catalog);
+    hide_model_under_terrain(world, settings);
+}
+
+/// Shows the catalog entry the settings name on the TP model: the cube
+/// with the world-map coordinates when the texture is the Earth.
+pub fn select_model(world: &mut World, settings: &Settings, catalog: &TpCatalog) {
+    let earth = settings.color_texture == ColorTexture::Earth;
+    let mesh = catalog.mesh(settings.model, earth);
+    let color = catalog.color(settings.color_texture);
+    let normal = catalog.normal(settings.normal_texture);
+    for (m, textures, _) in world.query_mut::<(&mut Mesh, &mut TextureSet, &TpModel)>() {
+        *m = mesh;
+        textures.color = color;
+        textures.normal = normal;
+    }
+}
+
+/// Hides the TP model while the terrain is shown (`9`): the TP shows one
+/// or the other. Only a change moves the entity, so a steady state costs
+/// a query and no allocation.
+pub fn hide_model_under_terrain(world: &mut World, settings: &Settings) {
+    let hide = settings.show_terrain;
+    let changed: Vec<Entity> = world
+        .query_mut::<(Entity, &TpModel, Option<&Hidden>)>()
+        .into_iter()
+        .filter(|(_, _, hidden)| hidden.is_some() != hide)
+        .map(|(e, _, _)| e)
+        .collect();
+    for e in changed {
+        // The entities come from the query above, so they exist.
+        if hide {
+            let _ = world.insert_one(e, Hidden);
+        } else {
+            let _ = world.remove_one::<Hidden>(e);
+        }
     }
 }

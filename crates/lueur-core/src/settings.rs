@@ -1,10 +1,16 @@
 //! The viewer's modes and quality knobs: what the keys of Appendix A toggle
 //! and cycle. Plain data with no behaviour beyond cycling and clamping, so
-//! the systems, the extraction and the state report all read one source.
+//! the systems, the extraction, the state report and the scene files all
+//! read one source.
+
+use std::fmt;
 
 use serde::Serialize;
+use serde::de::{self, Deserialize, Deserializer, Visitor};
 
-/// Cycles through the variants of a small enum, in declaration order.
+/// Cycles through the variants of a small enum, in declaration order. The
+/// state report writes a variant by its Rust name; a scene file gives it
+/// by its label, as a string.
 macro_rules! cycling_enum {
     ($(#[$meta:meta])* $name:ident { $($(#[$vmeta:meta])* $variant:ident => $label:literal),+ $(,)? }) => {
         $(#[$meta])*
@@ -40,7 +46,43 @@ macro_rules! cycling_enum {
                 Self::ALL.iter().copied().find(|v| v.label() == label)
             }
         }
+
+        impl<'de> Deserialize<'de> for $name {
+            fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+                deserializer.deserialize_str(LabelVisitor {
+                    kind: stringify!($name),
+                    parse: $name::from_label,
+                    labels: &[$($label),+],
+                })
+            }
+        }
     };
+}
+
+/// Reads a cycling enum from its label, and names every label when the
+/// string is none of them.
+struct LabelVisitor<T> {
+    kind: &'static str,
+    parse: fn(&str) -> Option<T>,
+    labels: &'static [&'static str],
+}
+
+impl<T> Visitor<'_> for LabelVisitor<T> {
+    type Value = T;
+
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "a {} name: one of {}", self.kind, self.labels.join(", "))
+    }
+
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<T, E> {
+        (self.parse)(v).ok_or_else(|| {
+            E::custom(format!(
+                "`{v}` is not a {}: expected one of {}",
+                self.kind,
+                self.labels.join(", ")
+            ))
+        })
+    }
 }
 
 cycling_enum! {
@@ -213,7 +255,7 @@ pub struct Settings {
     pub bump_mode: BumpMode,
     /// Texture filtering (F5).
     pub texture_filter: TextureFilter,
-    /// Terrain instead of the model (`9`).
+    /// The terrain is drawn (`9`); the TP scene hides its model meanwhile.
     pub show_terrain: bool,
     /// Terrain lit and textured like the model, instead of coloured by
     /// its height as the spec asks (F3).
@@ -224,18 +266,12 @@ pub struct Settings {
     pub tess_outer: u32,
     /// The driver's `GL_MAX_TESS_GEN_LEVEL`; levels are clamped to it.
     pub max_tess_level: u32,
-    /// The model turns and the lights orbit (SPACE).
+    /// What has a `Spin` turns and the lights orbit (SPACE).
     pub auto_rotate: bool,
     /// Texture sliding time advances (`a`).
     pub time_running: bool,
     /// Key help overlay (F1).
     pub show_help: bool,
-    /// Set by `q`/Escape; the front door exits.
-    pub quit_requested: bool,
-    /// Set by `v`; the renderer reloads its shaders and clears it.
-    pub reload_requested: bool,
-    /// Set by F12; the front door writes a screenshot and clears it.
-    pub screenshot_requested: bool,
 }
 
 impl Default for Settings {
@@ -262,9 +298,6 @@ impl Default for Settings {
             auto_rotate: false,
             time_running: false,
             show_help: false,
-            quit_requested: false,
-            reload_requested: false,
-            screenshot_requested: false,
         }
     }
 }
@@ -304,6 +337,17 @@ mod tests {
         assert_eq!(ColorTexture::Mosaic.index(), 5);
         assert_eq!(NormalTexture::Circuit.index(), 5);
         assert_eq!(ColorTexture::from_label("earth"), Some(ColorTexture::Earth));
+    }
+
+    #[test]
+    fn modes_read_their_labels_and_name_every_label_when_wrong() {
+        let b: BumpMode = ron::from_str("\"tangent-space\"").unwrap();
+        assert_eq!(b, BumpMode::TangentSpace);
+        let e = ron::from_str::<SpotStyle>("\"direct\"").unwrap_err();
+        let e = e.code.to_string();
+        assert!(e.contains("`direct`") && e.contains("SpotStyle"), "{e}");
+        assert!(e.contains("opengl, direct3d"), "{e}");
+        assert!(ron::from_str::<SpotStyle>("Direct3D").is_err());
     }
 
     #[test]

@@ -1,12 +1,12 @@
 //! The state report printed by `--print-state`: every mode and value the
-//! keys change, and the matrices of the displayed object, so that tools
+//! keys change, and the matrices of the selected object, so that tools
 //! outside the viewer can check a picture against the numbers.
 
 use glam::{Mat4, UVec2};
 use hecs::World;
 use serde::Serialize;
 
-use crate::components::{Light, Material, Model, Spot, Terrain, TextureSet, Transform};
+use crate::components::{Light, Material, Selected, Spin, Spot, Terrain, TextureSet, Transform};
 use crate::systems::Resources;
 
 /// One light, in world and camera space.
@@ -29,7 +29,7 @@ pub struct LightReport {
     pub diffuse: [f32; 4],
 }
 
-/// The displayed object.
+/// The selected object (the TP's model).
 #[derive(Clone, Debug, Serialize)]
 pub struct ModelReport {
     /// Its material.
@@ -42,7 +42,7 @@ pub struct ModelReport {
     pub i_tex_coul: i32,
     /// `iTexNorm`.
     pub i_tex_norm: i32,
-    /// Automatic rotation angle.
+    /// Automatic rotation angle (0 for an object that does not spin).
     pub spin_rad: f64,
 }
 
@@ -61,7 +61,7 @@ pub struct StateReport {
     pub view_matrix: [f32; 16],
     /// `matrProj`, column-major.
     pub projection_matrix: [f32; 16],
-    /// The model, when the scene has one.
+    /// The first selected object, when the scene has one.
     pub model: Option<ModelReport>,
     /// The lights, in the order of the `LightSource` block.
     pub lights: Vec<LightReport>,
@@ -81,16 +81,22 @@ fn mat(m: Mat4) -> [f32; 16] {
 pub fn report(world: &World, res: &Resources, viewport: UVec2) -> StateReport {
     let view = res.camera.view();
     let model = world
-        .query::<(&Model, &Transform, Option<&Material>, Option<&TextureSet>)>()
+        .query::<(
+            &Selected,
+            &Transform,
+            Option<&Spin>,
+            Option<&Material>,
+            Option<&TextureSet>,
+        )>()
         .iter()
         .next()
-        .map(|(m, t, mat_, tex)| ModelReport {
+        .map(|(_, t, spin, mat_, tex)| ModelReport {
             material: mat_.copied().unwrap_or_default(),
             model_matrix: mat(t.matrix()),
             slide_offset: tex.map_or(0.0, |t| t.slide_offset),
             i_tex_coul: tex.and_then(|t| t.color).map_or(0, |s| s.number),
             i_tex_norm: tex.and_then(|t| t.normal).map_or(0, |s| s.number),
-            spin_rad: m.spin_rad,
+            spin_rad: spin.map_or(0.0, |s| s.angle_rad),
         });
     let mut lights: Vec<_> = world
         .query::<(hecs::Entity, &Light, Option<&Spot>)>()

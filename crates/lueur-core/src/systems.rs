@@ -1,7 +1,8 @@
 //! The systems: plain functions over the world and the resources they
 //! name, called in a fixed order by [`update`]. Every motion is per
 //! second of `Time::delta_secs`; every accumulated angle or offset is
-//! wrapped in f64.
+//! wrapped in f64. What the user asks of the application itself (quit,
+//! reload the shaders, a screenshot) is returned as [`Requests`].
 
 use std::f64::consts::TAU;
 
@@ -9,13 +10,13 @@ use glam::{DQuat, Mat4, Quat, UVec2, Vec2, Vec3};
 use hecs::World;
 
 use crate::camera::Camera;
-use crate::commands::{Command, InputEvent, MouseButton, SetValue};
+use crate::commands::{Command, InputEvent, KEY_TABLE, MouseButton, SetValue, binding};
 use crate::components::{
-    Light, LightRig, Material, Mesh, Model, Spot, Terrain, TextureSet, Transform,
+    Light, LightRig, Material, Selected, Spin, Spot, Terrain, TextureSet, Transform,
 };
 use crate::extract::LightModel;
-use crate::scene::TpCatalog;
-use crate::settings::{ColorTexture, Settings, limits};
+use crate::scene::{TpCatalog, update_tp_scene};
+use crate::settings::{Settings, limits};
 use crate::time::{Time, wrap_add};
 
 /// Patches per side of the terrain with distance-driven levels (F4).
@@ -47,31 +48,68 @@ pub struct Resources {
     pub catalog: Option<TpCatalog>,
 }
 
-/// One frame of simulation, `delta_secs` long, in the fixed order:
-/// commands, model selection, model motion, lights, textures, camera.
-pub fn update(world: &mut World, res: &mut Resources, delta_secs: f64) {
-    res.time.advance(delta_secs);
-    apply_commands(world, &mut res.settings, &mut res.camera, &mut res.input);
-    if let Some(catalog) = &res.catalog {
-        select_model(world, &res.settings, catalog);
+/// What the input of a step asks of the application: the systems cannot
+/// quit, reload shaders or read pixels, so they return the wish to the
+/// caller of [`update`], which acts on it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Requests {
+    /// Leave the viewer (`q`, Escape).
+    pub quit: bool,
+    /// Reload the shader files and rebuild the programs (`v`).
+    pub reload_shaders: bool,
+    /// Save a screenshot of the 3-D view (F12).
+    pub screenshot: bool,
+}
+
+impl std::ops::BitOr for Requests {
+    type Output = Self;
+
+    /// Everything either asks for (the requests of several steps).
+    fn bitor(self, other: Self) -> Self {
+        Self {
+            quit: self.quit || other.quit,
+            reload_shaders: self.reload_shaders || other.reload_shaders,
+            screenshot: self.screenshot || other.screenshot,
+        }
     }
-    animate_model(world, &res.settings, &res.time);
+}
+
+impl std::ops::BitOrAssign for Requests {
+    fn bitor_assign(&mut self, other: Self) {
+        *self = *self | other;
+    }
+}
+
+/// One frame of simulation, `delta_secs` long, in the fixed order:
+/// commands, the TP scene's systems (when the scene is the TP's), spins,
+/// lights, textures, camera. Returns what the input asked of the
+/// application.
+pub fn update(world: &mut World, res: &mut Resources, delta_secs: f64) -> Requests {
+    res.time.advance(delta_secs);
+    let requests = apply_commands(world, &mut res.settings, &mut res.camera, &mut res.input);
+    if let Some(catalog) = &res.catalog {
+        update_tp_scene(world, &res.settings, catalog);
+    }
+    spin_objects(world, &res.settings, &res.time);
     animate_lights(world, &res.settings, &res.time);
     slide_textures(world, &res.settings, &res.time);
     update_camera(&mut res.camera);
+    requests
 }
 
-/// Applies and drains the pending input.
+/// Applies and drains the pending input; returns what it asked of the
+/// application.
 pub fn apply_commands(
     world: &mut World,
     settings: &mut Settings,
     camera: &mut Camera,
     input: &mut Input,
-) {
+) -> Requests {
     let viewport = input.viewport;
+    let mut requests = Requests::default();
     for event in input.events.drain(..) {
         match event {
-            InputEvent::Command(c) => apply_command(world, settings, camera, c),
+            InputEvent::Command(c) => requests |= apply_command(world, settings, camera, c),
             InputEvent::Wheel(notches) => {
                 step_spots(world, notches * limits::SPOT_ANGLE_STEP_DEG, 0.0);
             }
@@ -89,17 +127,20 @@ pub fn apply_commands(
                     viewport,
                 };
                 match button {
-                    MouseButton::Left => turn_model(world, camera, &drag),
+                    MouseButton::Left => turn_selected(world, camera, &drag),
                     MouseButton::Right => move_light(world, settings, camera, &drag),
                     MouseButton::Middle => turn_spot(world, settings, camera, &drag),
                 }
             }
         }
     }
+    requests
 }
 
-/// Applies a command that only changes how the scene is drawn (the ones
-/// a split view compares); returns false for any other command.
+/// Applies a command that only changes how the same scene is drawn;
+/// returns false for any other command. These are the commands a split
+/// view compares: [`is_mode_command`] and [`split_command`] read this
+/// function, so the keys and the modes cannot disagree.
 pub fn toggle_mode(s: &mut Settings, command: Command) -> bool {
     match command {
         Command::CycleIllumination => s.illumination = s.illumination.next(),
@@ -111,10 +152,33 @@ pub fn toggle_mode(s: &mut Settings, command: Command) -> bool {
         Command::ToggleBumpMode => s.bump_mode = s.bump_mode.next(),
         Command::ToggleProjection => s.projection = s.projection.next(),
         Command::ToggleTerrainLighting => s.terrain_lit = !s.terrain_lit,
-        Command::CycleTextureFilter => s.texture_filter = s.texture_filter.next(),
         _ => return false,
     }
     true
+}
+
+/// Whether `command` only changes how the scene is drawn (see [`toggle_mode`]).
+pub fn is_mode_command(command: Command) -> bool {
+    toggle_mode(&mut Settings::default(), command)
+}
+
+/// The command of a split-view key (a scene's `split`, `--split`), if it
+/// is one a split can compare; the error lists the keys that are.
+pub fn split_command(key: &str) -> Result<Command, String> {
+    match binding(key) {
+        Some(b) if is_mode_command(b.command) => Ok(b.command),
+        _ => {
+            let keys: Vec<&str> = KEY_TABLE
+                .iter()
+                .filter(|b| is_mode_command(b.command))
+                .map(|b| b.key)
+                .collect();
+            Err(format!(
+                "split: `{key}` is not one of the keys a split view compares: {}",
+                keys.join(" ")
+            ))
+        }
+    }
 }
 
 fn apply_command(
@@ -122,16 +186,17 @@ fn apply_command(
     settings: &mut Settings,
     camera: &mut Camera,
     command: Command,
-) {
+) -> Requests {
+    let mut requests = Requests::default();
     if toggle_mode(settings, command) {
-        return;
+        return requests;
     }
     let s = settings;
     match command {
-        Command::Quit => s.quit_requested = true,
+        Command::Quit => requests.quit = true,
         Command::ToggleAxes => s.show_axes = !s.show_axes,
         Command::ToggleTessellation => s.show_terrain = !s.show_terrain,
-        Command::ReloadShaders => s.reload_requested = true,
+        Command::ReloadShaders => requests.reload_shaders = true,
         Command::ShininessUp => scale_shininess(world, limits::SHININESS_FACTOR),
         Command::ShininessDown => scale_shininess(world, 1.0 / limits::SHININESS_FACTOR),
         Command::SpotAngleUp => step_spots(world, limits::SPOT_ANGLE_STEP_DEG, 0.0),
@@ -168,17 +233,19 @@ fn apply_command(
                 t.patches = if t.distance_lod { LOD_PATCHES } else { 1 };
             }
         }
-        Command::Screenshot => s.screenshot_requested = true,
+        Command::CycleTextureFilter => s.texture_filter = s.texture_filter.next(),
+        Command::Screenshot => requests.screenshot = true,
         // Handled by toggle_mode above.
         _ => {}
     }
+    requests
 }
 
 fn set_value(world: &mut World, s: &mut Settings, value: SetValue) {
     match value {
         SetValue::Shininess(v) => {
             let (lo, hi) = limits::SHININESS;
-            for_model_materials(world, |m| m.shininess = v.clamp(lo, hi));
+            for_selected_materials(world, |m| m.shininess = v.clamp(lo, hi));
         }
         SetValue::SpotAngleDeg(v) => {
             let (lo, hi) = limits::SPOT_ANGLE_DEG;
@@ -201,16 +268,16 @@ fn set_value(world: &mut World, s: &mut Settings, value: SetValue) {
     }
 }
 
-/// Applies `f` to the displayed model's material, or to every material
-/// when the scene has no model.
-fn for_model_materials(world: &mut World, mut f: impl FnMut(&mut Material)) {
-    let has_model = world
-        .query_mut::<(&Model, &Material)>()
+/// Applies `f` to the selected entities' materials, or to every material
+/// when nothing with a material is selected.
+fn for_selected_materials(world: &mut World, mut f: impl FnMut(&mut Material)) {
+    let any_selected = world
+        .query_mut::<(&Selected, &Material)>()
         .into_iter()
         .next()
         .is_some();
-    for (m, model) in world.query_mut::<(&mut Material, Option<&Model>)>() {
-        if model.is_some() || !has_model {
+    for (m, selected) in world.query_mut::<(&mut Material, Option<&Selected>)>() {
+        if selected.is_some() || !any_selected {
             f(m);
         }
     }
@@ -219,7 +286,7 @@ fn for_model_materials(world: &mut World, mut f: impl FnMut(&mut Material)) {
 /// `h`/`b`.
 fn scale_shininess(world: &mut World, factor: f32) {
     let (lo, hi) = limits::SHININESS;
-    for_model_materials(world, |m| {
+    for_selected_materials(world, |m| {
         m.shininess = (m.shininess * factor).clamp(lo, hi)
     });
 }
@@ -240,9 +307,11 @@ fn reset_view(world: &mut World, camera: &mut Camera) {
         rig.home_spot_direction = rig.initial_spot_direction;
         rig.orbit_rad = 0.0;
     }
-    for model in world.query_mut::<&mut Model>() {
-        model.user_rotation = Quat::IDENTITY;
-        model.spin_rad = 0.0;
+    for selected in world.query_mut::<&mut Selected>() {
+        selected.user_rotation = Quat::IDENTITY;
+    }
+    for spin in world.query_mut::<&mut Spin>() {
+        spin.angle_rad = 0.0;
     }
 }
 
@@ -274,10 +343,10 @@ fn drag_rotation(camera: &Camera, drag: &Drag) -> Quat {
     Quat::from_axis_angle(up, a.x) * Quat::from_axis_angle(right, a.y)
 }
 
-fn turn_model(world: &mut World, camera: &Camera, drag: &Drag) {
+fn turn_selected(world: &mut World, camera: &Camera, drag: &Drag) {
     let q = drag_rotation(camera, drag);
-    for model in world.query_mut::<&mut Model>() {
-        model.user_rotation = (q * model.user_rotation).normalize();
+    for selected in world.query_mut::<&mut Selected>() {
+        selected.user_rotation = (q * selected.user_rotation).normalize();
     }
 }
 
@@ -349,29 +418,18 @@ fn turn_spot(world: &mut World, settings: &Settings, camera: &Camera, drag: &Dra
     rig.home_spot_direction = r.inverse() * (q * (r * rig.home_spot_direction));
 }
 
-/// Shows the catalog entry the settings name on the TP model: the cube
-/// with the world-map coordinates when the texture is the Earth.
-pub fn select_model(world: &mut World, settings: &Settings, catalog: &TpCatalog) {
-    let earth = settings.color_texture == ColorTexture::Earth;
-    let mesh = catalog.mesh(settings.model, earth);
-    let color = catalog.color(settings.color_texture);
-    let normal = catalog.normal(settings.normal_texture);
-    for (m, textures, _) in world.query_mut::<(&mut Mesh, &mut TextureSet, &Model)>() {
-        *m = mesh;
-        textures.color = color;
-        textures.normal = normal;
-    }
-}
-
-/// Turns the model (SPACE) and writes its transform.
-pub fn animate_model(world: &mut World, settings: &Settings, time: &Time) {
-    for (model, transform) in world.query_mut::<(&mut Model, &mut Transform)>() {
+/// Turns what spins (SPACE) and writes its rotation: the drags' rotation
+/// of a selected entity, then its rest orientation, then the spin.
+pub fn spin_objects(world: &mut World, settings: &Settings, time: &Time) {
+    for (spin, selected, transform) in
+        world.query_mut::<(&mut Spin, Option<&Selected>, &mut Transform)>()
+    {
         if settings.auto_rotate {
-            model.spin_rad = wrap_add(model.spin_rad, model.spin_rad_per_sec, time.delta_secs, TAU);
+            spin.angle_rad = wrap_add(spin.angle_rad, spin.rad_per_sec, time.delta_secs, TAU);
         }
-        let spin = DQuat::from_rotation_y(model.spin_rad).as_quat();
-        transform.rotation = (model.user_rotation * spin).normalize();
-        transform.scale = model.scale;
+        let turned = spin.rest * DQuat::from_rotation_y(spin.angle_rad).as_quat();
+        let user = selected.map_or(Quat::IDENTITY, |s| s.user_rotation);
+        transform.rotation = (user * turned).normalize();
     }
 }
 
@@ -408,10 +466,10 @@ pub fn update_camera(camera: &mut Camera) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Spot;
     use crate::commands::{KEY_TABLE, parse_input_sequence};
     use crate::scene::{TpScene, spawn_tp_scene};
     use crate::settings::{Illumination, ModelKind, Projection, Specular, SpotStyle};
+    use crate::{Mesh, Spot};
 
     fn tp() -> (World, Resources, TpScene) {
         let mut world = World::new();
@@ -428,9 +486,9 @@ mod tests {
         (world, res, scene)
     }
 
-    fn press(world: &mut World, res: &mut Resources, keys: &str) {
+    fn press(world: &mut World, res: &mut Resources, keys: &str) -> Requests {
         res.input.events.extend(parse_input_sequence(keys).unwrap());
-        update(world, res, 0.0);
+        update(world, res, 0.0)
     }
 
     fn model_rotation(world: &World, scene: &TpScene) -> Quat {
@@ -493,10 +551,40 @@ mod tests {
             (19.0, 0.0),
             "the exponent stops at 0"
         );
-        press(&mut world, &mut res, "q");
-        assert!(res.settings.quit_requested);
-        press(&mut world, &mut res, "v");
-        assert!(res.settings.reload_requested);
+    }
+
+    #[test]
+    fn requests_are_returned_by_the_step_that_asked_and_only_by_it() {
+        let (mut world, mut res, _) = tp();
+        let asked = |quit, reload_shaders, screenshot| Requests {
+            quit,
+            reload_shaders,
+            screenshot,
+        };
+        assert_eq!(press(&mut world, &mut res, "q"), asked(true, false, false));
+        assert_eq!(press(&mut world, &mut res, "m"), Requests::default());
+        assert_eq!(press(&mut world, &mut res, "v"), asked(false, true, false));
+        assert_eq!(
+            press(&mut world, &mut res, "f12 escape"),
+            asked(true, false, true)
+        );
+        assert_eq!(update(&mut world, &mut res, 0.1), Requests::default());
+    }
+
+    #[test]
+    fn the_split_keys_are_the_keys_of_the_mode_commands() {
+        for b in KEY_TABLE {
+            let mut s = Settings::default();
+            let toggled = toggle_mode(&mut s, b.command);
+            assert_eq!(toggled, s != Settings::default(), "{}", b.key);
+            assert_eq!(split_command(b.key).is_ok(), toggled, "{}", b.key);
+        }
+        assert_eq!(split_command("d"), Ok(Command::ToggleSpotStyle));
+        let e = split_command("m").unwrap_err();
+        assert!(
+            e.contains("`m`") && e.contains(" d ") && !e.contains("f5"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -568,6 +656,107 @@ mod tests {
             model_rotation(&world, &scene).angle_between(Quat::IDENTITY)
         };
         assert!((angle(400) - angle(1200)).abs() < 1e-4);
+    }
+
+    /// Draws of the frame extracted from `world` now.
+    fn drawn(world: &World, res: &Resources) -> Vec<Mesh> {
+        let mut frame = crate::extract::FrameData::default();
+        crate::extract::extract_frame(
+            world,
+            &res.settings,
+            &res.camera,
+            &res.light_model,
+            UVec2::new(900, 600),
+            &mut frame,
+        );
+        frame.draws.iter().map(|d| d.mesh).collect()
+    }
+
+    /// An object placed as a scene file places it, turned about x.
+    fn scene_object(world: &mut World, mesh: Mesh, spin: Option<f64>) -> hecs::Entity {
+        let rest = Quat::from_rotation_x(1.0);
+        let e = world.spawn((
+            mesh,
+            Transform {
+                rotation: rest,
+                ..Transform::default()
+            },
+            Material::default(),
+        ));
+        if let Some(rad_per_sec) = spin {
+            let spin = Spin {
+                rest,
+                angle_rad: 0.0,
+                rad_per_sec,
+            };
+            world.insert(e, (spin, Selected::default())).unwrap();
+        }
+        e
+    }
+
+    #[test]
+    fn nine_hides_the_tp_model_while_the_terrain_shows_and_nothing_else() {
+        let (mut world, mut res, scene) = tp();
+        let other = scene_object(&mut world, Mesh(40), Some(0.5));
+        let model_mesh = *world.get::<&Mesh>(scene.model).unwrap();
+        assert_eq!(drawn(&world, &res).len(), 2);
+        press(&mut world, &mut res, "9");
+        assert_eq!(drawn(&world, &res), [Mesh(40)]);
+        press(&mut world, &mut res, "m 9");
+        let mut shown = drawn(&world, &res);
+        shown.sort_by_key(|m| m.0);
+        assert_eq!(shown, [Mesh(model_mesh.0 + 1), Mesh(40)]);
+        assert!(world.get::<&crate::Hidden>(other).is_err());
+    }
+
+    #[test]
+    fn nine_in_a_scene_without_the_tp_model_hides_nothing() {
+        let mut world = World::new();
+        let mut res = Resources::default();
+        scene_object(&mut world, Mesh(1), Some(0.5));
+        scene_object(&mut world, Mesh(2), None);
+        press(&mut world, &mut res, "9");
+        assert!(res.settings.show_terrain);
+        assert_eq!(drawn(&world, &res).len(), 2);
+    }
+
+    #[test]
+    fn a_spin_turns_from_the_rest_orientation_and_zero_keeps_it() {
+        let mut world = World::new();
+        let mut res = Resources {
+            input: Input {
+                events: Vec::new(),
+                viewport: UVec2::new(900, 600),
+            },
+            ..Resources::default()
+        };
+        let e = scene_object(&mut world, Mesh(1), Some(1.0));
+        let rest = Quat::from_rotation_x(1.0);
+        let rotation = |w: &World| w.get::<&Transform>(e).unwrap().rotation;
+        press(&mut world, &mut res, "space");
+        update(&mut world, &mut res, 0.5);
+        let expected = rest * Quat::from_rotation_y(0.5);
+        assert!(rotation(&world).angle_between(expected) < 1e-5);
+        press(&mut world, &mut res, "space lmb:150,0");
+        assert!(rotation(&world).angle_between(expected) > 0.5);
+        press(&mut world, &mut res, "0");
+        assert!(rotation(&world).angle_between(rest) < 1e-5);
+    }
+
+    #[test]
+    fn shininess_keys_change_the_selected_materials_or_every_one() {
+        let shininess = |w: &World, e| w.get::<&Material>(e).unwrap().shininess;
+        let mut world = World::new();
+        let mut res = Resources::default();
+        let a = scene_object(&mut world, Mesh(1), None);
+        let b = scene_object(&mut world, Mesh(2), None);
+        press(&mut world, &mut res, "h");
+        assert!((shininess(&world, a) - 99.0).abs() < 1e-3);
+        assert!((shininess(&world, b) - 99.0).abs() < 1e-3);
+        let c = scene_object(&mut world, Mesh(3), Some(0.5));
+        press(&mut world, &mut res, "b");
+        assert!((shininess(&world, a) - 99.0).abs() < 1e-3);
+        assert!((shininess(&world, c) - 90.0 / 1.1).abs() < 1e-3);
     }
 
     #[test]

@@ -1,0 +1,188 @@
+//! Scene files: a RON description of what a scene contains — camera,
+//! lights, materials, objects (procedural meshes with parameters, or OBJ
+//! files), texture sets, spots, a terrain — and nothing else. Parsing is
+//! pure and strict: unknown fields are errors, every error names the file
+//! and the line and column (or the entry) at fault, and no input makes it
+//! panic (it is fuzzed).
+//!
+//! The description (`desc.rs`, what serde reads) and its checks
+//! (`check.rs`, what the values must respect) are apart; this file parses
+//! one and runs the other. Turning a description into entities, meshes
+//! and textures is the application's job; this module only reads and
+//! checks.
+
+use std::fmt;
+
+mod check;
+mod desc;
+
+pub use check::{MAX_ENTITIES, MAX_SEGMENTS};
+pub use desc::{
+    CameraDesc, CubeUvDesc, GridDesc, LightDesc, LightModelDesc, MaterialDesc, MeshDesc, ModesDesc,
+    ObjectDesc, ScaleDesc, SceneDesc, SpotDesc, TerrainDesc, TexturesDesc,
+};
+
+/// Why a scene file was refused.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SceneError {
+    /// The file's name, as given.
+    pub file: String,
+    /// Line and column (1-based), when the syntax is at fault.
+    pub position: Option<(usize, usize)>,
+    /// What was wrong, and where in the scene when it is a value.
+    pub message: String,
+}
+
+impl fmt::Display for SceneError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.position {
+            Some((line, col)) => write!(f, "{}:{line}:{col}: {}", self.file, self.message),
+            None => write!(f, "{}: {}", self.file, self.message),
+        }
+    }
+}
+
+impl std::error::Error for SceneError {}
+
+/// Parses and checks a scene. `file` names the source in messages.
+pub fn parse_scene(text: &str, file: &str) -> Result<SceneDesc, SceneError> {
+    let desc: SceneDesc = ron::Options::default()
+        .from_str(text)
+        .map_err(|e| SceneError {
+            file: file.to_string(),
+            position: Some((e.position.line, e.position.col)),
+            message: e.code.to_string(),
+        })?;
+    check::check_scene(&desc).map_err(|message| SceneError {
+        file: file.to_string(),
+        position: None,
+        message,
+    })?;
+    Ok(desc)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::settings::{BumpMode, Illumination, Settings};
+
+    const SMALL: &str = r#"
+(
+    lights: [(position: (0, 5, 10), diffuse: (1, 1, 1))],
+    materials: { "gold": (diffuse: (0.8, 0.6, 0.2), shininess: 40) },
+    objects: [
+        (mesh: Sphere(radius: 1, slices: 32, stacks: 16), material: Some("gold"), scale: 5),
+        (mesh: Cube(), position: (6, 0, 0), scale: (1, 2, 3), textures: Some((color: Some("textures/wall.png")))),
+    ],
+)
+"#;
+
+    #[test]
+    fn a_small_scene_parses_with_defaults() {
+        let s = parse_scene(SMALL, "small.ron").unwrap();
+        assert_eq!(s.lights.len(), 1);
+        assert_eq!(s.lights[0].attenuation, [1.0, 0.0, 0.0]);
+        assert_eq!(s.objects[0].scale.axes(), [5.0; 3]);
+        assert_eq!(s.objects[1].scale.axes(), [1.0, 2.0, 3.0]);
+        assert_eq!(s.materials["gold"].ambient, [0.3; 3]);
+        assert!(s.objects[1].textures.as_ref().unwrap().discard_dark);
+        assert_eq!(s.camera, CameraDesc::default());
+    }
+
+    #[test]
+    fn syntax_errors_give_line_and_column() {
+        let bad = "(\n    lights: [(position: (0, 5, 10)],\n)";
+        let e = parse_scene(bad, "bad.ron").unwrap_err();
+        assert_eq!(e.position.map(|p| p.0), Some(2));
+        assert!(e.to_string().starts_with("bad.ron:2:"), "{e}");
+    }
+
+    #[test]
+    fn unknown_fields_are_errors() {
+        let e =
+            parse_scene("(lights: [(position: (0,0,0), colour: (1,1,1))])", "f.ron").unwrap_err();
+        assert!(e.message.contains("colour"), "{e}");
+        let e = parse_scene("(objectz: [])", "f.ron").unwrap_err();
+        assert!(e.message.contains("objectz"), "{e}");
+    }
+
+    #[test]
+    fn meaning_errors_name_the_entry() {
+        let cases = [
+            (
+                "(objects: [(mesh: Cube(), material: Some(\"gld\"))])",
+                "objects[0]: unknown material `gld`",
+            ),
+            (
+                "(objects: [(mesh: Sphere(radius: 1, slices: 5000, stacks: 3))])",
+                "objects[0].mesh",
+            ),
+            (
+                "(lights: [(position: (0,0,0), spot: Some((direction: (0,0,-1)))), (position: (1,1,1))])",
+                "some lights have a spot",
+            ),
+            (
+                "(grids: [(meshes: [Cube()], count: (1000, 1000, 1), spacing: 1)])",
+                "at most 100000",
+            ),
+            ("(split: Some(\"zz\"))", "split"),
+            ("(camera: (near: 0))", "camera"),
+        ];
+        for (text, want) in cases {
+            let e = parse_scene(text, "s.ron").unwrap_err().to_string();
+            assert!(e.contains(want), "{text}: {e}");
+        }
+        let nine = format!("(lights: [{}])", "(position: (0,0,0)),".repeat(9));
+        assert!(
+            parse_scene(&nine, "s.ron")
+                .unwrap_err()
+                .message
+                .contains("at most 8")
+        );
+    }
+
+    #[test]
+    fn modes_read_into_the_settings_and_unknown_names_are_listed() {
+        let text = "(modes: (illumination: Some(\"gouraud\"), bump_mode: Some(\"tangent-space\"), tess_levels: Some((3, 500))))";
+        let s = parse_scene(text, "m.ron").unwrap();
+        let mut settings = Settings::default();
+        s.modes.apply(&mut settings);
+        assert_eq!(settings.illumination, Illumination::Gouraud);
+        assert_eq!(settings.bump_mode, BumpMode::TangentSpace);
+        assert_eq!(settings.specular, Settings::default().specular);
+        assert_eq!((settings.tess_inner, settings.tess_outer), (3, 64));
+        let e = parse_scene("(\n  modes: (spot_style: Some(\"direct\")),\n)", "m.ron").unwrap_err();
+        assert_eq!(e.position.map(|p| p.0), Some(2), "{e}");
+        assert!(e.message.contains("`direct`"), "{e}");
+        assert!(e.message.contains("opengl, direct3d"), "{e}");
+    }
+
+    #[test]
+    fn left_out_values_take_the_course_defaults() {
+        let text = "(lights: [(position: (0, 0, 0), spot: Some((direction: (0, 0, -1))))], terrain: Some((heightmap: \"h.png\")))";
+        let s = parse_scene(text, "d.ron").unwrap();
+        let spot = s.lights[0].spot.as_ref().unwrap();
+        assert_eq!((spot.exponent, spot.angle_deg), (1.0, 20.0));
+        assert_eq!(s.lights[0].diffuse, [1.0; 3]);
+        let t = s.terrain.unwrap();
+        assert_eq!((t.half_size, t.patches, t.height_scale), (10.0, 1, 5.0));
+    }
+
+    #[test]
+    fn garbage_never_panics() {
+        let mut seed = 12345u64;
+        let alphabet = b"()[]{}:,\"0123456789.-eE abcdefghijklmnopqrstuvwxyzSCTO_\n";
+        for _ in 0..2000 {
+            let len = (seed % 200) as usize;
+            let text: String = (0..len)
+                .map(|_| {
+                    seed = seed
+                        .wrapping_mul(6364136223846793005)
+                        .wrapping_add(1442695040888963407);
+                    alphabet[(seed >> 33) as usize % alphabet.len()] as char
+                })
+                .collect();
+            let _ = parse_scene(&text, "fuzz.ron");
+        }
+    }
+}
