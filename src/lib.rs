@@ -12,6 +12,7 @@ pub mod assets;
 pub mod cli;
 pub mod hud;
 pub mod scene_load;
+pub mod stats;
 pub mod watch;
 
 pub use app::{App, AppError, AppOptions};

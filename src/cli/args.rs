@@ -1,0 +1,183 @@
+//! The viewer's command line: its flags, how they are checked, and the
+//! application options and key table they lead to.
+
+use anyhow::bail;
+use clap::Parser;
+use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE};
+use lueur_gl::ShaderMode;
+use std::path::PathBuf;
+
+use crate::app::{AppOptions, SceneSource};
+
+/// The viewer's options.
+#[derive(Debug, Parser)]
+#[command(
+    name = "viewer",
+    about = "lueur: Gouraud, Phong, Blinn, textures, bump mapping, spots and a tessellated terrain",
+    after_help = "Keys: run with --help-keys. Example: viewer --headless --keys \"m m p r\" --out shot.png"
+)]
+pub struct Cli {
+    /// Render without a window (EGL, no display needed).
+    #[arg(long)]
+    pub headless: bool,
+    /// Viewport size, WIDTHxHEIGHT.
+    #[arg(long, default_value = "900x600", value_parser = parse_size)]
+    pub size: (u32, u32),
+    /// Keys and mouse actions applied at start, as if typed: Appendix A
+    /// names separated by spaces (`space`, `slash`), `lmb:DX,DY`,
+    /// `mmb:DX,DY`, `rmb:DX,DY` (optionally `@X,Y`), `wheel:N`, and
+    /// `wait:SECS` to let time pass (in `--dt` steps) between two keys.
+    #[arg(long, default_value = "")]
+    pub keys: String,
+    /// Frames to step: headless, before the picture is written (default
+    /// 1); in a window, after which the viewer exits (default: until `q`).
+    #[arg(long)]
+    pub frames: Option<u32>,
+    /// Seconds per frame; in a window, fixes the step instead of the clock.
+    #[arg(long)]
+    pub dt: Option<f64>,
+    /// PNG to write (headless; default `shot.png`).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print the final state as JSON.
+    #[arg(long)]
+    pub print_state: bool,
+    /// Asset folder (default: the source tree's `assets/`).
+    #[arg(long)]
+    pub assets: Option<PathBuf>,
+    /// Shader folder (default: the source tree's `shaders/`, else the
+    /// shaders built into the binary).
+    #[arg(long)]
+    pub shaders: Option<PathBuf>,
+    /// Present without waiting for vsync (to measure).
+    #[arg(long)]
+    pub no_vsync: bool,
+    /// A scene file (RON) to show instead of the TP scene.
+    #[arg(long)]
+    pub scene: Option<PathBuf>,
+    /// A Wavefront OBJ model to show, centred and scaled to fit, under the
+    /// TP's three lights.
+    #[arg(long, conflicts_with = "scene")]
+    pub obj: Option<PathBuf>,
+    /// Split the view: the right half shows the mode this key toggles
+    /// (one of p r y d n g f2 slash f3), the left half the current one.
+    #[arg(long)]
+    pub split: Option<String>,
+    /// How the shaders read their switches: `uniform` (the spec's
+    /// branches on uniforms) or `specialized` (one program per combination,
+    /// the others compiled out). Default: specialised on a software
+    /// rasteriser, where branches cost, and for scene files.
+    #[arg(long, value_parser = parse_shader_mode)]
+    pub shader_mode: Option<ShaderMode>,
+    /// Hide the panel (for measuring, or for clean screenshots).
+    #[arg(long)]
+    pub no_hud: bool,
+    /// Print frame-time statistics on exit.
+    #[arg(long)]
+    pub stats: bool,
+    /// Prefer Mesa's software rasteriser for headless rendering.
+    #[arg(long)]
+    pub software: bool,
+    /// Print the key table (Markdown) and exit.
+    #[arg(long)]
+    pub help_keys: bool,
+}
+
+/// Parses `uniform` or `specialized`.
+pub fn parse_shader_mode(text: &str) -> Result<ShaderMode, String> {
+    match text {
+        "uniform" => Ok(ShaderMode::Uniform),
+        "specialized" | "specialised" => Ok(ShaderMode::Specialized),
+        _ => Err(format!("`{text}`: expected `uniform` or `specialized`")),
+    }
+}
+
+/// Parses `WIDTHxHEIGHT`.
+pub fn parse_size(text: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("`{text}`: expected WIDTHxHEIGHT, e.g. 900x600, each from 1 to 16384");
+    let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
+    let w: u32 = w.trim().parse().map_err(|_| bad())?;
+    let h: u32 = h.trim().parse().map_err(|_| bad())?;
+    if !(1..=16384).contains(&w) || !(1..=16384).contains(&h) {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+/// The key table as Markdown: the README's table and `--help-keys`.
+pub fn key_table_markdown() -> String {
+    let mut s = String::from("| Key | Action | Appendix A |\n|---|---|---|\n");
+    for b in KEY_TABLE {
+        let key = match b.key {
+            "slash" => "`/`".to_string(),
+            "space" => "SPACE".to_string(),
+            k => format!("`{k}`"),
+        };
+        s.push_str(&format!(
+            "| {key} | {} | {} |\n",
+            b.description,
+            b.spec.unwrap_or("(lueur)")
+        ));
+    }
+    for m in MOUSE_TABLE {
+        s.push_str(&format!(
+            "| `{}` | {} | {} |\n",
+            m.syntax, m.description, m.spec
+        ));
+    }
+    s
+}
+
+pub(crate) fn app_options(cli: &Cli) -> anyhow::Result<AppOptions> {
+    let mut o = AppOptions::default();
+    if let Some(a) = &cli.assets {
+        if !a.is_dir() {
+            bail!("--assets {}: no such folder", a.display());
+        }
+        o.assets_dir = a.clone();
+    }
+    if let Some(s) = &cli.shaders {
+        if !s.is_dir() {
+            bail!("--shaders {}: no such folder", s.display());
+        }
+        o.shader_dir = Some(s.clone());
+    }
+    if let Some(scene) = &cli.scene {
+        if !scene.is_file() {
+            bail!("--scene {}: no such file", scene.display());
+        }
+        o.scene = Some(SceneSource::File(scene.clone()));
+    }
+    if let Some(obj) = &cli.obj {
+        if !obj.is_file() {
+            bail!("--obj {}: no such file", obj.display());
+        }
+        o.scene = Some(SceneSource::Obj(obj.clone()));
+    }
+    o.split = cli.split.clone();
+    o.shader_mode = cli.shader_mode;
+    Ok(o)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes_parse_or_explain() {
+        assert_eq!(parse_size("512x256"), Ok((512, 256)));
+        for bad in ["512", "0x5", "ax5", "5x", "99999x5", "-1x5"] {
+            let e = parse_size(bad).unwrap_err();
+            assert!(e.contains(bad), "{e}");
+        }
+    }
+
+    #[test]
+    fn key_table_lists_every_binding() {
+        let t = key_table_markdown();
+        for b in KEY_TABLE {
+            assert!(t.contains(b.description), "{}", b.key);
+        }
+        assert!(t.contains("`/`") && t.contains("SPACE"));
+    }
+}

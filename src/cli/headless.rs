@@ -1,0 +1,78 @@
+//! The headless front door: an EGL context with no window that applies
+//! the key script, steps `--frames` frames of `--dt` seconds, writes
+//! `--out` and prints `--print-state`.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Instant;
+
+use lueur_gl::{Offscreen, OffscreenSpec, Target};
+use lueur_platform::DevicePreference;
+
+use super::args::Cli;
+use super::print_messages;
+use super::screenshot::{new_screenshot_path, write_png};
+use super::script::{ScriptStep, play_script};
+use crate::app::{App, AppOptions};
+use crate::stats::FrameStats;
+
+pub(crate) fn run_headless(
+    cli: &Cli,
+    options: &AppOptions,
+    script: Vec<ScriptStep>,
+) -> anyhow::Result<()> {
+    let pref = if cli.software {
+        DevicePreference::Software
+    } else {
+        DevicePreference::Hardware
+    };
+    let ctx = lueur_platform::create_headless(pref)?;
+    let mut app = App::new(Arc::clone(&ctx.gl), options)?;
+    let (w, h) = cli.size;
+    app.set_viewport(w, h);
+    let dt = cli.dt.unwrap_or(0.016);
+    play_script(&mut app, script, dt);
+    let target = Offscreen::new(&ctx.gl, OffscreenSpec::rgba8(w, h)).map_err(anyhow::Error::msg)?;
+    let mut times = Vec::new();
+    for _ in 0..cli.frames.unwrap_or(1) {
+        app.step(dt);
+        if cli.stats {
+            let t0 = Instant::now();
+            app.render(Target::Offscreen(&target));
+            lueur_gl::renderer::finish(&ctx.gl);
+            times.push(t0.elapsed().as_secs_f64());
+        }
+        take_screenshot_if_asked(&mut app, &target)?;
+        if app.res.settings.quit_requested {
+            break;
+        }
+    }
+    app.render(Target::Offscreen(&target));
+    let pixels = target.read_rgba8(&ctx.gl);
+    let out = cli.out.clone().unwrap_or_else(|| PathBuf::from("shot.png"));
+    write_png(&out, w, h, &pixels)?;
+    print_messages(&app);
+    if cli.print_state {
+        println!("{}", serde_json::to_string_pretty(&app.state())?);
+    }
+    if let Some(s) = FrameStats::of(&times) {
+        eprintln!("{s}");
+    }
+    Ok(())
+}
+
+fn take_screenshot_if_asked(app: &mut App, target: &Offscreen) -> anyhow::Result<()> {
+    if std::mem::take(&mut app.res.settings.screenshot_requested) {
+        app.render(Target::Offscreen(target));
+        let name = new_screenshot_path();
+        let gl = Arc::clone(app.renderer.gl());
+        write_png(
+            &name,
+            target.spec.width,
+            target.spec.height,
+            &target.read_rgba8(&gl),
+        )?;
+        eprintln!("viewer: screenshot written to {}", name.display());
+    }
+    Ok(())
+}

@@ -1,0 +1,70 @@
+//! The viewer's command line and its two front doors: a window, or
+//! headless (an EGL context with no window) that applies `--keys`, steps
+//! `--frames` frames of `--dt` seconds, writes `--out` and prints
+//! `--print-state`. Every user mistake is a one-line error, not a panic.
+
+mod args;
+mod headless;
+mod screenshot;
+mod script;
+mod windowed;
+
+use anyhow::bail;
+use clap::Parser;
+
+pub use args::{Cli, key_table_markdown, parse_shader_mode, parse_size};
+pub use screenshot::{civil_date, screenshot_name, write_png};
+pub use script::{ScriptStep, parse_script};
+
+use crate::app::App;
+
+/// The viewer's `main`: parses the command line, runs, and turns an error
+/// into a one-line message and a failure status. The example scenes pass
+/// their scene file (in `assets/scenes/`), used unless the command line
+/// names a scene or a model.
+pub fn main(default_scene: Option<&str>) -> std::process::ExitCode {
+    env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn")).init();
+    let mut cli = Cli::parse();
+    if let Some(file) = default_scene {
+        if cli.scene.is_none() && cli.obj.is_none() {
+            cli.scene = Some(
+                crate::assets::default_assets_dir()
+                    .join("scenes")
+                    .join(file),
+            );
+        }
+    }
+    match run(cli) {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("viewer: error: {e:#}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
+/// Runs the viewer with these arguments.
+pub fn run(cli: Cli) -> anyhow::Result<()> {
+    if cli.help_keys {
+        print!("{}", key_table_markdown());
+        return Ok(());
+    }
+    let script = parse_script(&cli.keys)?;
+    if let Some(dt) = cli.dt {
+        if !dt.is_finite() || dt < 0.0 {
+            bail!("--dt {dt}: expected a number of seconds ≥ 0");
+        }
+    }
+    let options = args::app_options(&cli)?;
+    if cli.headless {
+        headless::run_headless(&cli, &options, script)
+    } else {
+        windowed::run_windowed(&cli, &options, script)
+    }
+}
+
+fn print_messages(app: &App) {
+    for m in &app.messages {
+        eprintln!("viewer: warning: {m}");
+    }
+}

@@ -1,0 +1,47 @@
+//! Key scripts: the `--keys` words, applied at start as if typed, with
+//! `wait:SECS` letting time pass between them.
+
+use lueur_core::InputEvent;
+use lueur_core::commands::parse_input_word;
+
+use crate::app::App;
+
+/// One step of a `--keys` script.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ScriptStep {
+    /// Input, as if typed.
+    Input(InputEvent),
+    /// Let this many seconds pass.
+    Wait(f64),
+}
+
+/// Parses `--keys`: input words and `wait:SECS`.
+pub fn parse_script(text: &str) -> anyhow::Result<Vec<ScriptStep>> {
+    text.split_whitespace()
+        .map(|word| match word.strip_prefix("wait:") {
+            Some(secs) => match secs.parse::<f64>() {
+                Ok(s) if s.is_finite() && s >= 0.0 => Ok(ScriptStep::Wait(s)),
+                _ => anyhow::bail!("--keys: `{word}`: expected `wait:SECS` with SECS ≥ 0"),
+            },
+            None => Ok(ScriptStep::Input(parse_input_word(word)?)),
+        })
+        .collect()
+}
+
+/// Applies a script: input is queued, waits step the app by `dt`.
+pub(crate) fn play_script(app: &mut App, script: Vec<ScriptStep>, dt: f64) {
+    for step in script {
+        match step {
+            ScriptStep::Input(e) => app.push_input(e),
+            ScriptStep::Wait(secs) => {
+                let dt = if dt > 0.0 { dt } else { secs };
+                let mut left = secs;
+                while left > 1e-9 {
+                    let d = dt.min(left);
+                    app.step(d);
+                    left -= d;
+                }
+            }
+        }
+    }
+}

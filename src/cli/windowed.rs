@@ -1,0 +1,164 @@
+//! The windowed front door: a winit window with the panel, the shader
+//! watcher, F12 screenshots and `--stats` frame intervals.
+
+use std::sync::Arc;
+
+use lueur_core::InputEvent;
+use lueur_gl::Target;
+use lueur_platform::{Flow, WindowApp, WindowOptions, run_window};
+
+use super::args::Cli;
+use super::print_messages;
+use super::screenshot::{new_screenshot_path, write_png};
+use super::script::{ScriptStep, play_script};
+use crate::app::{App, AppOptions};
+use crate::hud::Hud;
+use crate::stats::FrameStats;
+use crate::watch::ShaderWatcher;
+
+struct Windowed {
+    app: App,
+    hud: Option<Hud>,
+    watcher: Option<ShaderWatcher>,
+    fixed_dt: Option<f64>,
+    stats: bool,
+    times: Vec<f64>,
+    frames_seen: u64,
+    frames_left: Option<u32>,
+}
+
+impl WindowApp for Windowed {
+    fn raw_event(
+        &mut self,
+        window: &winit::window::Window,
+        event: &winit::event::WindowEvent,
+    ) -> bool {
+        self.hud.as_mut().is_some_and(|h| h.on_event(window, event))
+    }
+
+    fn input(&mut self, event: InputEvent) {
+        self.app.push_input(event);
+    }
+
+    fn frame(
+        &mut self,
+        window: &winit::window::Window,
+        width: u32,
+        height: u32,
+        delta_secs: f64,
+    ) -> Flow {
+        // A window's frame time is the interval between frames: it includes
+        // the swap, where a software rasteriser does most of its work.
+        if self.stats && self.frames_seen > 0 {
+            self.times.push(delta_secs);
+        }
+        self.frames_seen += 1;
+        if self.watcher.as_mut().is_some_and(ShaderWatcher::poll) {
+            self.app
+                .push_input(InputEvent::Command(lueur_core::Command::ReloadShaders));
+        }
+        if let Some(hud) = &mut self.hud {
+            for e in hud.run(window, &self.app, delta_secs) {
+                self.app.push_input(e);
+            }
+        }
+        self.app.set_viewport(width, height);
+        self.app.step(self.fixed_dt.unwrap_or(delta_secs));
+        self.app.render(Target::Default { width, height });
+        if std::mem::take(&mut self.app.res.settings.screenshot_requested) {
+            let gl = Arc::clone(self.app.renderer.gl());
+            let name = new_screenshot_path();
+            match write_png(
+                &name,
+                width,
+                height,
+                &lueur_gl::read_default_rgba8(&gl, width, height),
+            ) {
+                Ok(()) => {
+                    let m = format!("screenshot written to {}", name.display());
+                    eprintln!("viewer: {m}");
+                    self.app.messages.push(m);
+                }
+                Err(e) => eprintln!("viewer: {e:#}"),
+            }
+        }
+        if let Some(hud) = &mut self.hud {
+            hud.paint(width, height);
+        }
+        if let Some(n) = &mut self.frames_left {
+            *n = n.saturating_sub(1);
+            if *n == 0 {
+                return Flow::Exit;
+            }
+        }
+        if self.app.res.settings.quit_requested {
+            Flow::Exit
+        } else {
+            Flow::Continue
+        }
+    }
+
+    fn exit(&mut self) {
+        if let Some(hud) = &mut self.hud {
+            hud.destroy();
+        }
+        if let Some(s) = FrameStats::of(&self.times) {
+            eprintln!("{s}");
+        }
+    }
+}
+
+pub(crate) fn run_windowed(
+    cli: &Cli,
+    options: &AppOptions,
+    script: Vec<ScriptStep>,
+) -> anyhow::Result<()> {
+    let window = WindowOptions {
+        title: "lueur".into(),
+        width: cli.size.0,
+        height: cli.size.1,
+        vsync: !cli.no_vsync,
+    };
+    let options = options.clone();
+    let fixed_dt = cli.dt;
+    let stats = cli.stats;
+    let frames_left = cli.frames;
+    let no_hud = cli.no_hud;
+    run_window(
+        window,
+        Box::new(move |gl, driver, window| {
+            log::info!("OpenGL: {} ({})", driver.renderer, driver.version);
+            let mut app = App::new(Arc::clone(&gl), &options).map_err(|e| e.to_string())?;
+            let hud = if no_hud {
+                None
+            } else {
+                Some(Hud::new(window, gl)?)
+            };
+            let watcher = match &options.shader_dir {
+                Some(dir) => match ShaderWatcher::new(dir) {
+                    Ok(w) => Some(w),
+                    Err(e) => {
+                        app.messages.push(e);
+                        None
+                    }
+                },
+                None => None,
+            };
+            print_messages(&app);
+            let size = window.inner_size();
+            app.set_viewport(size.width, size.height);
+            play_script(&mut app, script, fixed_dt.unwrap_or(0.016));
+            Ok(Box::new(Windowed {
+                app,
+                hud,
+                watcher,
+                fixed_dt,
+                stats,
+                times: Vec::new(),
+                frames_seen: 0,
+                frames_left,
+            }))
+        }),
+    )?;
+    Ok(())
+}
