@@ -2,18 +2,25 @@
 //! printed at the end, and the README section between its markers, with
 //! the machine they were measured on.
 
+mod csv;
+mod findings;
+mod machine;
+mod plot;
+mod tables;
+
 use std::fmt::Write as _;
 use std::path::Path;
-use std::time::Duration;
 
 use anyhow::Context as _;
-use lueur_gl::DriverInfo;
 
-use crate::measure::{Runs, Spread};
+use crate::measure::Spread;
 use crate::profile::Profile;
 use crate::row::{Row, Section};
 
-/// Scene name of the floor row (clear + overlay, no model).
+pub use csv::csv;
+pub use machine::{CpuTicks, Machine, load_average};
+pub use plot::pareto;
+
 pub const FLOOR: &str = "clear + axes + light markers only";
 
 /// CPU budget of the TP scene per frame (systems + extract + upload), µs.
@@ -25,247 +32,24 @@ const ENTITY_BUDGET_US: f64 = 1.0;
 const START: &str = "<!-- bench:start -->";
 const END: &str = "<!-- bench:end -->";
 
-/// Where the numbers were measured.
-pub struct Machine {
-    /// CPU model.
-    pub cpu: String,
-    /// Logical cores.
-    pub cores: usize,
-    /// Memory, GiB.
-    pub memory_gib: f64,
-    /// GL renderer and version strings.
-    pub gl: String,
-    /// Kernel release.
-    pub kernel: String,
-    /// UTC date of the run.
-    pub date: String,
-    /// Frames per configuration.
-    pub runs: Runs,
-    /// Wall time of the whole bench.
-    pub elapsed: Duration,
-    /// One-minute load average before the run.
-    pub load_before: f64,
-    /// Share of the CPU other processes took during the run.
-    pub others: f64,
-}
-
-/// The one-minute load average (0 where /proc has none).
-pub fn load_average() -> f64 {
-    std::fs::read_to_string("/proc/loadavg")
-        .ok()
-        .and_then(|s| s.split_whitespace().next()?.parse().ok())
-        .unwrap_or(0.0)
-}
-
-/// CPU time used so far, in clock ticks: by the whole machine, and by
-/// this process with its waited-for children (the viewer, perf).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct CpuTicks {
-    machine_busy: u64,
-    own: u64,
-}
-
-impl CpuTicks {
-    /// Reads /proc (zeros where it is missing).
-    pub fn now() -> Self {
-        let stat = std::fs::read_to_string("/proc/stat").unwrap_or_default();
-        let machine_busy = stat
-            .lines()
-            .next()
-            .map(|l| {
-                // user nice system idle iowait irq softirq steal
-                let v: Vec<u64> = l
-                    .split_whitespace()
-                    .skip(1)
-                    .filter_map(|x| x.parse().ok())
-                    .collect();
-                [0, 1, 2, 5, 6, 7].iter().filter_map(|&i| v.get(i)).sum()
-            })
-            .unwrap_or(0);
-        let me = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
-        // Fields after the command name's closing parenthesis; utime,
-        // stime, cutime, cstime are the 14th to 17th fields overall.
-        let own = me
-            .rsplit_once(')')
-            .map(|(_, rest)| {
-                rest.split_whitespace()
-                    .skip(11)
-                    .take(4)
-                    .filter_map(|x| x.parse::<u64>().ok())
-                    .sum()
-            })
-            .unwrap_or(0);
-        Self { machine_busy, own }
-    }
-
-    /// Share of the machine's CPU that other processes used between
-    /// `start` and `self`, over `secs` seconds on `cores` cores.
-    pub fn others_since(self, start: Self, secs: f64, cores: usize) -> f64 {
-        const TICKS_PER_SEC: f64 = 100.0;
-        let busy = self.machine_busy.saturating_sub(start.machine_busy) as f64;
-        let own = self.own.saturating_sub(start.own) as f64;
-        ((busy - own) / (secs * TICKS_PER_SEC * cores.max(1) as f64)).clamp(0.0, 1.0)
-    }
-}
-
-fn civil_date(unix_secs: u64) -> String {
-    let (y, m, d) = lueur::cli::civil_date(unix_secs);
-    format!("{y:04}-{m:02}-{d:02}")
-}
-
-impl Machine {
-    /// Reads /proc and the driver's strings.
-    pub fn probe(
-        driver: &DriverInfo,
-        runs: Runs,
-        elapsed: Duration,
-        load_before: f64,
-        cpu_at_start: CpuTicks,
-    ) -> Self {
-        let read = |p: &str| std::fs::read_to_string(p).unwrap_or_default();
-        let cpuinfo = read("/proc/cpuinfo");
-        let cpu = cpuinfo
-            .lines()
-            .find(|l| l.starts_with("model name"))
-            .and_then(|l| l.split_once(':'))
-            .map_or("unknown CPU".to_string(), |(_, v)| v.trim().to_string());
-        let memory_gib = read("/proc/meminfo")
-            .lines()
-            .find(|l| l.starts_with("MemTotal:"))
-            .and_then(|l| l.split_whitespace().nth(1)?.parse::<f64>().ok())
-            .map_or(0.0, |kib| kib / 1024.0 / 1024.0);
-        let now = std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map_or(0, |d| d.as_secs());
-        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-        let others = CpuTicks::now().others_since(cpu_at_start, elapsed.as_secs_f64(), cores);
-        Self {
-            cpu,
-            cores,
-            memory_gib,
-            gl: format!("{}, OpenGL {}", driver.renderer, driver.version),
-            kernel: read("/proc/sys/kernel/osrelease").trim().to_string(),
-            date: civil_date(now),
-            runs,
-            elapsed,
-            load_before,
-            others,
-        }
-    }
-
-    fn markdown(&self) -> String {
-        format!(
-            "- CPU: {} ({} logical cores), {:.0} GiB, Linux {}\n\
-             - GL: {}\n\
-             - Run: {} (UTC), {} frames timed after {} of warm-up per configuration, \
-             the whole bench took {:.1} min; load average {:.2} before it, and other \
-             processes took {:.0} % of the CPU while it ran{}\n",
-            self.cpu,
-            self.cores,
-            self.memory_gib,
-            self.kernel,
-            self.gl,
-            self.date,
-            self.runs.frames,
-            self.runs.warmup,
-            self.elapsed.as_secs_f64() / 60.0,
-            self.load_before,
-            100.0 * self.others,
-            if self.others > 0.1 {
-                " (**the timings are inflated by that contention: rerun on a quiet machine**)"
-            } else {
-                ""
-            }
-        )
-    }
-}
-
-fn quote(s: &str) -> String {
-    if s.contains([',', '"', '\n']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_string()
-    }
-}
-
-fn opt(v: Option<f64>) -> String {
-    v.map_or(String::new(), |v| format!("{v:.6}"))
-}
-
-/// One line per row.
-pub fn csv(rows: &[Row]) -> String {
-    let mut s = String::from(
-        "section,scene,variant,param,width,height,keys,frames,median_ms,p25_ms,p75_ms,p95_ms,\
-         max_ms,gpu_ms,systems_us,extract_us,upload_us,cpu_us,submit_us,draw_calls,triangles,\
-         budget_ms,window_median_ms,window_p95_ms,window_hud_median_ms,rmse,p99,max_error,pixels,truth,value,note,\
-         perf_fragment_pct,perf_raster_other_pct,perf_vertex_pct,perf_driver_pct,perf_lueur_pct\n",
-    );
-    for r in rows {
-        let c = r.cost;
-        let e = r.error;
-        let fields = [
-            r.section.map_or("", |s| s.label()).to_string(),
-            quote(&r.scene),
-            quote(&r.variant),
-            format!("{}", r.param),
-            r.size.0.to_string(),
-            r.size.1.to_string(),
-            quote(&r.keys),
-            c.map_or(String::new(), |c| c.frames.to_string()),
-            opt(c.map(|c| c.frame_ms.median)),
-            opt(c.map(|c| c.frame_ms.p25)),
-            opt(c.map(|c| c.frame_ms.p75)),
-            opt(c.map(|c| c.frame_ms.p95)),
-            opt(c.map(|c| c.frame_ms.max)),
-            opt(c.and_then(|c| c.gpu_ms)),
-            opt(c.map(|c| c.systems_us)),
-            opt(c.map(|c| c.extract_us)),
-            opt(c.map(|c| c.upload_us)),
-            opt(c.map(|c| c.cpu_us)),
-            opt(c.map(|c| c.submit_us)),
-            c.map_or(String::new(), |c| c.draw_calls.to_string()),
-            r.triangles.map_or(String::new(), |t| t.to_string()),
-            opt(r.budget_ms),
-            opt(r.window.map(|w| w.median)),
-            opt(r.window.map(|w| w.p95)),
-            opt(r.window_hud.map(|w| w.median)),
-            opt(e.map(|e| e.rmse)),
-            opt(e.map(|e| e.p99)),
-            opt(e.map(|e| e.max)),
-            e.map_or(String::new(), |e| e.pixels.to_string()),
-            quote(&r.truth),
-            opt(r.value),
-            quote(&r.note),
-            opt(r.profile.map(|p| p.fragment)),
-            opt(r.profile.map(|p| p.raster_other)),
-            opt(r.profile.map(|p| p.vertex)),
-            opt(r.profile.map(|p| p.driver)),
-            opt(r.profile.map(|p| p.app)),
-        ];
-        s.push_str(&fields.join(","));
-        s.push('\n');
-    }
-    s
-}
-
-fn ms(s: &Spread) -> String {
+pub fn ms(s: &Spread) -> String {
     format!("{:.2} ({:.2}–{:.2})", s.median, s.p25, s.p75)
 }
 
-fn cost_ms(r: &Row) -> String {
+pub fn cost_ms(r: &Row) -> String {
     r.cost.map_or("–".into(), |c| match c.gpu_ms {
         Some(g) => format!("{}, GPU {g:.2}", ms(&c.frame_ms)),
         None => ms(&c.frame_ms),
     })
 }
 
-fn err3(r: &Row) -> String {
+pub fn err3(r: &Row) -> String {
     r.error.map_or("– | – | –".into(), |e| {
         format!("{:.4} | {:.4} | {:.4}", e.rmse, e.p99, e.max)
     })
 }
 
-fn verdict(value: f64, budget: f64) -> &'static str {
+pub fn verdict(value: f64, budget: f64) -> &'static str {
     if value <= budget { "✅" } else { "❌" }
 }
 
@@ -284,11 +68,11 @@ pub struct Report<'a> {
 }
 
 impl Report<'_> {
-    fn of(&self, section: Section) -> impl Iterator<Item = &Row> + '_ {
+    pub fn of(&self, section: Section) -> impl Iterator<Item = &Row> + '_ {
         self.rows.iter().filter(move |r| r.section == Some(section))
     }
 
-    fn find(&self, section: Section, scene: &str, variant: &str) -> Option<&Row> {
+    pub fn find(&self, section: Section, scene: &str, variant: &str) -> Option<&Row> {
         self.of(section)
             .find(|r| r.scene == scene && r.variant == variant)
     }
@@ -488,199 +272,6 @@ impl Report<'_> {
         (last.param > first.param).then(|| (b.cpu_us - a.cpu_us) / (last.param - first.param))
     }
 
-    fn density_table(&self) -> String {
-        let mut s = String::from(
-            "| Model | Segments | Triangles | Gouraud, ms | Gouraud RMSE | p99 | max | Phong, ms | Phong RMSE | p99 | max |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
-        );
-        let mut seen: Vec<(String, u64)> = Vec::new();
-        for r in self.of(Section::Density) {
-            let key = (r.scene.clone(), r.param as u64);
-            if seen.contains(&key) {
-                continue;
-            }
-            seen.push(key);
-            let pick = |v: &str| {
-                self.of(Section::Density)
-                    .find(|x| x.scene == r.scene && x.param == r.param && x.variant == v)
-            };
-            let (Some(g), Some(p)) = (pick("gouraud"), pick("phong")) else {
-                continue;
-            };
-            let label = if r.note.contains("subdivisions") {
-                format!("{} /patch", r.param)
-            } else {
-                format!("{}", r.param)
-            };
-            let _ = writeln!(
-                s,
-                "| {} | {} | {} | {} | {} | {} | {} |",
-                r.scene,
-                label,
-                r.triangles.unwrap_or(0),
-                cost_ms(g),
-                err3(g),
-                cost_ms(p),
-                err3(p)
-            );
-        }
-        s
-    }
-
-    fn specular_table(&self) -> String {
-        let mut s = String::from(
-            "| Phong exponent | Phong, ms | RMSE | Blinn same exponent, ms | RMSE | Best-matching Blinn exponent | ratio | Blinn matched, ms | RMSE | Blinn↔Phong RMSE at the match / same exponent |\n|---|---|---|---|---|---|---|---|---|---|\n",
-        );
-        for m in self.of(Section::BlinnMatch) {
-            let pick = |v: &str| {
-                self.of(Section::Specular)
-                    .find(|x| x.param == m.param && x.variant == v)
-            };
-            let (Some(p), Some(bs), Some(bm)) = (
-                pick("phong"),
-                pick("blinn, same exponent"),
-                pick("blinn, matched exponent"),
-            ) else {
-                continue;
-            };
-            let best = m.value.unwrap_or(f64::NAN);
-            let same = m
-                .note
-                .rsplit(", ")
-                .next()
-                .and_then(|t| t.split_whitespace().next())
-                .unwrap_or("–");
-            let _ = writeln!(
-                s,
-                "| {} | {} | {:.4} | {} | {:.4} | {:.0} | {:.2} | {} | {:.4} | {:.4} / {} |",
-                m.param,
-                cost_ms(p),
-                p.rmse(),
-                cost_ms(bs),
-                bs.rmse(),
-                best,
-                best / m.param,
-                cost_ms(bm),
-                bm.rmse(),
-                m.rmse(),
-                same
-            );
-        }
-        s
-    }
-
-    fn pair_table(&self, section: Section, a: &str, b: &str, head: &str) -> String {
-        let mut s = format!(
-            "| {head} | {a}, ms | RMSE | p99 | max | {b}, ms | RMSE | p99 | max |\n|---|---|---|---|---|---|---|---|---|\n"
-        );
-        let mut scenes: Vec<&str> = Vec::new();
-        for r in self.of(section) {
-            if !scenes.contains(&r.scene.as_str()) {
-                scenes.push(&r.scene);
-            }
-        }
-        for scene in scenes {
-            let (Some(x), Some(y)) = (self.find(section, scene, a), self.find(section, scene, b))
-            else {
-                continue;
-            };
-            let _ = writeln!(
-                s,
-                "| {scene} | {} | {} | {} | {} |",
-                cost_ms(x),
-                err3(x),
-                cost_ms(y),
-                err3(y)
-            );
-        }
-        s
-    }
-
-    fn tess_table(&self) -> String {
-        let mut s = String::from(
-            "| Mode | Level | Triangles | ms | height RMSE | p99 | max | p99 on screen, px |\n|---|---|---|---|---|---|---|---|\n",
-        );
-        for r in self.of(Section::Tessellation) {
-            let _ = writeln!(
-                s,
-                "| {} | {} | {} | {} | {} | {:.2} |",
-                r.variant,
-                r.param,
-                r.triangles.unwrap_or(0),
-                cost_ms(r),
-                err3(r),
-                r.value.unwrap_or(f64::NAN)
-            );
-        }
-        s
-    }
-
-    fn list_table(&self, section: Section, head: &str) -> String {
-        let mut s =
-            format!("| Scene | {head} | ms | RMSE | p99 | max |\n|---|---|---|---|---|---|\n");
-        for r in self.of(section) {
-            let _ = writeln!(
-                s,
-                "| {} | {} | {} | {} |",
-                r.scene,
-                r.variant,
-                cost_ms(r),
-                err3(r)
-            );
-        }
-        s
-    }
-
-    fn entities_table(&self) -> String {
-        let mut s = String::from(
-            "| Entities | Draw calls | Uniform-buffer writes (bytes) | Frame, ms | systems, µs | extract, µs | upload, µs | systems + extract + upload, µs | draw submission, µs |\n|---|---|---|---|---|---|---|---|---|\n",
-        );
-        for r in self.of(Section::Entities) {
-            let Some(c) = r.cost else { continue };
-            let _ = writeln!(
-                s,
-                "| {} | {} | {} ({}) | {} | {:.1} | {:.1} | {:.1} | {:.1} | {:.0} |",
-                r.param,
-                c.draw_calls,
-                c.uniform_writes,
-                c.uniform_bytes,
-                ms(&c.frame_ms),
-                c.systems_us,
-                c.extract_us,
-                c.upload_us,
-                c.cpu_us,
-                c.submit_us
-            );
-        }
-        s
-    }
-
-    fn resolution_table(&self) -> String {
-        let mut s = String::from(
-            "| Scene | Size | Megapixels | Frame, ms | ms per megapixel |\n|---|---|---|---|---|\n",
-        );
-        for r in self.of(Section::Resolution) {
-            let mp = r.param / 1e6;
-            let _ = writeln!(
-                s,
-                "| {} | {} | {:.3} | {} | {:.1} |",
-                r.scene,
-                r.variant,
-                mp,
-                cost_ms(r),
-                r.ms() / mp
-            );
-        }
-        s
-    }
-
-    fn lights_table(&self) -> String {
-        let mut s = String::from("| Scene | Lights | Frame, ms |\n|---|---|---|\n");
-        for r in self.of(Section::Lights) {
-            let _ = writeln!(s, "| {} | {} | {} |", r.scene, r.param, cost_ms(r));
-        }
-        s
-    }
-
     fn notes_md(&self) -> String {
         let mut seen: Vec<&str> = Vec::new();
         for n in self.notes {
@@ -819,7 +410,7 @@ impl Report<'_> {
 
     /// What the numbers say, from the numbers.
     fn findings(&self) -> String {
-        crate::findings::paragraph(
+        findings::paragraph(
             self.rows,
             self.floor_ms(),
             self.per_entity_us(),
@@ -839,18 +430,4 @@ pub fn update_readme(path: &Path, section: &str) -> anyhow::Result<()> {
         _ => format!("{}\n## Measurements\n\n{body}\n", text.trim_end()),
     };
     std::fs::write(path, new).with_context(|| format!("cannot write {}", path.display()))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn dates_and_quotes() {
-        assert_eq!(civil_date(0), "1970-01-01");
-        assert_eq!(civil_date(1_781_273_045), "2026-06-12");
-        assert_eq!(quote("a,b"), "\"a,b\"");
-        assert_eq!(quote("say \"x\""), "\"say \"\"x\"\"\"");
-        assert_eq!(quote("plain"), "plain");
-    }
 }

@@ -1,0 +1,226 @@
+//! What the bench measures: the TP's budget states and the sweeps of
+//! each section, short or full.
+
+use lueur::assets::MeshDetail;
+use lueur_core::settings::{ModelKind, NormalTexture};
+use lueur_gl::TextureFilter;
+
+use crate::Cli;
+use crate::measure::Runs;
+
+/// Width and height of every budget and knob frame (the TP's window).
+pub const SIZE: (u32, u32) = (900, 600);
+
+/// Sub-samples per pixel side of the ground truth.
+pub const SUPERSAMPLING: u32 = 4;
+
+/// Segments of the "very dense" meshes of the ground truth.
+pub const DENSE: MeshDetail = MeshDetail {
+    segments: 1024,
+    teapot: 128,
+};
+
+/// A TP state with a budget, reached by keys from the viewer's start.
+pub struct BudgetState {
+    pub name: &'static str,
+    pub keys: String,
+    pub budget_ms: f64,
+}
+
+pub fn budget_states() -> Vec<BudgetState> {
+    let level = |n: u32| {
+        let ups = vec!["u"; (n - 8) as usize].join(" ");
+        format!("9 {ups}").trim().to_string()
+    };
+    let s = |name, keys: &str, budget_ms| BudgetState {
+        name,
+        keys: keys.to_string(),
+        budget_ms,
+    };
+    vec![
+        s("Gouraud cube", "p", 3.0),
+        s("Phong cube", "", 6.2),
+        s("Phong cube + Earth", "t", 7.1),
+        s("Phong checker + bubbles", "t t e e", 6.5),
+        s("Phong checker + bubbles + spots", "t t e e y", 6.8),
+        s("sphere + spots", "m m y", 9.5),
+        s("torus Phong + spots", "m y", 14.4),
+        s("torus Gouraud + spots", "m p y", 4.7),
+        BudgetState {
+            name: "terrain level 8",
+            keys: level(8),
+            budget_ms: 2.9,
+        },
+        BudgetState {
+            name: "terrain level 16",
+            keys: level(16),
+            budget_ms: 3.3,
+        },
+        BudgetState {
+            name: "terrain level 32",
+            keys: level(32),
+            budget_ms: 4.7,
+        },
+    ]
+}
+
+/// Keys that select a model from the cube.
+pub fn model_keys(model: ModelKind) -> String {
+    vec!["m"; model.index()].join(" ")
+}
+
+/// What each section sweeps.
+pub struct Plan {
+    pub runs: Runs,
+    pub densities: Vec<u32>,
+    pub exponents: Vec<f32>,
+    pub search_steps: usize,
+    pub bump_models: Vec<ModelKind>,
+    pub maps: Vec<NormalTexture>,
+    pub levels: Vec<u32>,
+    pub lod_levels: Vec<u32>,
+    pub terrain_grid: usize,
+    pub filter_scenes: Vec<(&'static str, &'static str, f32)>,
+    pub msaa_scenes: Vec<(&'static str, &'static str)>,
+    pub samples: Vec<u32>,
+    pub entities: Vec<usize>,
+    pub resolutions: Vec<(u32, u32)>,
+    pub lights: Vec<usize>,
+    pub window: bool,
+    pub profile: bool,
+    pub only: Vec<String>,
+}
+
+impl Plan {
+    pub fn runs_section(&self, name: &str) -> bool {
+        (name != "window" || self.window)
+            && (self.only.is_empty() || self.only.iter().any(|o| o == name))
+    }
+
+    pub fn new(cli: &Cli) -> Self {
+        let quick = cli.quick;
+        let pick = |full: Vec<u32>, short: Vec<u32>| if quick { short } else { full };
+        Self {
+            runs: Runs {
+                warmup: if quick { 2 } else { 10 },
+                frames: if quick { 10 } else { cli.frames.max(1) },
+            },
+            densities: pick(vec![8, 16, 32, 64, 128, 256], vec![8, 64]),
+            exponents: if quick {
+                vec![90.0]
+            } else {
+                vec![10.0, 30.0, 90.0, 300.0, 1000.0]
+            },
+            search_steps: if quick { 6 } else { 14 },
+            bump_models: if quick {
+                vec![ModelKind::Sphere]
+            } else {
+                vec![ModelKind::Cube, ModelKind::Sphere]
+            },
+            maps: if quick {
+                vec![NormalTexture::Bubbles]
+            } else {
+                NormalTexture::ALL[1..].to_vec()
+            },
+            levels: pick(vec![1, 2, 4, 8, 16, 32, 64], vec![1, 8, 64]),
+            lod_levels: pick(vec![4, 8, 16, 32], vec![16]),
+            terrain_grid: if quick { 256 } else { 1024 },
+            filter_scenes: if quick {
+                vec![("cube + checkerboard", "t t x", 5.0)]
+            } else {
+                vec![
+                    ("cube + checkerboard", "t t x", 5.0),
+                    ("sphere + Earth", "m m t x", 5.0),
+                    ("far sphere + Earth (scale 1.25)", "m m t x", 1.25),
+                    ("far cube + metal (scale 1.25)", "t t t t x", 1.25),
+                ]
+            },
+            msaa_scenes: if quick {
+                vec![("Phong cube", "x")]
+            } else {
+                vec![
+                    ("Phong cube", "x"),
+                    ("Phong teapot", "m m m x"),
+                    ("torus Gouraud + spots", "m p y x"),
+                ]
+            },
+            samples: vec![0, 2, 4, 8],
+            entities: if quick {
+                vec![1, 100, 10_000]
+            } else {
+                vec![1, 10, 100, 1_000, 10_000]
+            },
+            resolutions: if quick {
+                vec![(256, 256), (900, 600)]
+            } else {
+                vec![
+                    (256, 256),
+                    (512, 512),
+                    (900, 600),
+                    (1280, 720),
+                    (1920, 1080),
+                ]
+            },
+            lights: if quick {
+                vec![1, 8]
+            } else {
+                vec![1, 2, 3, 4, 6, 8]
+            },
+            window: !cli.no_window && !quick,
+            profile: !cli.no_profile && !quick,
+            only: cli.only.clone(),
+        }
+    }
+
+    /// Progress steps, in the order the sections take them.
+    pub fn total(&self) -> u64 {
+        let states = budget_states().len();
+        let textured = budget_states()
+            .iter()
+            .filter(|s| s.keys.split_whitespace().any(|k| k == "t"))
+            .count();
+        let density = 3 * (1 + 2 * self.densities.len());
+        let specular = self.exponents.len() * 5;
+        let bump = self.bump_models.len() * self.maps.len() * 3;
+        let tess = self.levels.len() + self.lod_levels.len();
+        let filter = self.filter_scenes.len() * (1 + TextureFilter::ALL.len());
+        let msaa = self.msaa_scenes.len() * (1 + self.samples.len());
+        let steps = [
+            ("budgets", 2 * states + 1 + 2 * textured),
+            ("window", states),
+            ("density", density),
+            ("specular", specular),
+            ("bump", bump),
+            ("tessellation", tess),
+            ("filtering", filter),
+            ("msaa", msaa),
+            ("entities", self.entities.len()),
+            ("resolution", 2 * self.resolutions.len()),
+            ("lights", self.lights.len()),
+        ];
+        steps
+            .iter()
+            .filter(|(name, _)| self.runs_section(name))
+            .map(|(_, n)| *n as u64)
+            .sum()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn budget_keys_reach_the_levels() {
+        let states = budget_states();
+        let t32 = states
+            .iter()
+            .find(|s| s.name == "terrain level 32")
+            .unwrap();
+        assert_eq!(
+            t32.keys.split_whitespace().filter(|k| *k == "u").count(),
+            24
+        );
+        assert_eq!(model_keys(ModelKind::Teapot), "m m m");
+    }
+}
