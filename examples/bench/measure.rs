@@ -11,6 +11,7 @@ use std::time::Instant;
 use anyhow::Context as _;
 use glam::{Mat4, Vec3};
 use lueur::App;
+use lueur::stats::FrameStats;
 use lueur_gl::{Aov, ColorFormat, Offscreen, OffscreenSpec, Target};
 
 /// Seconds per simulated frame: nothing animates in the measured states,
@@ -29,47 +30,11 @@ pub struct Runs {
     pub frames: usize,
 }
 
-/// Median and spread of a sample.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Spread {
-    /// Median.
-    pub median: f64,
-    /// 25th percentile.
-    pub p25: f64,
-    /// 75th percentile.
-    pub p75: f64,
-    /// 95th percentile.
-    pub p95: f64,
-    /// Largest value.
-    pub max: f64,
-}
-
-impl Spread {
-    /// The spread of `values` (all zero when empty).
-    pub fn of(values: &[f64]) -> Self {
-        if values.is_empty() {
-            return Self::default();
-        }
-        let mut v = values.to_vec();
-        v.sort_by(f64::total_cmp);
-        let pick = |q: f64| v[((v.len() - 1) as f64 * q).round() as usize];
-        Self {
-            median: pick(0.5),
-            p25: pick(0.25),
-            p75: pick(0.75),
-            p95: pick(0.95),
-            max: v[v.len() - 1],
-        }
-    }
-}
-
 /// What a configuration cost per frame.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Cost {
-    /// Frames timed.
-    pub frames: usize,
-    /// Whole frame, wall clock up to `glFinish`, in milliseconds.
-    pub frame_ms: Spread,
+    /// Whole frame, wall clock up to `glFinish`.
+    pub frame_ms: FrameStats,
     /// `GL_TIME_ELAPSED` of the draw, on a real GPU only.
     pub gpu_ms: Option<f64>,
     /// Median CPU time of the systems (`systems::update`), µs.
@@ -151,24 +116,23 @@ pub fn measure(app: &mut App, target: &Offscreen, runs: Runs) -> Cost {
             continue;
         }
         let up = app.renderer.stats().upload_secs;
-        let us = |d: std::time::Duration| d.as_secs_f64() * 1e6;
-        frame.push((t4 - t0).as_secs_f64() * 1e3);
-        systems.push(us(t1 - t0));
-        extract.push(us(t2 - t1));
-        upload.push(up * 1e6);
-        cpu.push(us(t2 - t0) + up * 1e6);
-        submit.push((us(t3 - t2) - up * 1e6).max(0.0));
-        gpu.extend(gpu_ms);
+        frame.push((t4 - t0).as_secs_f64());
+        systems.push((t1 - t0).as_secs_f64());
+        extract.push((t2 - t1).as_secs_f64());
+        upload.push(up);
+        cpu.push((t2 - t0).as_secs_f64() + up);
+        submit.push(((t3 - t2).as_secs_f64() - up).max(0.0));
+        gpu.extend(gpu_ms.map(|ms| ms / 1e3));
     }
+    let median_us = |secs: &[f64]| FrameStats::of(secs).map_or(0.0, |s| s.median_ms * 1e3);
     Cost {
-        frames: n,
-        frame_ms: Spread::of(&frame),
-        gpu_ms: (!gpu.is_empty()).then(|| Spread::of(&gpu).median),
-        systems_us: Spread::of(&systems).median,
-        extract_us: Spread::of(&extract).median,
-        upload_us: Spread::of(&upload).median,
-        cpu_us: Spread::of(&cpu).median,
-        submit_us: Spread::of(&submit).median,
+        frame_ms: FrameStats::of(&frame).unwrap_or_default(),
+        gpu_ms: FrameStats::of(&gpu).map(|s| s.median_ms),
+        systems_us: median_us(&systems),
+        extract_us: median_us(&extract),
+        upload_us: median_us(&upload),
+        cpu_us: median_us(&cpu),
+        submit_us: median_us(&submit),
         draw_calls: app.renderer.stats().draw_calls,
         uniform_writes: app.renderer.stats().uniform_writes,
         uniform_bytes: app.renderer.stats().uniform_bytes,

@@ -1,6 +1,8 @@
 //! One measured configuration: the flat record every section produces,
 //! that the CSV lists one per line and the tables and the plot select from.
 
+use lueur::stats::FrameStats;
+
 use crate::measure::{Cost, ErrorStats};
 use crate::profile::Profile;
 
@@ -57,17 +59,6 @@ impl Section {
     }
 }
 
-/// Frame-interval statistics of the viewer in a window, in milliseconds.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct WindowTime {
-    /// Intervals measured.
-    pub frames: usize,
-    /// Median interval.
-    pub median: f64,
-    /// 95th percentile.
-    pub p95: f64,
-}
-
 /// One configuration's measurements.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Row {
@@ -86,9 +77,9 @@ pub struct Row {
     /// Headless cost.
     pub cost: Option<Cost>,
     /// The viewer in a window under Xvfb, panel hidden (`--no-hud`).
-    pub window: Option<WindowTime>,
+    pub window: Option<FrameStats>,
     /// The same with the panel shown, as the viewer starts.
-    pub window_hud: Option<WindowTime>,
+    pub window_hud: Option<FrameStats>,
     /// The budget, ms.
     pub budget_ms: Option<f64>,
     /// Error against the ground truth.
@@ -119,7 +110,7 @@ impl Row {
 
     /// Median frame time, ms (NaN when not timed).
     pub fn ms(&self) -> f64 {
-        self.cost.map_or(f64::NAN, |c| c.frame_ms.median)
+        self.cost.map_or(f64::NAN, |c| c.frame_ms.median_ms)
     }
 
     /// RMSE (NaN when not measured).

@@ -414,7 +414,7 @@ fn budgets(
             .count()
     };
     let headless = within(&|r| Some(r.ms()));
-    let window = within(&|r| r.window.map(|w| w.median));
+    let window = within(&|r| r.window.map(|w| w.median_ms));
     let spec = within(&|r| {
         of(rows, Section::ShaderMode)
             .find(|x| x.scene == r.scene)

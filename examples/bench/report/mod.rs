@@ -13,9 +13,9 @@ use std::path::Path;
 
 use anyhow::Context as _;
 
-use crate::measure::Spread;
 use crate::profile::Profile;
 use crate::row::{Row, Section};
+use lueur::stats::FrameStats;
 
 pub use csv::csv;
 pub use machine::{CpuTicks, Machine, load_average};
@@ -32,8 +32,8 @@ const ENTITY_BUDGET_US: f64 = 1.0;
 const START: &str = "<!-- bench:start -->";
 const END: &str = "<!-- bench:end -->";
 
-pub fn ms(s: &Spread) -> String {
-    format!("{:.2} ({:.2}–{:.2})", s.median, s.p25, s.p75)
+pub fn ms(s: &FrameStats) -> String {
+    format!("{:.2} ({:.2}–{:.2})", s.median_ms, s.p25_ms, s.p75_ms)
 }
 
 pub fn cost_ms(r: &Row) -> String {
@@ -117,14 +117,14 @@ impl Report<'_> {
             let window = r.window.map_or("–".into(), |w| {
                 format!(
                     "{:.2} ({:.2}) {}",
-                    w.median,
-                    w.p95,
-                    verdict(w.median, budget)
+                    w.median_ms,
+                    w.p95_ms,
+                    verdict(w.median_ms, budget)
                 )
             });
             let hud = r
                 .window_hud
-                .map_or("–".into(), |w| format!("{:.2}", w.median));
+                .map_or("–".into(), |w| format!("{:.2}", w.median_ms));
             let spec = self.specialised(&r.scene);
             let spec_ms = spec.map_or("–".into(), |x| {
                 format!("{} {}", cost_ms(x), verdict(x.ms(), budget))
@@ -183,7 +183,7 @@ impl Report<'_> {
                 s,
                 "| {} | {:.2} | {} | {:.1} / {:.1} / {:.1} | {:.0} | {} | {} | {} | {} | {} | {} |",
                 r.scene,
-                c.frame_ms.median,
+                c.frame_ms.median_ms,
                 r.triangles.unwrap_or(0),
                 c.systems_us,
                 c.extract_us,
@@ -390,7 +390,7 @@ impl Report<'_> {
             let headless = self.default_mode(r).ms();
             let w = r
                 .window
-                .map_or("     –".to_string(), |w| format!("{:6.2}", w.median));
+                .map_or("     –".to_string(), |w| format!("{:6.2}", w.median_ms));
             let _ = writeln!(
                 s,
                 "{:<34} {:>6.1} {} {:>9.2}  {}",
@@ -398,7 +398,7 @@ impl Report<'_> {
                 b,
                 w,
                 headless,
-                if headless <= b && r.window.is_none_or(|w| w.median <= b) {
+                if headless <= b && r.window.is_none_or(|w| w.median_ms <= b) {
                     "ok"
                 } else {
                     "over"

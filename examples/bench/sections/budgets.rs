@@ -53,14 +53,14 @@ pub fn budgets(b: &mut Bench) -> anyhow::Result<()> {
         } else {
             frame_triangles(&b.app)
         };
-        let verdict = if cost.frame_ms.median <= state.budget_ms {
+        let verdict = if cost.frame_ms.median_ms <= state.budget_ms {
             "ok"
         } else {
             "over"
         };
         b.say(format!(
             "{:<34} budget {:>5.1} ms   headless {:>6.2} ms  {verdict}",
-            state.name, state.budget_ms, cost.frame_ms.median
+            state.name, state.budget_ms, cost.frame_ms.median_ms
         ));
         b.rows.push(Row {
             keys: state.keys.clone(),

@@ -118,7 +118,7 @@ pub fn tessellation(b: &mut Bench) -> anyhow::Result<()> {
             "Distance LOD at level 64 is left out of the sweep: it generates {triangles} triangles, \
              one frame took {:.0} ms, and the transform-feedback capture covered {:.0} % of the \
              terrain's height samples.",
-            one.frame_ms.median,
+            one.frame_ms.median_ms,
             100.0 * (grid - e.uncovered) as f64 / grid as f64
         ));
     }

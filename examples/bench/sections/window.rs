@@ -4,10 +4,11 @@ use std::path::PathBuf;
 use std::process::Command;
 
 use anyhow::Context as _;
+use lueur::stats::FrameStats;
 
 use crate::context::Bench;
 use crate::plan::{SIZE, budget_states};
-use crate::row::{Section, WindowTime};
+use crate::row::Section;
 
 /// The viewer in a 900×600 window under Xvfb, vsync off: the median
 /// interval between frames, which includes the swap.
@@ -49,7 +50,7 @@ pub fn window(b: &mut Bench) -> anyhow::Result<()> {
     }
     let frames = b.plan.runs.warmup + b.plan.runs.frames + 1;
     let (w, h) = SIZE;
-    let run_viewer = |keys: &str, hud: bool| -> anyhow::Result<Result<WindowTime, String>> {
+    let run_viewer = |keys: &str, hud: bool| -> anyhow::Result<Result<FrameStats, String>> {
         let mut cmd = Command::new("xvfb-run");
         cmd.args(["-a", "-s", "-screen 0 1280x1024x24"])
             .arg(&viewer)
@@ -67,8 +68,7 @@ pub fn window(b: &mut Bench) -> anyhow::Result<()> {
             .output()
             .with_context(|| format!("cannot run {}", viewer.display()))?;
         let stderr = String::from_utf8_lossy(&out.stderr);
-        Ok(parse_viewer_stats(&stderr)
-            .ok_or_else(|| stderr.lines().last().unwrap_or("no output").to_string()))
+        Ok(viewer_stats(&stderr))
     };
     for state in &states {
         // The TP's picture alone (the panel is lueur's, not the TP's),
@@ -77,14 +77,14 @@ pub fn window(b: &mut Bench) -> anyhow::Result<()> {
         let hud = run_viewer(&state.keys, true)?;
         match &bare {
             Ok(t) => {
-                let verdict = if t.median <= state.budget_ms {
+                let verdict = if t.median_ms <= state.budget_ms {
                     "ok"
                 } else {
                     "over"
                 };
                 b.say(format!(
                     "{:<34} budget {:>5.1} ms   window   {:>6.2} ms  {verdict}",
-                    state.name, state.budget_ms, t.median
+                    state.name, state.budget_ms, t.median_ms
                 ));
             }
             Err(e) => b.notes.push(format!(
@@ -123,18 +123,13 @@ fn newest_source(path: &std::path::Path) -> Option<std::time::SystemTime> {
         .max()
 }
 
-/// Reads `frames: N  median: X ms  p95: Y ms …` from the viewer's stderr.
-fn parse_viewer_stats(text: &str) -> Option<WindowTime> {
-    let line = text.lines().rev().find(|l| l.contains("median:"))?;
-    let field = |name: &str| -> Option<f64> {
-        let rest = &line[line.find(name)? + name.len()..];
-        rest.split_whitespace().next()?.parse().ok()
-    };
-    Some(WindowTime {
-        frames: field("frames:")? as usize,
-        median: field("median:")?,
-        p95: field("p95:")?,
-    })
+/// The statistics line of the viewer's stderr, or why there is none
+/// (its last line).
+fn viewer_stats(stderr: &str) -> Result<FrameStats, String> {
+    match stderr.lines().rev().find(|l| l.contains("median:")) {
+        Some(line) => line.parse(),
+        None => Err(stderr.lines().last().unwrap_or("no output").to_string()),
+    }
 }
 
 #[cfg(test)]
@@ -143,12 +138,13 @@ mod tests {
 
     #[test]
     fn viewer_statistics_parse() {
-        let t = parse_viewer_stats(
-            "warning: x\nframes: 69  median: 12.964 ms  p95: 25.869 ms  max: 43.888 ms\n",
-        )
-        .unwrap();
-        assert_eq!(t.frames, 69);
-        assert!((t.median - 12.964).abs() < 1e-9 && (t.p95 - 25.869).abs() < 1e-9);
-        assert!(parse_viewer_stats("viewer: error: no display").is_none());
+        let printed = FrameStats::of(&[0.012, 0.013, 0.026]).unwrap();
+        let t = viewer_stats(&format!("viewer: warning: x\n{printed}\n")).unwrap();
+        assert_eq!(t.frames, 3);
+        assert!((t.median_ms - 13.0).abs() < 1e-9 && (t.p95_ms - 26.0).abs() < 1e-9);
+        assert_eq!(
+            viewer_stats("a\nviewer: error: no display\n"),
+            Err("viewer: error: no display".to_string())
+        );
     }
 }
