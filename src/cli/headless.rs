@@ -11,7 +11,7 @@ use lueur_platform::DevicePreference;
 
 use super::args::Cli;
 use super::print_messages;
-use super::screenshot::{new_screenshot_path, write_png};
+use super::screenshot::{save_screenshot, write_png};
 use super::script::{ScriptStep, play_script};
 use crate::app::{App, AppOptions};
 use crate::stats::FrameStats;
@@ -42,7 +42,10 @@ pub(crate) fn run_headless(
             lueur_gl::renderer::finish(&ctx.gl);
             times.push(t0.elapsed().as_secs_f64());
         }
-        take_screenshot_if_asked(&mut app, &target)?;
+        if std::mem::take(&mut app.res.settings.screenshot_requested) {
+            app.render(Target::Offscreen(&target));
+            save_screenshot(w, h, &target.read_rgba8(&ctx.gl))?;
+        }
         if app.res.settings.quit_requested {
             break;
         }
@@ -57,22 +60,6 @@ pub(crate) fn run_headless(
     }
     if let Some(s) = FrameStats::of(&times) {
         eprintln!("{s}");
-    }
-    Ok(())
-}
-
-fn take_screenshot_if_asked(app: &mut App, target: &Offscreen) -> anyhow::Result<()> {
-    if std::mem::take(&mut app.res.settings.screenshot_requested) {
-        app.render(Target::Offscreen(target));
-        let name = new_screenshot_path();
-        let gl = Arc::clone(app.renderer.gl());
-        write_png(
-            &name,
-            target.spec.width,
-            target.spec.height,
-            &target.read_rgba8(&gl),
-        )?;
-        eprintln!("viewer: screenshot written to {}", name.display());
     }
     Ok(())
 }

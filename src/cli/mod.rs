@@ -13,7 +13,7 @@ use anyhow::bail;
 use clap::Parser;
 
 pub use args::{Cli, key_table_markdown, parse_shader_mode, parse_size};
-pub use screenshot::{civil_date, screenshot_name, write_png};
+pub use screenshot::screenshot_name;
 pub use script::{ScriptStep, parse_script};
 
 use crate::app::App;

@@ -9,7 +9,7 @@ use lueur_platform::{Flow, WindowApp, WindowOptions, run_window};
 
 use super::args::Cli;
 use super::print_messages;
-use super::screenshot::{new_screenshot_path, write_png};
+use super::screenshot::save_screenshot;
 use super::script::{ScriptStep, play_script};
 use crate::app::{App, AppOptions};
 use crate::hud::Hud;
@@ -67,18 +67,12 @@ impl WindowApp for Windowed {
         self.app.render(Target::Default { width, height });
         if std::mem::take(&mut self.app.res.settings.screenshot_requested) {
             let gl = Arc::clone(self.app.renderer.gl());
-            let name = new_screenshot_path();
-            match write_png(
-                &name,
-                width,
-                height,
-                &lueur_gl::read_default_rgba8(&gl, width, height),
-            ) {
-                Ok(()) => {
-                    let m = format!("screenshot written to {}", name.display());
-                    eprintln!("viewer: {m}");
-                    self.app.messages.push(m);
-                }
+            let rgba = lueur_gl::read_default_rgba8(&gl, width, height);
+            match save_screenshot(width, height, &rgba) {
+                Ok(path) => self
+                    .app
+                    .messages
+                    .push(format!("screenshot written to {}", path.display())),
                 Err(e) => eprintln!("viewer: {e:#}"),
             }
         }

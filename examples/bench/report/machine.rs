@@ -90,11 +90,6 @@ impl CpuTicks {
     }
 }
 
-fn civil_date(unix_secs: u64) -> String {
-    let (y, m, d) = lueur::cli::civil_date(unix_secs);
-    format!("{y:04}-{m:02}-{d:02}")
-}
-
 impl Machine {
     /// Reads /proc and the driver's strings.
     pub fn probe(
@@ -116,9 +111,6 @@ impl Machine {
             .find(|l| l.starts_with("MemTotal:"))
             .and_then(|l| l.split_whitespace().nth(1)?.parse::<f64>().ok())
             .map_or(0.0, |kib| kib / 1024.0 / 1024.0);
-        let now = std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map_or(0, |d| d.as_secs());
         let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
         let others = CpuTicks::now().others_since(cpu_at_start, elapsed.as_secs_f64(), cores);
         Self {
@@ -127,7 +119,7 @@ impl Machine {
             memory_gib,
             gl: format!("{}, OpenGL {}", driver.renderer, driver.version),
             kernel: read("/proc/sys/kernel/osrelease").trim().to_string(),
-            date: civil_date(now),
+            date: jiff::Timestamp::now().strftime("%Y-%m-%d").to_string(),
             runs,
             elapsed,
             load_before,
@@ -159,16 +151,5 @@ impl Machine {
                 ""
             }
         )
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn dates() {
-        assert_eq!(civil_date(0), "1970-01-01");
-        assert_eq!(civil_date(1_781_273_045), "2026-06-12");
     }
 }
