@@ -15,9 +15,14 @@
 //! Xvfb, `--no-profile` the `perf` samples of the budget states, `--only
 //! budgets,density` runs some sections and `--shaders DIR` measures another
 //! shader folder (both leave the README alone). The window numbers come
-//! from `target/release/examples/viewer`,
-//! which `cargo build --release --examples` builds. The pure functions
-//! are tested by `cargo test --example bench`.
+//! from `target/release/examples/viewer`, which `cargo build --release
+//! --examples` builds. The pure functions are tested by `cargo test
+//! --example bench`.
+//!
+//! `plan` says what each section sweeps, `sections/` measures (one module
+//! per section), `measure` times frames and compares pictures, and
+//! `report/` turns the rows into the tables, the CSV, the plot and the
+//! README section.
 //!
 //! Cost is the wall clock of whole frames up to `glFinish` (GPU timer
 //! queries are added when the driver is a real GPU; llvmpipe's mean
@@ -47,10 +52,7 @@ use lueur_gl::{DevicePreference, ShaderMode};
 
 use context::Bench;
 use plan::Plan;
-use sections::{
-    budgets, bump, density, entities, filtering, lights, msaa, resolution, specular, tessellation,
-    window,
-};
+use sections::Part;
 
 /// The bench's options.
 #[derive(Debug, Parser)]
@@ -83,27 +85,10 @@ pub struct Cli {
     /// Shader folder to measure instead of the source tree's `shaders/`.
     #[arg(long)]
     pub shaders: Option<PathBuf>,
-    /// Run only these sections (comma-separated: budgets, window, density,
-    /// specular, bump, tessellation, filtering, msaa, entities,
-    /// resolution, lights); the README is left alone.
-    #[arg(long, value_delimiter = ',')]
-    pub only: Vec<String>,
+    /// Run only these sections (comma-separated); the README is left alone.
+    #[arg(long, value_enum, value_delimiter = ',')]
+    pub only: Vec<Part>,
 }
-
-/// The sections, in the order they run.
-const SECTIONS: [&str; 11] = [
-    "budgets",
-    "window",
-    "density",
-    "specular",
-    "bump",
-    "tessellation",
-    "filtering",
-    "msaa",
-    "entities",
-    "resolution",
-    "lights",
-];
 
 fn main() -> ExitCode {
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn")).init();
@@ -125,9 +110,6 @@ fn run(cli: Cli) -> anyhow::Result<()> {
     } else {
         DevicePreference::Hardware
     };
-    if let Some(bad) = cli.only.iter().find(|o| !SECTIONS.contains(&o.as_str())) {
-        bail!("--only {bad}: expected some of {}", SECTIONS.join(", "));
-    }
     let load_before = report::load_average();
     let cpu_at_start = report::CpuTicks::now();
     let ctx = lueur_gl::create_headless(pref).context("headless OpenGL 4.5 context")?;
@@ -162,22 +144,9 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         "bench: {} ({}), {} frames after {} of warm-up per configuration",
         b.ctx.driver.renderer, b.ctx.driver.version, b.plan.runs.frames, b.plan.runs.warmup
     ));
-    for section in SECTIONS {
-        if !b.plan.runs_section(section) {
-            continue;
-        }
-        match section {
-            "budgets" => budgets(&mut b)?,
-            "window" => window(&mut b)?,
-            "density" => density(&mut b)?,
-            "specular" => specular(&mut b)?,
-            "bump" => bump(&mut b)?,
-            "tessellation" => tessellation(&mut b)?,
-            "filtering" => filtering(&mut b)?,
-            "msaa" => msaa(&mut b)?,
-            "entities" => entities(&mut b)?,
-            "resolution" => resolution(&mut b)?,
-            _ => lights(&mut b)?,
+    for &part in Part::all() {
+        if b.plan.runs(part) {
+            part.run(&mut b)?;
         }
     }
     b.progress.finish_and_clear();

@@ -7,6 +7,7 @@ use lueur_gl::TextureFilter;
 
 use crate::Cli;
 use crate::measure::Runs;
+use crate::sections::Part;
 
 /// Width and height of every budget and knob frame (the TP's window).
 pub const SIZE: (u32, u32) = (900, 600);
@@ -88,13 +89,14 @@ pub struct Plan {
     pub lights: Vec<usize>,
     pub window: bool,
     pub profile: bool,
-    pub only: Vec<String>,
+    pub only: Vec<Part>,
 }
 
 impl Plan {
-    pub fn runs_section(&self, name: &str) -> bool {
-        (name != "window" || self.window)
-            && (self.only.is_empty() || self.only.iter().any(|o| o == name))
+    /// Whether `part` runs: asked for (or nothing asked for), and the
+    /// window only when it is not skipped.
+    pub fn runs(&self, part: Part) -> bool {
+        (part != Part::Window || self.window) && (self.only.is_empty() || self.only.contains(&part))
     }
 
     pub fn new(cli: &Cli) -> Self {
@@ -185,23 +187,22 @@ impl Plan {
         let tess = self.levels.len() + self.lod_levels.len();
         let filter = self.filter_scenes.len() * (1 + TextureFilter::ALL.len());
         let msaa = self.msaa_scenes.len() * (1 + self.samples.len());
-        let steps = [
-            ("budgets", 2 * states + 1 + 2 * textured),
-            ("window", states),
-            ("density", density),
-            ("specular", specular),
-            ("bump", bump),
-            ("tessellation", tess),
-            ("filtering", filter),
-            ("msaa", msaa),
-            ("entities", self.entities.len()),
-            ("resolution", 2 * self.resolutions.len()),
-            ("lights", self.lights.len()),
-        ];
-        steps
+        Part::all()
             .iter()
-            .filter(|(name, _)| self.runs_section(name))
-            .map(|(_, n)| *n as u64)
+            .filter(|&&part| self.runs(part))
+            .map(|&part| match part {
+                Part::Budgets => 2 * states + 1 + 2 * textured,
+                Part::Window => states,
+                Part::Density => density,
+                Part::Specular => specular,
+                Part::Bump => bump,
+                Part::Tessellation => tess,
+                Part::Filtering => filter,
+                Part::Msaa => msaa,
+                Part::Entities => self.entities.len(),
+                Part::Resolution => 2 * self.resolutions.len(),
+                Part::Lights => self.lights.len(),
+            } as u64)
             .sum()
     }
 }

@@ -1,11 +1,14 @@
 //! The viewer's command line: its flags, how they are checked, and the
 //! application options and key table they lead to.
 
-use anyhow::bail;
-use clap::Parser;
-use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE};
-use lueur_gl::ShaderMode;
 use std::path::PathBuf;
+
+use anyhow::bail;
+use clap::builder::PossibleValuesParser;
+use clap::{Parser, ValueEnum};
+use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE};
+use lueur_core::scene_file::SPLIT_COMMANDS;
+use lueur_gl::ShaderMode;
 
 use crate::app::{AppOptions, SceneSource};
 
@@ -59,16 +62,14 @@ pub struct Cli {
     /// TP's three lights.
     #[arg(long, conflicts_with = "scene")]
     pub obj: Option<PathBuf>,
-    /// Split the view: the right half shows the mode this key toggles
-    /// (one of p r y d n g f2 slash f3), the left half the current one.
-    #[arg(long)]
+    /// Split the view: the right half shows the mode this key toggles,
+    /// the left half the current one.
+    #[arg(long, value_name = "KEY", value_parser = split_keys())]
     pub split: Option<String>,
-    /// How the shaders read their switches: `uniform` (the spec's
-    /// branches on uniforms) or `specialized` (one program per combination,
-    /// the others compiled out). Default: specialised on a software
-    /// rasteriser, where branches cost, and for scene files.
-    #[arg(long, value_parser = parse_shader_mode)]
-    pub shader_mode: Option<ShaderMode>,
+    /// How the shaders read their switches. Default: specialised on a
+    /// software rasteriser, where branches cost, and for scene files.
+    #[arg(long, value_enum)]
+    pub shader_mode: Option<ShaderModeArg>,
     /// Hide the panel (for measuring, or for clean screenshots).
     #[arg(long)]
     pub no_hud: bool,
@@ -83,17 +84,37 @@ pub struct Cli {
     pub help_keys: bool,
 }
 
-/// Parses `uniform` or `specialized`.
-pub fn parse_shader_mode(text: &str) -> Result<ShaderMode, String> {
-    match text {
-        "uniform" => Ok(ShaderMode::Uniform),
-        "specialized" | "specialised" => Ok(ShaderMode::Specialized),
-        _ => Err(format!("`{text}`: expected `uniform` or `specialized`")),
+/// The values of `--shader-mode`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ShaderModeArg {
+    /// The spec's branches on uniforms.
+    Uniform,
+    /// One program per combination of switches, the others compiled out.
+    #[value(alias = "specialised")]
+    Specialized,
+}
+
+impl From<ShaderModeArg> for ShaderMode {
+    fn from(mode: ShaderModeArg) -> Self {
+        match mode {
+            ShaderModeArg::Uniform => Self::Uniform,
+            ShaderModeArg::Specialized => Self::Specialized,
+        }
     }
 }
 
+/// The keys `--split` takes: those whose modes a split view can compare.
+fn split_keys() -> PossibleValuesParser {
+    PossibleValuesParser::new(
+        KEY_TABLE
+            .iter()
+            .filter(|b| SPLIT_COMMANDS.contains(&b.command))
+            .map(|b| b.key),
+    )
+}
+
 /// Parses `WIDTHxHEIGHT`.
-pub fn parse_size(text: &str) -> Result<(u32, u32), String> {
+fn parse_size(text: &str) -> Result<(u32, u32), String> {
     let bad = || format!("`{text}`: expected WIDTHxHEIGHT, e.g. 900x600, each from 1 to 16384");
     let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
     let w: u32 = w.trim().parse().map_err(|_| bad())?;
@@ -155,7 +176,7 @@ pub(crate) fn app_options(cli: &Cli) -> anyhow::Result<AppOptions> {
         o.scene = Some(SceneSource::Obj(obj.clone()));
     }
     o.split = cli.split.clone();
-    o.shader_mode = cli.shader_mode;
+    o.shader_mode = cli.shader_mode.map(ShaderMode::from);
     Ok(o)
 }
 

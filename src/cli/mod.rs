@@ -12,7 +12,7 @@ mod windowed;
 use anyhow::bail;
 use clap::Parser;
 
-pub use args::{Cli, key_table_markdown, parse_shader_mode, parse_size};
+pub use args::{Cli, ShaderModeArg, key_table_markdown};
 pub use screenshot::screenshot_name;
 pub use script::{ScriptStep, parse_script};
 

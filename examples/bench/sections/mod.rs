@@ -1,5 +1,4 @@
-//! The bench's sections, one module each, run in the order of
-//! [`crate::SECTIONS`].
+//! The bench's sections, one module each, and the order they run in.
 
 mod budgets;
 mod bump;
@@ -11,12 +10,87 @@ mod specular;
 mod tessellation;
 mod window;
 
-pub use budgets::budgets;
-pub use bump::bump;
-pub use density::density;
-pub use filtering::filtering;
-pub use msaa::msaa;
-pub use scaling::{entities, lights, resolution};
-pub use specular::specular;
-pub use tessellation::tessellation;
-pub use window::window;
+use clap::ValueEnum;
+
+use crate::context::Bench;
+
+/// A section of the bench, as `--only` names it; they run in this order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Part {
+    /// The TP's budget states, headless, in both shader modes.
+    Budgets,
+    /// The budget states in the viewer's window under Xvfb.
+    Window,
+    /// Gouraud vs Phong across mesh density.
+    Density,
+    /// Phong vs Blinn specular.
+    Specular,
+    /// Simplified vs tangent-space bump mapping.
+    Bump,
+    /// Terrain tessellation levels and distance LOD.
+    Tessellation,
+    /// Texture filtering.
+    Filtering,
+    /// Multisampling.
+    Msaa,
+    /// Frame cost against the number of entities.
+    Entities,
+    /// Frame cost against the resolution.
+    Resolution,
+    /// Frame cost against the number of lights.
+    Lights,
+}
+
+impl Part {
+    /// Every section, in the order they run.
+    pub fn all() -> &'static [Part] {
+        Self::value_variants()
+    }
+
+    /// Measures this section and adds its rows to `b`.
+    pub fn run(self, b: &mut Bench) -> anyhow::Result<()> {
+        match self {
+            Self::Budgets => budgets::budgets(b),
+            Self::Window => window::window(b),
+            Self::Density => density::density(b),
+            Self::Specular => specular::specular(b),
+            Self::Bump => bump::bump(b),
+            Self::Tessellation => tessellation::tessellation(b),
+            Self::Filtering => filtering::filtering(b),
+            Self::Msaa => msaa::msaa(b),
+            Self::Entities => scaling::entities(b),
+            Self::Resolution => scaling::resolution(b),
+            Self::Lights => scaling::lights(b),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sections_keep_their_names_and_order() {
+        let names: Vec<String> = Part::all()
+            .iter()
+            .filter_map(|p| Some(p.to_possible_value()?.get_name().to_string()))
+            .collect();
+        assert_eq!(
+            names,
+            [
+                "budgets",
+                "window",
+                "density",
+                "specular",
+                "bump",
+                "tessellation",
+                "filtering",
+                "msaa",
+                "entities",
+                "resolution",
+                "lights"
+            ]
+        );
+        assert_eq!(Part::from_str("msaa", false), Ok(Part::Msaa));
+    }
+}
