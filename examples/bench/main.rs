@@ -168,7 +168,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
     let md = summary.markdown();
     let written = [
         ("results.md", md.clone()),
-        ("results.csv", report::csv(&b.rows)),
+        ("results.csv", report::csv(&b.rows)?),
     ];
     for (name, text) in written {
         let path = cli.out.join(name);
