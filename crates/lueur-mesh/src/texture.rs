@@ -134,39 +134,20 @@ pub fn decode_texture(bytes: &[u8], name: &str) -> Result<TextureData, TextureEr
             });
         }
     };
-    // Checked from the header before decoding, so that a huge declared size
-    // is refused without allocating for it, and a zero one gets its own
-    // message instead of the decoder's.
-    let declared = header_dimensions(bytes, format);
-    if let Some((width, height)) = declared {
-        check_dimensions(&name, width, height)?;
-    }
-    let mut reader = ImageReader::with_format(Cursor::new(bytes), format);
-    let mut limits = Limits::default();
-    limits.max_image_width = Some(MAX_TEXTURE_SIDE);
-    limits.max_image_height = Some(MAX_TEXTURE_SIDE);
-    limits.max_alloc = Some(MAX_TEXTURE_PIXELS * 8);
-    reader.limits(limits);
-    let image = reader.decode().map_err(|error| match error {
-        ImageError::Unsupported(e) => TextureError::UnsupportedFormat {
-            name: name.clone(),
-            reason: e.to_string(),
-        },
-        ImageError::Limits(_) => {
-            let (width, height) = declared.unwrap_or_default();
-            TextureError::TooLarge {
-                name: name.clone(),
-                width,
-                height,
-            }
-        }
-        other => TextureError::Corrupt {
-            name: name.clone(),
-            reason: other.to_string(),
-        },
-    })?;
-    let (width, height) = (image.width(), image.height());
+    let reader = || {
+        let mut reader = ImageReader::with_format(Cursor::new(bytes), format);
+        reader.limits(decode_limits());
+        reader
+    };
+    // The size is read from the header and checked before decoding, so
+    // that a huge declared size is refused without allocating for it.
+    let (width, height) = reader()
+        .into_dimensions()
+        .map_err(|error| decode_error(&name, error, (0, 0)))?;
     check_dimensions(&name, width, height)?;
+    let image = reader()
+        .decode()
+        .map_err(|error| decode_error(&name, error, (width, height)))?;
     let rgba = image.into_rgba8();
     let row = width as usize * 4;
     // Image files store the top row first; GL wants the bottom row first.
@@ -183,6 +164,38 @@ pub fn decode_texture(bytes: &[u8], name: &str) -> Result<TextureData, TextureEr
     })
 }
 
+/// What reading one image may allocate: an image of
+/// [`MAX_TEXTURE_PIXELS`] at up to 8 bytes a pixel (16-bit RGBA).
+fn decode_limits() -> Limits {
+    let mut limits = Limits::default();
+    limits.max_alloc = Some(MAX_TEXTURE_PIXELS * 8);
+    limits
+}
+
+/// The texture error of a decoder error; `declared` is the size the
+/// header gave, when it was read.
+fn decode_error(name: &str, error: ImageError, declared: (u32, u32)) -> TextureError {
+    let name = name.to_owned();
+    match error {
+        ImageError::Unsupported(e) => TextureError::UnsupportedFormat {
+            name,
+            reason: e.to_string(),
+        },
+        ImageError::Limits(_) => TextureError::TooLarge {
+            name,
+            width: declared.0,
+            height: declared.1,
+        },
+        other => TextureError::Corrupt {
+            name,
+            reason: other.to_string(),
+        },
+    }
+}
+
+/// Refuses a size with no pixels or too many. The decoders refuse a zero
+/// side already; it is checked here too because the rows of an image
+/// without pixels cannot be flipped.
 fn check_dimensions(name: &str, width: u32, height: u32) -> Result<(), TextureError> {
     let name = name.to_owned();
     if width == 0 || height == 0 {
@@ -202,43 +215,6 @@ fn check_dimensions(name: &str, width: u32, height: u32) -> Result<(), TextureEr
         })
     } else {
         Ok(())
-    }
-}
-
-/// Width and height declared in a PNG's IHDR or a JPEG's first SOF marker,
-/// when the header is there to read.
-fn header_dimensions(bytes: &[u8], format: ImageFormat) -> Option<(u32, u32)> {
-    let be16 = |at: usize| Some(u16::from_be_bytes([*bytes.get(at)?, *bytes.get(at + 1)?]));
-    let be32 = |at: usize| Some(u32::from_be_bytes(bytes.get(at..at + 4)?.try_into().ok()?));
-    match format {
-        // Signature (8), chunk length (4), "IHDR" (4), width, height.
-        ImageFormat::Png if bytes.get(12..16)? == b"IHDR" => Some((be32(16)?, be32(20)?)),
-        ImageFormat::Jpeg => {
-            let mut at = 2;
-            loop {
-                if *bytes.get(at)? != 0xFF {
-                    return None;
-                }
-                let marker = *bytes.get(at + 1)?;
-                match marker {
-                    // Fill bytes before a marker.
-                    0xFF => at += 1,
-                    // Markers without a length.
-                    0x01 | 0xD0..=0xD8 => at += 2,
-                    // SOF0–SOF15, except DHT (C4), JPG (C8) and DAC (CC):
-                    // length, precision, height, width.
-                    0xC0..=0xCF if !matches!(marker, 0xC4 | 0xC8 | 0xCC) => {
-                        let height = be16(at + 5)?;
-                        let width = be16(at + 7)?;
-                        return Some((u32::from(width), u32::from(height)));
-                    }
-                    // End of image or start of scan before any frame header.
-                    0xD9 | 0xDA => return None,
-                    _ => at += 2 + usize::from(be16(at + 2)?),
-                }
-            }
-        }
-        _ => None,
     }
 }
 
@@ -468,31 +444,36 @@ mod tests {
         );
     }
 
-    /// The PNG of `red_over_blue` with its IHDR width and height replaced.
+    /// The PNG of `red_over_blue` with its IHDR width and height replaced
+    /// (and the chunk's CRC with them, so that only the size is wrong).
     fn png_with_size(width: u32, height: u32) -> Vec<u8> {
         let mut png = red_over_blue();
         png[16..20].copy_from_slice(&width.to_be_bytes());
         png[20..24].copy_from_slice(&height.to_be_bytes());
+        // Chunk type and the 13 bytes of IHDR data, then their CRC.
+        let crc = crc32fast::hash(&png[12..29]);
+        png[29..33].copy_from_slice(&crc.to_be_bytes());
         png
     }
 
     #[test]
     fn zero_size_image() {
+        // The decoders refuse a zero side in the header themselves.
         let error = decode_texture(&png_with_size(0, 2), "zero.png").unwrap_err();
+        assert!(matches!(error, TextureError::Corrupt { .. }), "{error}");
         assert!(
-            matches!(
-                error,
-                TextureError::ZeroSize {
-                    width: 0,
-                    height: 2,
-                    ..
-                }
-            ),
+            error.to_string().contains("zero.png") && error.to_string().contains("dimensions"),
             "{error}"
         );
-        assert!(error.to_string().contains("zero.png"));
-        let jpeg = encode(&ImageBuffer::from_pixel(8, 8, Rgba(RED)), ImageFormat::Jpeg);
-        assert_eq!(header_dimensions(&jpeg, ImageFormat::Jpeg), Some((8, 8)));
+        let mut jpeg = encode(&ImageBuffer::from_pixel(8, 8, Rgba(RED)), ImageFormat::Jpeg);
+        let sof = jpeg.windows(2).position(|w| w == [0xFF, 0xC0]).unwrap();
+        jpeg[sof + 5..sof + 7].copy_from_slice(&[0, 0]);
+        let error = decode_texture(&jpeg, "zero.jpg").unwrap_err();
+        assert!(matches!(error, TextureError::Corrupt { .. }), "{error}");
+        assert!(
+            error.to_string().contains("zero.jpg") && error.to_string().contains("zero"),
+            "{error}"
+        );
     }
 
     #[test]
@@ -515,6 +496,22 @@ mod tests {
         let error = decode_texture(&png_with_size(8217, 12296), "huge.png").unwrap_err();
         assert!(
             matches!(error, TextureError::TooLarge { width: 8217, .. }),
+            "{error}"
+        );
+        // The same from a JPEG's frame header: height, then width.
+        let mut jpeg = encode(&ImageBuffer::from_pixel(8, 8, Rgba(RED)), ImageFormat::Jpeg);
+        let sof = jpeg.windows(2).position(|w| w == [0xFF, 0xC0]).unwrap();
+        jpeg[sof + 5..sof + 9].copy_from_slice(&[0x23, 0x28, 0x2A, 0xF8]);
+        let error = decode_texture(&jpeg, "huge.jpg").unwrap_err();
+        assert!(
+            matches!(
+                error,
+                TextureError::TooLarge {
+                    width: 11_000,
+                    height: 9_000,
+                    ..
+                }
+            ),
             "{error}"
         );
     }
