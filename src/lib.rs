@@ -4,8 +4,9 @@
 //! OpenGL and Direct3D spots, and a terrain tessellated from a heightmap.
 //!
 //! This crate glues the parts: [`app::App`] owns the ECS world, its
-//! resources and the renderer, and [`cli`] is the viewer's command line
-//! with its window and headless front doors.
+//! resources and the renderer, [`cli`] is the viewer's command line
+//! with its window and headless front doors, and [`stats`] the frame-time
+//! statistics the viewer prints and the bench reads back.
 
 pub mod app;
 pub mod assets;

@@ -2,6 +2,10 @@
 //! headless (an EGL context with no window) that applies `--keys`, steps
 //! `--frames` frames of `--dt` seconds, writes `--out` and prints
 //! `--print-state`. Every user mistake is a one-line error, not a panic.
+//!
+//! `args` holds the flags and what they turn into, `script` the key
+//! scripts, `screenshot` the PNG files, `headless` and `windowed` the two
+//! runs.
 
 mod args;
 mod headless;
@@ -13,8 +17,7 @@ use anyhow::bail;
 use clap::Parser;
 
 pub use args::{Cli, ShaderModeArg, key_table_markdown};
-pub use screenshot::screenshot_name;
-pub use script::{ScriptStep, parse_script};
+use script::parse_script;
 
 use crate::app::App;
 

@@ -14,7 +14,7 @@ pub(crate) fn write_png(path: &Path, width: u32, height: u32, rgba: &[u8]) -> an
 }
 
 /// `lueur-YYYYMMDD-HHMMSS.png`, the UTC time `at`, for a screenshot.
-pub fn screenshot_name(at: Timestamp) -> String {
+fn screenshot_name(at: Timestamp) -> String {
     at.strftime("lueur-%Y%m%d-%H%M%S.png").to_string()
 }
 

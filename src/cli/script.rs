@@ -8,7 +8,7 @@ use crate::app::App;
 
 /// One step of a `--keys` script.
 #[derive(Clone, Debug, PartialEq)]
-pub enum ScriptStep {
+pub(crate) enum ScriptStep {
     /// Input, as if typed.
     Input(InputEvent),
     /// Let this many seconds pass.
@@ -16,7 +16,7 @@ pub enum ScriptStep {
 }
 
 /// Parses `--keys`: input words and `wait:SECS`.
-pub fn parse_script(text: &str) -> anyhow::Result<Vec<ScriptStep>> {
+pub(crate) fn parse_script(text: &str) -> anyhow::Result<Vec<ScriptStep>> {
     text.split_whitespace()
         .map(|word| match word.strip_prefix("wait:") {
             Some(secs) => match secs.parse::<f64>() {
@@ -42,6 +42,30 @@ pub(crate) fn play_script(app: &mut App, script: Vec<ScriptStep>, dt: f64) {
                     left -= d;
                 }
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scripts_are_input_words_and_waits() {
+        let m = parse_input_word("m").unwrap();
+        let p = parse_input_word("p").unwrap();
+        assert_eq!(
+            parse_script(" m wait:0.5  p ").unwrap(),
+            [
+                ScriptStep::Input(m),
+                ScriptStep::Wait(0.5),
+                ScriptStep::Input(p)
+            ]
+        );
+        assert!(parse_script("").unwrap().is_empty());
+        for bad in ["wait:-1", "wait:x", "wait:inf", "m zz"] {
+            let e = parse_script(bad).unwrap_err().to_string();
+            assert!(e.contains(bad.rsplit(' ').next().unwrap()), "{bad}: {e}");
         }
     }
 }
