@@ -1,0 +1,433 @@
+//! Turning the rows into the CSV, the Markdown tables, the budget lines
+//! printed at the end, and the README section between its markers, with
+//! the machine they were measured on.
+
+mod csv;
+mod findings;
+mod machine;
+mod plot;
+mod tables;
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use anyhow::Context as _;
+
+use crate::profile::Profile;
+use crate::row::{Row, Section};
+use lueur::stats::FrameStats;
+
+pub use csv::csv;
+pub use machine::{CpuTicks, Machine, load_average};
+pub use plot::pareto;
+
+pub const FLOOR: &str = "clear + axes + light markers only";
+
+/// CPU budget of the TP scene per frame (systems + extract + upload), µs.
+const CPU_BUDGET_US: f64 = 20.0;
+
+/// CPU budget per extra entity, µs.
+const ENTITY_BUDGET_US: f64 = 1.0;
+
+const START: &str = "<!-- bench:start -->";
+const END: &str = "<!-- bench:end -->";
+
+pub fn ms(s: &FrameStats) -> String {
+    format!("{:.2} ({:.2}–{:.2})", s.median_ms, s.p25_ms, s.p75_ms)
+}
+
+pub fn cost_ms(r: &Row) -> String {
+    r.cost.map_or("–".into(), |c| match c.gpu_ms {
+        Some(g) => format!("{}, GPU {g:.2}", ms(&c.frame_ms)),
+        None => ms(&c.frame_ms),
+    })
+}
+
+pub fn err3(r: &Row) -> String {
+    r.error.map_or("– | – | –".into(), |e| {
+        format!("{:.4} | {:.4} | {:.4}", e.rmse, e.p99, e.max)
+    })
+}
+
+pub fn verdict(value: f64, budget: f64) -> &'static str {
+    if value <= budget { "✅" } else { "❌" }
+}
+
+/// Everything the bench measured, ready to write.
+pub struct Report<'a> {
+    /// The machine.
+    pub machine: &'a Machine,
+    /// Every row.
+    pub rows: &'a [Row],
+    /// Things the reader must know (skipped parts, stale binaries).
+    pub notes: &'a [String],
+    /// A smoke run.
+    pub quick: bool,
+    /// The renderer's default on this driver is the specialised shaders.
+    pub specialised_default: bool,
+}
+
+impl Report<'_> {
+    pub fn of(&self, section: Section) -> impl Iterator<Item = &Row> + '_ {
+        self.rows.iter().filter(move |r| r.section == Some(section))
+    }
+
+    pub fn find(&self, section: Section, scene: &str, variant: &str) -> Option<&Row> {
+        self.of(section)
+            .find(|r| r.scene == scene && r.variant == variant)
+    }
+
+    fn floor_ms(&self) -> Option<f64> {
+        self.of(Section::Budget)
+            .find(|r| r.scene == FLOOR)
+            .map(Row::ms)
+    }
+
+    fn specialised(&self, scene: &str) -> Option<&Row> {
+        self.of(Section::ShaderMode).find(|r| r.scene == scene)
+    }
+
+    /// The headless row of a budget state in the renderer's default mode.
+    fn default_mode<'r>(&'r self, uniform: &'r Row) -> &'r Row {
+        if self.specialised_default {
+            self.specialised(&uniform.scene).unwrap_or(uniform)
+        } else {
+            uniform
+        }
+    }
+
+    fn mode_header(&self, specialised: bool) -> &'static str {
+        if specialised == self.specialised_default {
+            " (the renderer's default here)"
+        } else {
+            ""
+        }
+    }
+
+    /// The budget table.
+    fn budget_table(&self) -> String {
+        let mut s = format!(
+            "| State | Keys | Budget, ms | Window (viewer, Xvfb, `--no-hud`), median (p95) | Window with the panel | Headless, uniform branching (the spec's way){}, median (p25–p75) | Headless, specialised shaders{} | Specialised = uniform picture |\n\
+             |---|---|---|---|---|---|---|---|\n",
+            self.mode_header(false),
+            self.mode_header(true)
+        );
+        for r in self.of(Section::Budget).filter(|r| r.budget_ms.is_some()) {
+            let budget = r.budget_ms.unwrap_or(f64::NAN);
+            let window = r.window.map_or("–".into(), |w| {
+                format!(
+                    "{:.2} ({:.2}) {}",
+                    w.median_ms,
+                    w.p95_ms,
+                    verdict(w.median_ms, budget)
+                )
+            });
+            let hud = r
+                .window_hud
+                .map_or("–".into(), |w| format!("{:.2}", w.median_ms));
+            let spec = self.specialised(&r.scene);
+            let spec_ms = spec.map_or("–".into(), |x| {
+                format!("{} {}", cost_ms(x), verdict(x.ms(), budget))
+            });
+            let same = spec.and_then(|x| x.value).map_or("–".into(), |v| {
+                if v <= 1.0 {
+                    format!("yes ({v:.0} step)")
+                } else {
+                    format!("**no** ({v:.0} steps)")
+                }
+            });
+            let _ = writeln!(
+                s,
+                "| {} | `{}` | {:.1} | {} | {} | {} {} | {} | {} |",
+                r.scene,
+                if r.keys.is_empty() { " " } else { &r.keys },
+                budget,
+                window,
+                hud,
+                cost_ms(r),
+                verdict(r.ms(), budget),
+                spec_ms,
+                same
+            );
+        }
+        s
+    }
+
+    /// Where each budget state's headless frame goes.
+    fn breakdown_table(&self) -> String {
+        let floor = self.floor_ms().unwrap_or(f64::NAN);
+        let mut s = format!(
+            "Floor of every state (clear, axes, light markers, no model): {floor:.2} ms. \
+             The perf columns are shares of the CPU samples taken while the state was drawn \
+             (uniform shaders / specialised shaders); llvmpipe shades fragments in JIT code on \
+             its rasteriser threads and runs vertex and tessellation shaders, also JIT, on the \
+             calling thread.\n\n\
+             | State | Headless, ms | Triangles | systems / extract / upload, µs | draw submission, µs | perf: fragment shaders | perf: rasteriser, other | perf: vertex + tessellation shaders | perf: GL driver | perf: lueur | Saved by specialised shaders, ms |\n\
+             |---|---|---|---|---|---|---|---|---|---|---|\n"
+        );
+        let pct = |u: Option<&Row>, s: Option<&Row>, f: fn(&Profile) -> f64| {
+            let v = |r: Option<&Row>| {
+                r.and_then(|r| r.profile)
+                    .map_or("–".to_string(), |p| format!("{:.0} %", f(&p)))
+            };
+            format!("{} / {}", v(u), v(s))
+        };
+        for r in self.of(Section::Budget).filter(|r| r.budget_ms.is_some()) {
+            let Some(c) = r.cost else { continue };
+            let spec = self.specialised(&r.scene);
+            let saved = spec.map_or("–".into(), |x| {
+                let d = r.ms() - x.ms();
+                format!("{d:.2} ({:.0} %)", 100.0 * d / r.ms())
+            });
+            let _ = writeln!(
+                s,
+                "| {} | {:.2} | {} | {:.1} / {:.1} / {:.1} | {:.0} | {} | {} | {} | {} | {} | {} |",
+                r.scene,
+                c.frame_ms.median_ms,
+                r.triangles.unwrap_or(0),
+                c.systems_us,
+                c.extract_us,
+                c.upload_us,
+                c.submit_us,
+                pct(Some(r), spec, |p| p.fragment),
+                pct(Some(r), spec, |p| p.raster_other),
+                pct(Some(r), spec, |p| p.vertex),
+                pct(Some(r), spec, |p| p.driver),
+                pct(Some(r), spec, |p| p.app),
+                saved
+            );
+        }
+        s
+    }
+
+    /// What the textured states owe to their textures.
+    fn cause_table(&self) -> String {
+        let mut s = String::from(
+            "| State | Default mode, ms | Without the discard of dark texels (a different picture), ms | Trilinear instead of linear filtering, ms |\n|---|---|---|---|\n",
+        );
+        let mut any = false;
+        for r in self.of(Section::Budget).filter(|r| r.budget_ms.is_some()) {
+            let pick = |v: &str| self.find(Section::Cause, &r.scene, v);
+            let (Some(d), Some(f)) = (
+                pick("without the discard of dark texels"),
+                pick("trilinear instead of linear filtering"),
+            ) else {
+                continue;
+            };
+            any = true;
+            let base = self.default_mode(r).ms();
+            let delta = |x: &Row| format!("{:.2} ({:+.2})", x.ms(), x.ms() - base);
+            let _ = writeln!(
+                s,
+                "| {} | {base:.2} | {} | {} |",
+                r.scene,
+                delta(d),
+                delta(f)
+            );
+        }
+        if any { s } else { String::new() }
+    }
+
+    fn cpu_lines(&self) -> String {
+        let mut s = String::new();
+        if let Some(c) = self
+            .find(Section::Budget, "Phong cube", "uniform")
+            .and_then(|r| r.cost)
+        {
+            let _ = writeln!(
+                s,
+                "- CPU per frame of the TP scene (Phong cube): systems {:.1} µs + extract {:.1} µs + upload {:.1} µs = {:.1} µs (median of the per-frame sum), budget {CPU_BUDGET_US:.0} µs {}; handing the draws to the driver takes another {:.0} µs.",
+                c.systems_us,
+                c.extract_us,
+                c.upload_us,
+                c.cpu_us,
+                verdict(c.cpu_us, CPU_BUDGET_US),
+                c.submit_us
+            );
+        }
+        if let Some(per) = self.per_entity_us() {
+            let _ = writeln!(
+                s,
+                "- CPU per extra entity (systems + extract + upload, 1 → {} entities): {:.3} µs, budget {ENTITY_BUDGET_US:.0} µs {}; every entity's material and switches go up in one buffer write per frame, bound by range per draw.",
+                self.max_entities(),
+                per,
+                verdict(per, ENTITY_BUDGET_US)
+            );
+        }
+        s
+    }
+
+    fn max_entities(&self) -> usize {
+        self.of(Section::Entities)
+            .map(|r| r.param as usize)
+            .max()
+            .unwrap_or(0)
+    }
+
+    fn per_entity_us(&self) -> Option<f64> {
+        let e: Vec<&Row> = self.of(Section::Entities).collect();
+        let first = e.iter().min_by(|a, b| a.param.total_cmp(&b.param))?;
+        let last = e.iter().max_by(|a, b| a.param.total_cmp(&b.param))?;
+        let (a, b) = (first.cost?, last.cost?);
+        (last.param > first.param).then(|| (b.cpu_us - a.cpu_us) / (last.param - first.param))
+    }
+
+    fn notes_md(&self) -> String {
+        let mut seen: Vec<&str> = Vec::new();
+        for n in self.notes {
+            if !seen.contains(&n.as_str()) {
+                seen.push(n);
+            }
+        }
+        seen.iter().map(|n| format!("- {n}\n")).collect()
+    }
+
+    /// Every table.
+    pub fn markdown(&self) -> String {
+        let mut s = String::from("# lueur bench results\n\n");
+        if self.quick {
+            s.push_str(
+                "**Smoke run (`--quick`): few frames and short sweeps; not for quoting.**\n\n",
+            );
+        }
+        s.push_str("Generated by `cargo run --release --example bench`; see the header of `examples/bench/main.rs` for what is measured and how.\n\n");
+        s.push_str(&self.machine.markdown());
+        let _ = writeln!(
+            s,
+            "- The knob and scaling sections run the renderer's default shaders on this driver: {}.",
+            if self.specialised_default {
+                "specialised variants"
+            } else {
+                "uniform branching"
+            }
+        );
+        s.push_str(&self.notes_md());
+        let sections = [
+            ("Budgets (900×600, vsync off)", self.budget_table()),
+            ("Where the time goes (headless)", self.breakdown_table()),
+            (
+                "What the textured states owe to their textures",
+                self.cause_table(),
+            ),
+            ("CPU per frame", self.cpu_lines()),
+            ("Gouraud vs Phong across mesh density", self.density_table()),
+            ("Phong vs Blinn specular (TP sphere)", self.specular_table()),
+            (
+                "Bump mapping: the spec's simplification vs tangent space",
+                self.pair_table(Section::Bump, "simplified", "tangent-space", "Scene"),
+            ),
+            ("Terrain tessellation", self.tess_table()),
+            (
+                "Texture filtering",
+                self.list_table(Section::Filtering, "Filter"),
+            ),
+            ("MSAA", self.list_table(Section::Msaa, "Samples")),
+            ("Scaling: entities (cube grid)", self.entities_table()),
+            ("Scaling: resolution", self.resolution_table()),
+            ("Scaling: lights", self.lights_table()),
+        ];
+        for (title, table) in sections {
+            let _ = write!(s, "\n## {title}\n\n{table}");
+        }
+        let _ = write!(s, "\n## What it shows\n\n{}\n", self.findings());
+        let truths = self
+            .rows
+            .iter()
+            .filter_map(|r| Some((r.section?.label(), r.truth.as_str())))
+            .filter(|(_, t)| !t.is_empty())
+            .fold(Vec::<(&str, &str)>::new(), |mut v, x| {
+                if !v.contains(&x) {
+                    v.push(x);
+                }
+                v
+            });
+        s.push_str("\n## Ground truths\n\n");
+        for (section, truth) in truths {
+            let _ = writeln!(s, "- {section}: {truth}");
+        }
+        s
+    }
+
+    /// The README section: machine, budgets, summary, plot, findings.
+    pub fn readme_section(&self, out: &Path) -> String {
+        let dir = out.display().to_string();
+        let dir = dir.trim_end_matches('/');
+        let mut s = String::new();
+        let _ = write!(
+            s,
+            "Regenerated by `cargo build --release --examples && cargo run --release --example bench` \
+             ({:.0} minutes on this machine); every table is in ",
+            self.machine.elapsed.as_secs_f64() / 60.0
+        );
+        let _ = writeln!(
+            s,
+            "[`{dir}/results.md`]({dir}/results.md), every number in [`{dir}/results.csv`]({dir}/results.csv).\n"
+        );
+        s.push_str(&self.machine.markdown());
+        s.push_str(&self.notes_md());
+        let _ = write!(
+            s,
+            "\n{}\n{}\n![Cost against error, one panel per knob; filled points are on the Pareto front]({dir}/pareto.svg)\n\n{}\n",
+            self.budget_table(),
+            self.cpu_lines(),
+            self.findings()
+        );
+        s
+    }
+
+    /// One line per budget state, for the terminal.
+    pub fn budget_lines(&self) -> String {
+        let mut s = format!(
+            "state                               budget   window  headless ({})\n",
+            if self.specialised_default {
+                "specialised, the default here"
+            } else {
+                "uniform, the default here"
+            }
+        );
+        for r in self.of(Section::Budget).filter(|r| r.budget_ms.is_some()) {
+            let b = r.budget_ms.unwrap_or(f64::NAN);
+            let headless = self.default_mode(r).ms();
+            let w = r
+                .window
+                .map_or("     –".to_string(), |w| format!("{:6.2}", w.median_ms));
+            let _ = writeln!(
+                s,
+                "{:<34} {:>6.1} {} {:>9.2}  {}",
+                r.scene,
+                b,
+                w,
+                headless,
+                if headless <= b && r.window.is_none_or(|w| w.median_ms <= b) {
+                    "ok"
+                } else {
+                    "over"
+                }
+            );
+        }
+        s
+    }
+
+    /// What the numbers say, from the numbers.
+    fn findings(&self) -> String {
+        findings::paragraph(
+            self.rows,
+            self.floor_ms(),
+            self.per_entity_us(),
+            self.specialised_default,
+        )
+    }
+}
+
+/// Replaces the README's text between the bench markers (adding a
+/// `## Measurements` section at the end if they are missing).
+pub fn update_readme(path: &Path, section: &str) -> anyhow::Result<()> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let body = format!("{START}\n{section}{END}");
+    let new = match (text.find(START), text.find(END)) {
+        (Some(a), Some(b)) if a < b => format!("{}{body}{}", &text[..a], &text[b + END.len()..]),
+        _ => format!("{}\n## Measurements\n\n{body}\n", text.trim_end()),
+    };
+    std::fs::write(path, new).with_context(|| format!("cannot write {}", path.display()))
+}
