@@ -51,11 +51,13 @@ use glam::{Quat, Vec3, Vec4};
 use indicatif::{ProgressBar, ProgressStyle};
 use lueur::app::{App, AppOptions};
 use lueur::assets::{HEIGHTMAP_FILE, MeshDetail, model_mesh};
+use lueur_core::ShaderMode;
 use lueur_core::commands::parse_input_sequence;
+use lueur_core::settings::TextureFilter;
 use lueur_core::settings::{BumpMode, ModelKind, NormalTexture, Settings, Specular};
 use lueur_core::{Camera, Light, Material, Mesh, Model, Spot, Terrain, Transform};
-use lueur_gl::{Aov, ColorFormat, DevicePreference, Offscreen, OffscreenSpec, ShaderMode};
-use lueur_gl::{Headless, Target, TextureFilter};
+use lueur_gl::{Aov, ColorFormat, DevicePreference, Offscreen, OffscreenSpec};
+use lueur_gl::{Headless, Target, shader_mode_for_driver};
 use lueur_shading::{Lighting, bump_tangent_space};
 
 use measure::{Runs, compare, max_steps, measure, read, render_float, supersampled, target};
@@ -517,7 +519,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         rows: &b.rows,
         notes: &b.notes,
         quick: cli.quick,
-        specialised_default: ShaderMode::for_driver(&b.ctx.driver) == ShaderMode::Specialized,
+        specialised_default: shader_mode_for_driver(&b.ctx.driver) == ShaderMode::Specialized,
     };
     let md = summary.markdown();
     let written = [
@@ -552,7 +554,7 @@ fn budgets(b: &mut Bench) -> anyhow::Result<()> {
     let t = target(&b.app, w, h, 0)?;
     let runs = b.plan.runs;
     for state in budget_states() {
-        b.app.renderer.mode = ShaderMode::Uniform;
+        b.app.shader_mode = ShaderMode::Uniform;
         set_state(&mut b.app, &state.keys)?;
         let cost = measure(&mut b.app, &t, runs);
         let uniform = read(&b.app, &t);
@@ -592,7 +594,7 @@ fn budgets(b: &mut Bench) -> anyhow::Result<()> {
         });
         b.tick(state.name);
 
-        b.app.renderer.mode = ShaderMode::Specialized;
+        b.app.shader_mode = ShaderMode::Specialized;
         set_state(&mut b.app, &state.keys)?;
         let cost = measure(&mut b.app, &t, runs);
         let steps = max_steps(&uniform, &read(&b.app, &t));
@@ -619,7 +621,7 @@ fn budgets(b: &mut Bench) -> anyhow::Result<()> {
     }
     // Everything after this runs in the renderer's default mode for this
     // driver, as the viewer does.
-    b.app.renderer.mode = ShaderMode::for_driver(&b.ctx.driver);
+    b.app.shader_mode = shader_mode_for_driver(&b.ctx.driver);
 
     // The floor under every state: clear, axes, light markers, no model.
     set_state(&mut b.app, "")?;
@@ -643,7 +645,7 @@ fn budgets(b: &mut Bench) -> anyhow::Result<()> {
 /// instead of trilinear filtering. Measurements to explain a miss, not
 /// candidate fixes.
 fn attribute_textures(b: &mut Bench, state: &BudgetState, t: &Offscreen) -> anyhow::Result<()> {
-    b.app.renderer.mode = ShaderMode::for_driver(&b.ctx.driver);
+    b.app.shader_mode = shader_mode_for_driver(&b.ctx.driver);
     let model = model_entity(&b.app)?;
     let cases = [
         (
@@ -659,7 +661,7 @@ fn attribute_textures(b: &mut Bench, state: &BudgetState, t: &Offscreen) -> anyh
     ];
     for (variant, discard, filter) in cases {
         set_state(&mut b.app, &state.keys)?;
-        b.app.renderer.set_texture_filter(filter);
+        b.app.res.settings.texture_filter = filter;
         let set = b
             .app
             .world
@@ -681,7 +683,7 @@ fn attribute_textures(b: &mut Bench, state: &BudgetState, t: &Offscreen) -> anyh
         .query_one_mut::<&mut lueur_core::TextureSet>(model)
         .map_err(|e| anyhow::anyhow!("the TP model's textures: {e}"))?;
     set.discard_dark = true;
-    b.app.renderer.set_texture_filter(TextureFilter::default());
+    b.app.res.settings.texture_filter = TextureFilter::default();
     Ok(())
 }
 
@@ -1192,15 +1194,14 @@ fn filtering(b: &mut Bench) -> anyhow::Result<()> {
     let (w, h) = SIZE;
     let t = target(&b.app, w, h, 0)?;
     for (scene, keys, scale) in b.plan.filter_scenes.clone() {
-        b.app.renderer.set_texture_filter(TextureFilter::default());
         set_state(&mut b.app, keys)?;
         set_model_scale(&mut b.app, scale)?;
         let truth = supersampled(&mut b.app, w, h, SUPERSAMPLING)?;
         let mask = truth.footprint();
         b.tick(&format!("{scene} ground truth"));
         for &filter in TextureFilter::ALL {
-            b.app.renderer.set_texture_filter(filter);
             set_state(&mut b.app, keys)?;
+            b.app.res.settings.texture_filter = filter;
             let cost = measure(&mut b.app, &t, b.plan.runs);
             let error = compare(&read(&b.app, &t), &truth.picture.rgb, &mask);
             b.rows.push(Row {
@@ -1215,7 +1216,7 @@ fn filtering(b: &mut Bench) -> anyhow::Result<()> {
             b.tick(&format!("{scene} {}", filter.label()));
         }
     }
-    b.app.renderer.set_texture_filter(TextureFilter::default());
+    b.app.res.settings.texture_filter = TextureFilter::default();
     set_model_scale(&mut b.app, lueur_core::scene::MODEL_SCALE)?;
     t.delete(&b.gl());
     Ok(())

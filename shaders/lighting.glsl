@@ -2,10 +2,6 @@
 // vertex shader (Gouraud) and the fragment shader (Phong). All lighting
 // happens in camera space (Appendix D). The CPU reference of every
 // function here is crates/lueur-shading/src/lib.rs; keep them in step.
-//
-// Each switch is read through a macro: by default the macro is the
-// uniform (the spec's way, switchable at run time); a specialised program
-// defines it as a constant and the compiler drops the unused branches.
 
 #ifndef NB_LUMIERES
 #define NB_LUMIERES 3
@@ -57,55 +53,39 @@ layout(std140, binding = 3) uniform varsUnif
     bool jeterFonces;       // discard dark colour texels (the TP's rule)
 };
 
-#ifdef SPEC_ILLUMINATION
-#define TYPE_ILLUMINATION SPEC_ILLUMINATION
-#else
+// The switches of varsUnif, each a macro named after its uniform. The
+// default is the uniform itself (the spec's way, switchable at run time);
+// a specialised program defines the macro as a constant before this file
+// and the compiler drops the unused branches.
+#ifndef TYPE_ILLUMINATION
 #define TYPE_ILLUMINATION typeIllumination
 #endif
-#ifdef SPEC_BLINN
-#define UTILISE_BLINN SPEC_BLINN
-#else
+#ifndef UTILISE_BLINN
 #define UTILISE_BLINN utiliseBlinn
 #endif
-#ifdef SPEC_SPOT
-#define UTILISE_SPOT SPEC_SPOT
-#else
+#ifndef UTILISE_SPOT
 #define UTILISE_SPOT utiliseSpot
 #endif
-#ifdef SPEC_DIRECT
-#define UTILISE_DIRECT SPEC_DIRECT
-#else
+#ifndef UTILISE_DIRECT
 #define UTILISE_DIRECT utiliseDirect
 #endif
-#ifdef SPEC_NORMALES
-#define AFFICHE_NORMALES SPEC_NORMALES
-#else
+#ifndef AFFICHE_NORMALES
 #define AFFICHE_NORMALES afficheNormales
 #endif
-#ifdef SPEC_TEXCOUL
-#define ITEXCOUL SPEC_TEXCOUL
-#else
+#ifndef ITEXCOUL
 #define ITEXCOUL iTexCoul
 #endif
-#ifdef SPEC_TEXNORM
-#define ITEXNORM SPEC_TEXNORM
-#else
+#ifndef ITEXNORM
 #define ITEXNORM iTexNorm
 #endif
-#ifdef SPEC_TEXNUIT
-#define ITEXNUIT SPEC_TEXNUIT
-#else
+#ifndef UTILISE_TANGENTES
+#define UTILISE_TANGENTES utiliseTangentes
+#endif
+#ifndef ITEXNUIT
 #define ITEXNUIT iTexNuit
 #endif
-#ifdef SPEC_JETER
-#define JETER_FONCES SPEC_JETER
-#else
+#ifndef JETER_FONCES
 #define JETER_FONCES jeterFonces
-#endif
-#ifdef SPEC_TANGENTES
-#define UTILISE_TANGENTES SPEC_TANGENTES
-#else
-#define UTILISE_TANGENTES utiliseTangentes
 #endif
 
 uniform mat4 matrModel;
@@ -200,4 +180,10 @@ vec4 eclairage(vec3 N, vec3 O, vec3 lumiDir[NB_LUMIERES], vec3 spotDir[NB_LUMIER
     for (int j = 0; j < NB_LUMIERES; j++)
         coul += calculerReflexion(j, lumiDir[j], N, O, spotDir[j], cone);
     return clamp(coul, 0.0, 1.0);
+}
+
+// The colour that shows a unit normal (afficheNormales, for debugging).
+vec4 couleurNormale(vec3 N)
+{
+    return vec4(0.5 + 0.5 * N, 1.0);
 }

@@ -1,24 +1,20 @@
 #version 450 core
 // Fragment shader of every lit object: Phong lighting, colour and normal
 // textures, sliding, dark texels discarded.
+//
+// A shader that may discard is shaded before its depth test, hidden
+// fragments included; so a mesh whose dark texels are discarded is drawn
+// twice: depth.frag discards them and writes depth only, then this shader,
+// built with JETER_FONCES false, shades the fragments that pass.
 
 #include "lighting.glsl"
+#include "texels.glsl"
 
-layout(binding = 0) uniform sampler2D laTextureCoul;
 layout(binding = 1) uniform sampler2D laTextureNorm;
 layout(binding = 3) uniform sampler2D laTextureNuit;
 
 in Attribs {
-    vec3 pos;
-    vec3 normale;
-    vec3 lumiDir[NB_LUMIERES];
-    vec3 obsVec;
-    vec2 texCoord;
-    vec4 tangente;
-    vec4 couleur;
-    vec4 couleurDos;
-    flat vec3 spotDir[NB_LUMIERES];
-    flat vec2 cone;
+#include "attribs.glsl"
 } AttribsIn;
 
 layout(location = 0) out vec4 FragColor;
@@ -47,26 +43,15 @@ vec3 modifierNormale(vec3 N, vec3 texel)
 
 void main()
 {
-    // Subtracting the offset moves the picture towards +s: on the sphere,
-    // eastwards, so the Earth turns the right way.
-    vec2 tc = AttribsIn.texCoord - vec2(tempsGlissement, 0.0);
+    vec2 tc = glisser(AttribsIn.texCoord);
 
     vec4 texelCoul = vec4(1.0);
     if (ITEXCOUL != 0)
     {
         texelCoul = texture(laTextureCoul, tc);
-        // A shader that may discard is shaded before its depth test, hidden
-        // fragments included; so a mesh whose dark texels are discarded is
-        // drawn twice: a depth pass that only discards, then the shading of
-        // the fragments it kept, without discard (LUEUR_APRES_PROFONDEUR).
-#ifndef LUEUR_APRES_PROFONDEUR
-        if (JETER_FONCES && length(texelCoul.rgb) < 0.5)
+        if (JETER_FONCES && estFonce(texelCoul))
             discard;
-#endif
     }
-#ifdef LUEUR_PASSE_PROFONDEUR
-    FragColor = texelCoul;
-#else
 
     bool dos = LightModel.twoSide && !gl_FrontFacing;
     vec3 N = normaliserOu(AttribsIn.normale, vec3(0.0, 0.0, 1.0));
@@ -101,7 +86,7 @@ void main()
         coul.rgb = mix(texture(laTextureNuit, tc).rgb, coul.rgb, smoothstep(0.0, 0.3, jour));
     }
 
-    FragColor = AFFICHE_NORMALES ? vec4(0.5 + 0.5 * N, 1.0) : coul;
+    FragColor = AFFICHE_NORMALES ? couleurNormale(N) : coul;
 
 #ifdef LUEUR_AOV
     aovPosition = vec4(AttribsIn.pos, 1.0);
@@ -109,6 +94,5 @@ void main()
     aovTexelNorm = vec4(texelNorm, ITEXNORM != 0 ? 1.0 : 0.0);
     aovTexelCoul = vec4(texelCoul.rgb, ITEXCOUL != 0 ? 1.0 : 0.0);
     aovTangent = AttribsIn.tangente;
-#endif
 #endif
 }

@@ -9,23 +9,12 @@ layout(location = 2) in vec3 Normal;
 layout(location = 8) in vec4 TexCoord;
 layout(location = 9) in vec4 Tangent; // xyz, w = handedness
 
-// The depth pass and the shading pass of a mesh with discarded texels
-// must put every fragment at the same depth (see main.frag).
+// The depth pass (depth.frag) and the shading pass (main.frag) of a mesh
+// with discarded texels must put every fragment at the same depth.
 invariant gl_Position;
 
 out Attribs {
-    vec3 pos;                   // camera space
-    vec3 normale;               // camera space
-    vec3 lumiDir[NB_LUMIERES];  // towards each light, not normalised
-    vec3 obsVec;                // towards the eye
-    vec2 texCoord;
-    vec4 tangente;              // camera space, w = handedness
-    vec4 couleur;               // Gouraud, front face
-    vec4 couleurDos;            // Gouraud, back face (twoSide)
-    // The spots depend on uniforms only: computed here once per vertex
-    // (as Appendix D.3 does), not once per fragment.
-    flat vec3 spotDir[NB_LUMIERES];
-    flat vec2 cone;
+#include "attribs.glsl"
 } AttribsOut;
 
 void main()

@@ -1,16 +1,11 @@
 #version 450 core
 // Terrain colour: the heightmap's value, as the spec asks; or lit (and
-// textured) like any other object when `eclaireTerrain` is on.
+// textured) like any other object. The renderer compiles one program per
+// choice, with ECLAIRE_TERRAIN true or false: on a software rasteriser a
+// branch on a uniform runs both sides.
 
 #include "lighting.glsl"
-
-layout(binding = 0) uniform sampler2D laTextureCoul;
-// The renderer compiles one program per choice (ECLAIRE_TERRAIN true or
-// false): on a software rasteriser a branch on a uniform runs both sides.
-#ifndef ECLAIRE_TERRAIN
-uniform bool eclaireTerrain;
-#define ECLAIRE_TERRAIN eclaireTerrain
-#endif
+#include "texels.glsl"
 
 in Attribs {
     vec3 pos;
@@ -29,7 +24,7 @@ void main()
         return;
     }
     vec3 N = normaliserOu(AttribsIn.normale, vec3(0.0, 0.0, 1.0));
-    if (!gl_FrontFacing)
+    if (LightModel.twoSide && !gl_FrontFacing)
         N = -N;
     vec3 O = normaliserOu(-AttribsIn.pos, vec3(0.0, 0.0, 1.0));
     vec3 lumiDir[NB_LUMIERES];
@@ -42,10 +37,10 @@ void main()
     vec4 coul = eclairage(N, O, lumiDir, spotDir, UTILISE_SPOT ? cosinusCone() : vec2(0.0));
     if (ITEXCOUL != 0)
     {
-        vec4 texel = texture(laTextureCoul, AttribsIn.texCoord - vec2(tempsGlissement, 0.0));
-        if (length(texel.rgb) < 0.5)
+        vec4 texel = texture(laTextureCoul, glisser(AttribsIn.texCoord));
+        if (JETER_FONCES && estFonce(texel))
             discard;
         coul *= texel;
     }
-    FragColor = AFFICHE_NORMALES ? vec4(0.5 + 0.5 * N, 1.0) : coul;
+    FragColor = AFFICHE_NORMALES ? couleurNormale(N) : coul;
 }

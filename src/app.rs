@@ -11,12 +11,12 @@ use hecs::World;
 use lueur_core::Command;
 use lueur_core::InputEvent;
 use lueur_core::extract::{FrameData, extract_frame};
+use lueur_core::render_config::ShaderMode;
 use lueur_core::scene::spawn_tp_scene;
 use lueur_core::scene_file::{
     LightDesc, MeshDesc, ObjectDesc, ScaleDesc, SceneDesc, parse_scene, split_command,
 };
 use lueur_core::systems::toggle_mode;
-use lueur_gl::ShaderMode;
 
 use crate::scene_load::{SceneEntities, load_scene};
 use lueur_core::state::{StateReport, report};
@@ -133,10 +133,13 @@ pub struct App {
     pub frame: FrameData,
     /// Warnings for the user (missing textures, shader errors).
     pub messages: Vec<String>,
+    /// How the lit programs read their switches, written into each
+    /// frame's config: the driver's choice for the TP, specialised for a
+    /// scene, unless `--shader-mode` says otherwise.
+    pub shader_mode: ShaderMode,
     viewport: UVec2,
     shader_reloads: u32,
     split: Option<Command>,
-    applied_filter: lueur_core::settings::TextureFilter,
 }
 
 impl App {
@@ -150,6 +153,7 @@ impl App {
             None => ShaderLibrary::embedded(),
         };
         let mut renderer = Renderer::new(gl, shaders)?;
+        let mut shader_mode = lueur_gl::shader_mode_for_driver(&renderer.limits().driver);
         let mut messages = Vec::new();
         let mut world = World::new();
         let mut res = Resources::default();
@@ -190,7 +194,7 @@ impl App {
                     .unwrap_or_default();
                 // A scene pays only for what it declares: programs are
                 // specialised to the features its entities use.
-                renderer.mode = ShaderMode::Specialized;
+                shader_mode = ShaderMode::Specialized;
                 split = desc.split.clone();
                 load_scene(
                     &mut world,
@@ -204,7 +208,7 @@ impl App {
             }
         };
         if let Some(mode) = options.shader_mode {
-            renderer.mode = mode;
+            shader_mode = mode;
         }
         let split = match options.split.clone().or(split) {
             Some(k) => Some(split_command(&k).map_err(AppError::Scene)?),
@@ -217,10 +221,10 @@ impl App {
             renderer,
             frame: FrameData::default(),
             messages,
+            shader_mode,
             viewport: UVec2::new(1, 1),
             shader_reloads: 0,
             split,
-            applied_filter: lueur_core::settings::TextureFilter::default(),
         };
         // Apply the selection and animation systems once so the first
         // frame shows the scene's state, and build its programs now: a
@@ -250,12 +254,6 @@ impl App {
     pub fn step(&mut self, delta_secs: f64) {
         self.res.input.viewport = self.viewport;
         update(&mut self.world, &mut self.res, delta_secs);
-        // F5 (or the panel) changed the filtering: the renderer follows.
-        // Only a change is applied, so a renderer set directly keeps its filter.
-        if self.res.settings.texture_filter != self.applied_filter {
-            self.applied_filter = self.res.settings.texture_filter;
-            self.renderer.set_texture_filter(self.applied_filter);
-        }
         if std::mem::take(&mut self.res.settings.reload_requested) {
             self.reload_shaders();
         }
@@ -290,6 +288,7 @@ impl App {
             self.viewport,
             &mut self.frame,
         );
+        self.frame.config.shader_mode = self.shader_mode;
     }
 
     /// Extracts and draws the frame into `target`. With a split view, the
@@ -319,6 +318,7 @@ impl App {
                 &mut self.frame,
             );
             self.frame.origin = origin;
+            self.frame.config.shader_mode = self.shader_mode;
             self.renderer.render(&self.frame, target);
         }
     }
@@ -335,10 +335,7 @@ impl App {
                     .map(|d| d.display().to_string()),
                 reloads: self.shader_reloads,
                 last_error: self.renderer.last_error().map(str::to_string),
-                mode: match self.renderer.mode {
-                    ShaderMode::Uniform => "uniform",
-                    ShaderMode::Specialized => "specialized",
-                },
+                mode: self.shader_mode.label(),
             },
             driver: self.renderer.limits().driver.renderer.clone(),
         }

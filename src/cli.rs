@@ -11,8 +11,9 @@ use anyhow::{Context as _, bail};
 use clap::Parser;
 use lueur_core::InputEvent;
 use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE, parse_input_word};
-use lueur_gl::{Offscreen, OffscreenSpec, ShaderMode, Target};
-use lueur_platform::{DevicePreference, Flow, WindowApp, WindowOptions, run_window};
+use lueur_core::render_config::ShaderMode;
+use lueur_gl::{DevicePreference, Offscreen, OffscreenSpec, Target};
+use lueur_platform::{Flow, WindowApp, WindowOptions, run_window};
 
 use crate::app::{App, AppOptions, SceneSource};
 use crate::hud::Hud;
@@ -358,7 +359,7 @@ fn run_headless(cli: &Cli, options: &AppOptions, script: Vec<ScriptStep>) -> any
     } else {
         DevicePreference::Hardware
     };
-    let ctx = lueur_platform::create_headless(pref)?;
+    let ctx = lueur_gl::create_headless(pref)?;
     let mut app = App::new(Arc::clone(&ctx.gl), options)?;
     let (w, h) = cli.size;
     app.set_viewport(w, h);

@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use lueur::app::{App, AppOptions, SceneSource};
-use lueur_gl::ShaderMode;
+use lueur_core::ShaderMode;
 
 use crate::support::*;
 use crate::viewer_cli::run_viewer;
@@ -121,9 +121,9 @@ fn specialised_and_uniform_programs_draw_the_same_picture() {
     for name in ["gallery", "spots", "earth", "terrain"] {
         let mut app = scene_app(&ctx, SceneSource::File(scene_path(name)));
         app.step(0.0);
-        app.renderer.mode = ShaderMode::Specialized;
+        app.shader_mode = ShaderMode::Specialized;
         let special = render_rgba8(&mut app, 200, 120);
-        app.renderer.mode = ShaderMode::Uniform;
+        app.shader_mode = ShaderMode::Uniform;
         let uniform = render_rgba8(&mut app, 200, 120);
         let worst = largest_step(&special, &uniform);
         assert!(worst <= 1, "{name}: the two programs differ by {worst}/255");
@@ -136,9 +136,9 @@ fn specialised_and_uniform_programs_draw_the_same_picture() {
             app.push_input(e);
         }
         app.step(0.0);
-        app.renderer.mode = ShaderMode::Specialized;
+        app.shader_mode = ShaderMode::Specialized;
         let special = render_rgba8(&mut app, 160, 120);
-        app.renderer.mode = ShaderMode::Uniform;
+        app.shader_mode = ShaderMode::Uniform;
         let uniform = render_rgba8(&mut app, 160, 120);
         let worst = largest_step(&special, &uniform);
         assert!(

@@ -6,9 +6,10 @@
 //! from the mesh under test.
 
 use glam::{Quat, Vec3, Vec4};
+use lueur_core::settings::TextureFilter;
 use lueur_core::settings::{ColorTexture, Illumination, ModelKind};
 use lueur_core::{Material, Model, TextureSet};
-use lueur_gl::{ColorFormat, TextureFilter};
+use lueur_gl::ColorFormat;
 use lueur_mesh::TextureData;
 
 use crate::support::*;
@@ -107,7 +108,7 @@ fn check_cube(
 fn the_world_map_cube_shows_the_regions_of_the_spec_unmirrored() {
     let ctx = context();
     let mut app = tp_app(&ctx);
-    app.renderer.set_texture_filter(TextureFilter::Linear);
+    app.res.settings.texture_filter = TextureFilter::Linear;
     app.res.settings.model = ModelKind::Cube;
     app.res.settings.color_texture = ColorTexture::Earth;
     neutralise_lighting(&mut app);
@@ -162,7 +163,7 @@ fn the_world_map_cube_shows_the_regions_of_the_spec_unmirrored() {
 fn other_textures_cover_each_cube_face_whole_and_unmirrored() {
     let ctx = context();
     let mut app = tp_app(&ctx);
-    app.renderer.set_texture_filter(TextureFilter::Linear);
+    app.res.settings.texture_filter = TextureFilter::Linear;
     app.res.settings.model = ModelKind::Cube;
     app.res.settings.color_texture = ColorTexture::Mosaic;
     neutralise_lighting(&mut app);
@@ -343,7 +344,7 @@ fn after_ten_million_seconds_the_picture_is_the_same_as_after_the_wrapped_time()
 fn dark_texels_are_discarded_and_bright_ones_kept() {
     let ctx = context();
     let mut app = tp_app(&ctx);
-    app.renderer.set_texture_filter(TextureFilter::Nearest);
+    app.res.settings.texture_filter = TextureFilter::Nearest;
     app.res.camera.theta_deg = 0.0;
     app.res.camera.phi_deg = 0.0;
     app.res.settings.model = ModelKind::Sphere;

@@ -13,6 +13,7 @@ use crate::components::{
     Light, Material, Mesh, Model, Spot, Terrain, TextureId, TextureSet, Transform,
 };
 use crate::gpu::{GpuLightModel, GpuLightSource, GpuMaterial, GpuVarsUnif, MAX_LIGHTS};
+use crate::render_config::RenderConfig;
 use crate::settings::{BumpMode, Illumination, Settings, Specular, SpotStyle};
 
 /// The global lighting terms (the spec's `LightModel`).
@@ -125,6 +126,10 @@ pub struct FrameData {
     pub wireframe: bool,
     /// Background colour.
     pub clear_color: [f32; 4],
+    /// How to draw it: extraction fills the options the settings hold
+    /// (the texture filter); the application sets the rest (the shader
+    /// mode), which this frame keeps from the previous one.
+    pub config: RenderConfig,
     scratch_lights: Vec<(Entity, Light, Option<Spot>)>,
 }
 
@@ -213,6 +218,7 @@ pub fn extract_frame(
     out.eye = camera.eye();
     out.wireframe = settings.wireframe;
     out.clear_color = CLEAR_COLOR;
+    out.config.texture_filter = settings.texture_filter;
     out.light_model = GpuLightModel {
         ambient: vec4(light_model.ambient),
         two_side: light_model.two_side as u32,

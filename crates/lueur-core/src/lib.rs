@@ -12,6 +12,7 @@ pub mod commands;
 pub mod components;
 pub mod extract;
 pub mod gpu;
+pub mod render_config;
 pub mod scene;
 pub mod scene_file;
 pub mod settings;
@@ -24,6 +25,7 @@ pub use commands::{Command, InputEvent, KEY_TABLE, KeyBinding, MouseButton, SetV
 pub use components::*;
 pub use extract::{DrawItem, FrameData, LineVertex, TerrainDraw};
 pub use gpu::{GpuLightModel, GpuLightSource, GpuMaterial, GpuVarsUnif, MAX_LIGHTS};
+pub use render_config::{RenderConfig, ShaderMode};
 pub use settings::Settings;
 pub use systems::{Input, Resources};
 pub use time::Time;

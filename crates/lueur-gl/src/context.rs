@@ -1,7 +1,8 @@
-//! OpenGL 4.5 core contexts: headless (an EGL device, no surface, no X
-//! server) and on a window (any glutin display). This module holds the
-//! `unsafe` calls context creation needs; lueur-platform decides when to
-//! make which, and owns the window.
+//! OpenGL 4.5 core contexts, made only here: headless with
+//! [`create_headless`] (an EGL device, no surface, no X server), and on a
+//! window with [`WindowContext::new`] (any glutin display; lueur-platform
+//! opens the window and calls it). Context creation needs `unsafe`, which
+//! only this crate may use.
 
 use std::ffi::CStr;
 use std::num::NonZeroU32;

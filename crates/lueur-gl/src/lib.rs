@@ -3,8 +3,11 @@
 //! data into pixels.
 //!
 //! This is the only crate that owns GL objects and the only one with
-//! `unsafe` (each block says why it is sound). It reads lueur-core's
-//! frame data and lueur-mesh's CPU data, and never touches the ECS world.
+//! `unsafe` (each block says why it is sound), so it is also where every
+//! context is made: [`create_headless`] without a window, and
+//! [`WindowContext::new`] on a window that lueur-platform opens. It reads
+//! lueur-core's frame data and lueur-mesh's CPU data, and never touches
+//! the ECS world.
 
 pub mod context;
 pub mod mesh;
@@ -14,7 +17,6 @@ pub mod target;
 pub mod texture;
 
 pub use context::{DevicePreference, DriverInfo, Headless, WindowContext, create_headless};
-pub use renderer::{BlockSizes, Features, Limits, Renderer, ShaderMode, Target, TerrainVertex};
+pub use renderer::{BlockSizes, Features, Limits, Renderer, TerrainVertex, shader_mode_for_driver};
 pub use shader::{ShaderError, ShaderLibrary};
-pub use target::{Aov, ColorFormat, Offscreen, OffscreenSpec, read_default_rgba8};
-pub use texture::TextureFilter;
+pub use target::{Aov, ColorFormat, Offscreen, OffscreenSpec, Target, read_default_rgba8};

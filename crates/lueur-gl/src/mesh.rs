@@ -1,6 +1,9 @@
 //! Meshes on the GPU: one interleaved vertex buffer, one index buffer and
 //! a VAO whose attribute locations follow the course (0 position,
-//! 2 normal, 8 texture coordinates, 9 tangent).
+//! 2 normal, 8 texture coordinates, 9 tangent). A mesh frees its GL
+//! objects when dropped.
+
+use std::sync::Arc;
 
 use bytemuck::{Pod, Zeroable};
 use glow::HasContext;
@@ -35,9 +38,10 @@ pub struct Vertex {
     pub tangent: [f32; 4],
 }
 
-/// A mesh uploaded to the GPU.
+/// A mesh uploaded to the GPU; dropping it frees its buffers and VAO.
 #[derive(Debug)]
 pub struct GpuMesh {
+    gl: Arc<glow::Context>,
     /// Its vertex array.
     pub vao: glow::VertexArray,
     vbo: glow::Buffer,
@@ -66,7 +70,7 @@ pub fn interleave(mesh: &MeshData) -> Vec<Vertex> {
 
 impl GpuMesh {
     /// Uploads a mesh.
-    pub fn upload(gl: &glow::Context, mesh: &MeshData) -> Result<Self, String> {
+    pub fn upload(gl: &Arc<glow::Context>, mesh: &MeshData) -> Result<Self, String> {
         let vertices = interleave(mesh);
         let stride = std::mem::size_of::<Vertex>() as i32;
         // SAFETY: buffers are sized from the slices passed; the attribute
@@ -101,6 +105,7 @@ impl GpuMesh {
             gl.bind_vertex_array(None);
             gl.bind_buffer(glow::ARRAY_BUFFER, None);
             Ok(Self {
+                gl: Arc::clone(gl),
                 vao,
                 vbo,
                 ebo,
@@ -123,14 +128,16 @@ impl GpuMesh {
             );
         }
     }
+}
 
-    /// Frees the GPU objects.
-    pub fn delete(self, gl: &glow::Context) {
-        // SAFETY: the objects belong to this context and are not used afterwards.
+impl Drop for GpuMesh {
+    fn drop(&mut self) {
+        // SAFETY: the objects belong to this context and nothing uses them
+        // after the mesh is gone.
         unsafe {
-            gl.delete_vertex_array(self.vao);
-            gl.delete_buffer(self.vbo);
-            gl.delete_buffer(self.ebo);
+            self.gl.delete_vertex_array(self.vao);
+            self.gl.delete_buffer(self.vbo);
+            self.gl.delete_buffer(self.ebo);
         }
     }
 }

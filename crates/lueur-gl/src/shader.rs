@@ -11,32 +11,29 @@
 use std::collections::HashMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use glow::HasContext;
 
-/// Every shader file lueur uses.
-pub const SHADER_FILES: &[&str] = &[
-    "lighting.glsl",
-    "main.vert",
-    "main.frag",
-    "unlit.vert",
-    "unlit.frag",
-    "terrain.vert",
-    "terrain.tesc",
-    "terrain.tese",
-    "terrain.frag",
-];
-
-macro_rules! embedded {
+/// Declares the shader files once: their names, and their text embedded
+/// in the binary.
+macro_rules! shader_files {
     ($($name:literal),* $(,)?) => {
-        &[$(($name, include_str!(concat!("../../../shaders/", $name)))),*]
+        /// Every shader file lueur uses.
+        pub const SHADER_FILES: &[&str] = &[$($name),*];
+
+        const EMBEDDED: &[(&str, &str)] =
+            &[$(($name, include_str!(concat!("../../../shaders/", $name)))),*];
     };
 }
 
-const EMBEDDED: &[(&str, &str)] = embedded!(
+shader_files!(
     "lighting.glsl",
+    "attribs.glsl",
+    "texels.glsl",
     "main.vert",
     "main.frag",
+    "depth.frag",
     "unlit.vert",
     "unlit.frag",
     "terrain.vert",
@@ -327,9 +324,11 @@ pub struct ProgramSpec {
     pub feedback: Vec<String>,
 }
 
-/// A linked program and the locations of the uniforms lueur sets.
+/// A linked program and the locations of the uniforms lueur sets;
+/// dropping it deletes the GL program.
 #[derive(Debug)]
 pub struct Program {
+    gl: Arc<glow::Context>,
     /// The GL program.
     pub raw: glow::Program,
     /// `matrModel`.
@@ -342,20 +341,10 @@ pub struct Program {
     pub matr_normale: Option<glow::UniformLocation>,
     /// Other uniforms by name, looked up once at link time.
     pub extra: HashMap<&'static str, glow::UniformLocation>,
-    /// Link warnings (a successful link may still log text).
-    pub warnings: String,
 }
 
 /// Names of the extra uniforms looked up after linking.
-pub const EXTRA_UNIFORMS: &[&str] = &[
-    "hauteurEchelle",
-    "demiCote",
-    "nbPatchs",
-    "lodDistance",
-    "positionOeil",
-    "eclaireTerrain",
-    "tailleEcran",
-];
+pub const EXTRA_UNIFORMS: &[&str] = &["hauteurEchelle", "lodDistance", "positionOeil"];
 
 fn compile_stage(
     gl: &glow::Context,
@@ -384,7 +373,7 @@ fn compile_stage(
 
 /// Compiles and links a program. Nothing is left behind on error.
 pub fn build_program(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     lib: &ShaderLibrary,
     spec: &ProgramSpec,
 ) -> Result<Program, ShaderError> {
@@ -436,22 +425,22 @@ pub fn build_program(
             .filter_map(|n| loc(n).map(|l| (*n, l)))
             .collect();
         Ok(Program {
+            gl: Arc::clone(gl),
             raw,
             matr_model: loc("matrModel"),
             matr_visu: loc("matrVisu"),
             matr_proj: loc("matrProj"),
             matr_normale: loc("matrNormale"),
             extra,
-            warnings: log.trim().to_string(),
         })
     }
 }
 
-impl Program {
-    /// Deletes the GL program.
-    pub fn delete(self, gl: &glow::Context) {
-        // SAFETY: the program belongs to this context and is not used afterwards.
-        unsafe { gl.delete_program(self.raw) }
+impl Drop for Program {
+    fn drop(&mut self) {
+        // SAFETY: the program belongs to this context and nothing uses it
+        // after this value is gone.
+        unsafe { self.gl.delete_program(self.raw) }
     }
 }
 

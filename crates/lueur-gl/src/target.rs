@@ -2,8 +2,39 @@
 //! with an 8-bit or float colour buffer, optional multisampling, and
 //! optional float attachments (AOVs) holding the rasterised camera-space
 //! position, normal and texels that the tests feed to the CPU reference.
+//! An offscreen target is freed explicitly with [`Offscreen::delete`]: it
+//! does not hold the context.
 
 use glow::HasContext;
+
+/// Where to draw.
+#[derive(Clone, Copy, Debug)]
+pub enum Target<'a> {
+    /// The window's framebuffer, of this size.
+    Default {
+        /// Width in pixels.
+        width: u32,
+        /// Height in pixels.
+        height: u32,
+    },
+    /// An offscreen framebuffer.
+    Offscreen(&'a Offscreen),
+}
+
+impl Target<'_> {
+    /// Width and height in pixels.
+    pub fn size(&self) -> (u32, u32) {
+        match self {
+            Target::Default { width, height } => (*width, *height),
+            Target::Offscreen(o) => (o.spec.width, o.spec.height),
+        }
+    }
+
+    /// Whether the target has the AOV attachments.
+    pub fn has_aov(&self) -> bool {
+        matches!(self, Target::Offscreen(o) if o.spec.aov)
+    }
+}
 
 /// Number of AOV attachments after the colour buffer.
 pub const AOV_COUNT: usize = 5;

@@ -1,16 +1,19 @@
-//! Textures on the GPU. Colour textures, normal maps and heightmaps are
-//! all stored RGBA8 and sampled as they are (no sRGB decode): lueur, like
-//! the course, lights the stored values directly, and normal maps must
-//! stay linear.
+//! Textures on the GPU. Colour textures and normal maps are stored RGBA8
+//! and sampled as they are (no sRGB decode): lueur, like the course,
+//! lights the stored values directly, and normal maps must stay linear.
+//! Heightmaps are single-channel floats. A texture frees itself when
+//! dropped.
+
+use std::sync::Arc;
 
 use glow::HasContext;
+use lueur_core::settings::TextureFilter;
 use lueur_mesh::TextureData;
 
-pub use lueur_core::settings::TextureFilter;
-
-/// A texture uploaded to the GPU.
+/// A texture uploaded to the GPU; dropping it frees the GL texture.
 #[derive(Debug)]
 pub struct GpuTexture {
+    gl: Arc<glow::Context>,
     /// The GL texture.
     pub raw: glow::Texture,
     /// Width in texels.
@@ -23,7 +26,7 @@ impl GpuTexture {
     /// Uploads RGBA8 data (rows bottom-up) with a full mipmap chain,
     /// repeating in both directions.
     pub fn upload(
-        gl: &glow::Context,
+        gl: &Arc<glow::Context>,
         data: &TextureData,
         filter: TextureFilter,
     ) -> Result<Self, String> {
@@ -57,11 +60,12 @@ impl GpuTexture {
             gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_WRAP_S, glow::REPEAT as i32);
             gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_WRAP_T, glow::REPEAT as i32);
             let tex = Self {
+                gl: Arc::clone(gl),
                 raw,
                 width: data.width,
                 height: data.height,
             };
-            tex.set_filter(gl, filter);
+            tex.set_filter(filter);
             Ok(tex)
         }
     }
@@ -72,7 +76,7 @@ impl GpuTexture {
     /// results (llvmpipe does), which would round a height between two
     /// texels to one of them; and a border must not blend with the opposite
     /// border.
-    pub fn upload_height(gl: &glow::Context, data: &TextureData) -> Result<Self, String> {
+    pub fn upload_height(gl: &Arc<glow::Context>, data: &TextureData) -> Result<Self, String> {
         let expected = data.width as usize * data.height as usize * 4;
         if data.width == 0 || data.height == 0 || data.pixels.len() != expected {
             return Err(format!(
@@ -124,6 +128,7 @@ impl GpuTexture {
                 glow::LINEAR as i32,
             );
             Ok(Self {
+                gl: Arc::clone(gl),
                 raw,
                 width: data.width,
                 height: data.height,
@@ -132,23 +137,32 @@ impl GpuTexture {
     }
 
     /// Changes the filtering.
-    pub fn set_filter(&self, gl: &glow::Context, filter: TextureFilter) {
-        let (min, mag) = match filter {
-            TextureFilter::Nearest => (glow::NEAREST, glow::NEAREST),
-            TextureFilter::Linear => (glow::LINEAR, glow::LINEAR),
-            TextureFilter::Mipmapped => (glow::LINEAR_MIPMAP_LINEAR, glow::LINEAR),
-        };
+    pub fn set_filter(&self, filter: TextureFilter) {
+        let (min, mag) = gl_filter(filter);
         // SAFETY: parameters of a texture of this context.
         unsafe {
-            gl.bind_texture(glow::TEXTURE_2D, Some(self.raw));
-            gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_MIN_FILTER, min as i32);
-            gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_MAG_FILTER, mag as i32);
+            self.gl.bind_texture(glow::TEXTURE_2D, Some(self.raw));
+            self.gl
+                .tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_MIN_FILTER, min as i32);
+            self.gl
+                .tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_MAG_FILTER, mag as i32);
         }
     }
+}
 
-    /// Frees the texture.
-    pub fn delete(self, gl: &glow::Context) {
-        // SAFETY: the texture belongs to this context and is not used afterwards.
-        unsafe { gl.delete_texture(self.raw) }
+/// The GL minification and magnification filters of a [`TextureFilter`].
+fn gl_filter(filter: TextureFilter) -> (u32, u32) {
+    match filter {
+        TextureFilter::Nearest => (glow::NEAREST, glow::NEAREST),
+        TextureFilter::Linear => (glow::LINEAR, glow::LINEAR),
+        TextureFilter::Mipmapped => (glow::LINEAR_MIPMAP_LINEAR, glow::LINEAR),
+    }
+}
+
+impl Drop for GpuTexture {
+    fn drop(&mut self) {
+        // SAFETY: the texture belongs to this context and nothing uses it
+        // after this value is gone.
+        unsafe { self.gl.delete_texture(self.raw) }
     }
 }

@@ -1,8 +1,8 @@
-//! Where frames get shown: a headless EGL context (no window, no X
-//! server), or a winit window with a glutin context. This crate only
-//! makes contexts and turns window events into lueur's [`InputEvent`]s;
-//! it knows nothing of the scene, and the GL calls it needs live in
-//! lueur-gl.
+//! The window: a winit window and its event loop, which measures frame
+//! time, presents, and turns window events into lueur's [`InputEvent`]s.
+//! It knows nothing of the scene. The window's OpenGL context comes from
+//! lueur-gl's `WindowContext` (context creation needs `unsafe`, which only
+//! lueur-gl has); so does a headless context, `lueur_gl::create_headless`.
 #![forbid(unsafe_code)]
 
 pub mod input;
@@ -10,5 +10,4 @@ pub mod window;
 
 pub use input::InputTranslator;
 pub use lueur_core::InputEvent;
-pub use lueur_gl::context::{DevicePreference, Headless, create_headless};
 pub use window::{Flow, WindowApp, WindowOptions, run_window};

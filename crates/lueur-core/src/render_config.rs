@@ -1,0 +1,53 @@
+//! The render options of a frame: how the renderer draws what the frame
+//! holds, as opposed to what it draws. They travel in the frame data, so
+//! the renderer has no setting of its own that a caller must keep in step.
+//!
+//! Plain data, no GL: lueur-gl maps each option to programs and GL state.
+
+use crate::settings::TextureFilter;
+
+/// How the lit programs read the shader switches of `varsUnif`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum ShaderMode {
+    /// One program branching on the `varsUnif` uniforms (the spec's way).
+    #[default]
+    Uniform,
+    /// One program per combination of switches, with the others compiled out.
+    Specialized,
+}
+
+impl ShaderMode {
+    /// The name `--shader-mode` takes and the state report prints.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Uniform => "uniform",
+            Self::Specialized => "specialized",
+        }
+    }
+}
+
+/// The options one frame is drawn with. A new option is a new field with
+/// a default that draws what lueur drew before it existed, so code that
+/// fills the fields it knows, from `RenderConfig::default()`, keeps
+/// working.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct RenderConfig {
+    /// How the lit programs read their switches.
+    pub shader_mode: ShaderMode,
+    /// How colour, normal and night textures are filtered (heightmaps are
+    /// always bilinear).
+    pub texture_filter: TextureFilter,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_config_is_the_spec_s_uniform_programs_with_linear_filtering() {
+        let c = RenderConfig::default();
+        assert_eq!(c.shader_mode, ShaderMode::Uniform);
+        assert_eq!(c.texture_filter, TextureFilter::Linear);
+        assert_eq!(ShaderMode::Specialized.label(), "specialized");
+    }
+}

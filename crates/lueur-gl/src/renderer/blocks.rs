@@ -1,0 +1,292 @@
+//! The uniform blocks of the lit programs: their sizes as the driver
+//! reports them, where each draw's `FrontMaterial` and `varsUnif` lie in
+//! the frame's buffer, and the upload — one write per buffer per frame
+//! (`LightSource`, `LightModel`, and one buffer holding every draw's
+//! `FrontMaterial` and `varsUnif`, bound by range).
+
+use std::sync::Arc;
+
+use glow::HasContext;
+use lueur_core::extract::FrameData;
+use lueur_core::gpu::{GpuLightModel, GpuMaterial, GpuVarsUnif};
+
+use super::Renderer;
+use super::program::ProgramKey;
+use crate::shader::ShaderError;
+
+/// Binding points, as `lighting.glsl` declares them.
+mod binding {
+    pub const LIGHT_SOURCE: u32 = 0;
+    pub const MATERIAL: u32 = 1;
+    pub const LIGHT_MODEL: u32 = 2;
+    pub const VARS: u32 = 3;
+}
+
+/// Sizes of the uniform blocks, as the driver reports them (0 for a
+/// block the program does not use).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct BlockSizes {
+    /// `LightSourceParameters`.
+    pub light_source: usize,
+    /// `MaterialParameters`.
+    pub material: usize,
+    /// `LightModelParameters`.
+    pub light_model: usize,
+    /// `varsUnif`.
+    pub vars: usize,
+}
+
+impl BlockSizes {
+    /// Asks the driver for the blocks of a linked program.
+    pub(crate) fn query(gl: &glow::Context, program: glow::Program) -> Self {
+        let size = |name: &str| -> usize {
+            // SAFETY: introspection of a linked program of this context.
+            unsafe {
+                gl.get_uniform_block_index(program, name)
+                    .map(|i| {
+                        gl.get_active_uniform_block_parameter_i32(
+                            program,
+                            i,
+                            glow::UNIFORM_BLOCK_DATA_SIZE,
+                        )
+                        .max(0) as usize
+                    })
+                    .unwrap_or(0)
+            }
+        };
+        Self {
+            light_source: size("LightSourceParameters"),
+            material: size("MaterialParameters"),
+            light_model: size("LightModelParameters"),
+            vars: size("varsUnif"),
+        }
+    }
+}
+
+fn round_up(n: usize, align: usize) -> usize {
+    n.div_ceil(align.max(1)) * align.max(1)
+}
+
+/// Where each slot's `FrontMaterial` and `varsUnif` lie in the draw
+/// buffer: every material first, then every `varsUnif`, each entry on the
+/// driver's offset alignment.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct BlockLayout {
+    /// Bytes bound for one `FrontMaterial`.
+    material_size: usize,
+    /// Bytes from one slot's material to the next.
+    material_stride: usize,
+    /// Offset of slot 0's `varsUnif`.
+    vars_base: usize,
+    /// Bytes bound for one `varsUnif`.
+    vars_size: usize,
+    /// Bytes from one slot's `varsUnif` to the next.
+    vars_stride: usize,
+}
+
+impl BlockLayout {
+    /// The layout of `slots` slots for blocks of `sizes` (never smaller
+    /// than the Rust mirrors) at offsets aligned to `align` bytes.
+    fn new(sizes: BlockSizes, slots: usize, align: usize) -> Self {
+        let material_size = sizes.material.max(std::mem::size_of::<GpuMaterial>());
+        let vars_size = sizes.vars.max(std::mem::size_of::<GpuVarsUnif>());
+        let material_stride = round_up(material_size, align);
+        Self {
+            material_size,
+            material_stride,
+            vars_base: round_up(slots * material_stride, align),
+            vars_size,
+            vars_stride: round_up(vars_size, align),
+        }
+    }
+
+    fn material_at(&self, slot: usize) -> usize {
+        slot * self.material_stride
+    }
+
+    fn vars_at(&self, slot: usize) -> usize {
+        self.vars_base + slot * self.vars_stride
+    }
+}
+
+/// What one upload wrote.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Upload {
+    /// Where the draws' blocks are.
+    pub layout: BlockLayout,
+    /// Bytes written.
+    pub bytes: usize,
+    /// Buffer writes made.
+    pub writes: u32,
+}
+
+/// The three uniform buffers a frame writes. Dropping them frees them.
+pub(crate) struct UniformBuffers {
+    gl: Arc<glow::Context>,
+    light: glow::Buffer,
+    model: glow::Buffer,
+    draws: glow::Buffer,
+    scratch: Vec<u8>,
+}
+
+impl UniformBuffers {
+    pub(crate) fn new(gl: &Arc<glow::Context>) -> Result<Self, String> {
+        // SAFETY: buffer creation on the current context.
+        unsafe {
+            Ok(Self {
+                gl: Arc::clone(gl),
+                light: gl.create_buffer()?,
+                model: gl.create_buffer()?,
+                draws: gl.create_buffer()?,
+                scratch: Vec::new(),
+            })
+        }
+    }
+
+    fn write(&self, buffer: glow::Buffer) {
+        // SAFETY: copies from a slice of the size passed.
+        unsafe {
+            self.gl.bind_buffer(glow::UNIFORM_BUFFER, Some(buffer));
+            self.gl
+                .buffer_data_u8_slice(glow::UNIFORM_BUFFER, &self.scratch, glow::STREAM_DRAW);
+        }
+    }
+
+    /// Writes the frame's blocks, padded to the `sizes` the driver
+    /// expects, with offsets aligned to `align`; binds the two blocks
+    /// every draw shares.
+    pub(crate) fn upload(&mut self, frame: &FrameData, sizes: BlockSizes, align: usize) -> Upload {
+        let slots = frame.materials.len().min(frame.vars.len());
+        let layout = BlockLayout::new(sizes, slots, align);
+        let (mut bytes, mut writes) = (0, 0);
+
+        self.scratch.clear();
+        frame
+            .light_source
+            .write_to(frame.light_count, &mut self.scratch);
+        if self.scratch.len() < sizes.light_source {
+            self.scratch.resize(sizes.light_source, 0);
+        }
+        bytes += self.scratch.len();
+        self.write(self.light);
+        writes += 1;
+
+        self.scratch.clear();
+        self.scratch
+            .extend_from_slice(bytemuck::bytes_of(&frame.light_model));
+        let lm = sizes.light_model.max(std::mem::size_of::<GpuLightModel>());
+        self.scratch.resize(lm, 0);
+        bytes += self.scratch.len();
+        self.write(self.model);
+        writes += 1;
+
+        self.scratch.clear();
+        self.scratch.resize(layout.vars_at(slots.max(1)), 0);
+        for (i, m) in frame.materials.iter().take(slots).enumerate() {
+            let at = layout.material_at(i);
+            self.scratch[at..at + std::mem::size_of::<GpuMaterial>()]
+                .copy_from_slice(bytemuck::bytes_of(m));
+        }
+        for (i, v) in frame.vars.iter().take(slots).enumerate() {
+            let at = layout.vars_at(i);
+            self.scratch[at..at + std::mem::size_of::<GpuVarsUnif>()]
+                .copy_from_slice(bytemuck::bytes_of(v));
+        }
+        bytes += self.scratch.len();
+        self.write(self.draws);
+        writes += 1;
+        // SAFETY: binds whole buffers of this context.
+        unsafe {
+            self.gl.bind_buffer_base(
+                glow::UNIFORM_BUFFER,
+                binding::LIGHT_SOURCE,
+                Some(self.light),
+            );
+            self.gl
+                .bind_buffer_base(glow::UNIFORM_BUFFER, binding::LIGHT_MODEL, Some(self.model));
+        }
+        Upload {
+            layout,
+            bytes,
+            writes,
+        }
+    }
+
+    /// Binds slot `slot`'s `FrontMaterial` and `varsUnif`.
+    pub(crate) fn bind_slot(&self, slot: u32, layout: &BlockLayout) {
+        let slot = slot as usize;
+        // SAFETY: the ranges lie inside the buffer written by `upload`.
+        unsafe {
+            self.gl.bind_buffer_range(
+                glow::UNIFORM_BUFFER,
+                binding::MATERIAL,
+                Some(self.draws),
+                layout.material_at(slot) as i32,
+                layout.material_size as i32,
+            );
+            self.gl.bind_buffer_range(
+                glow::UNIFORM_BUFFER,
+                binding::VARS,
+                Some(self.draws),
+                layout.vars_at(slot) as i32,
+                layout.vars_size as i32,
+            );
+        }
+    }
+}
+
+impl Drop for UniformBuffers {
+    fn drop(&mut self) {
+        // SAFETY: the buffers belong to this context and nothing uses them
+        // after the renderer is gone.
+        unsafe {
+            self.gl.delete_buffer(self.light);
+            self.gl.delete_buffer(self.model);
+            self.gl.delete_buffer(self.draws);
+        }
+    }
+}
+
+impl Renderer {
+    /// Writes the frame's uniform buffers and records what it cost.
+    pub(crate) fn upload_blocks(&mut self, frame: &FrameData, sizes: BlockSizes) -> BlockLayout {
+        let start = std::time::Instant::now();
+        let align = self.limits.ubo_offset_alignment as usize;
+        let upload = self.blocks.upload(frame, sizes, align);
+        self.stats.upload_secs = start.elapsed().as_secs_f64();
+        self.stats.uniform_bytes = upload.bytes;
+        self.stats.uniform_writes = upload.writes;
+        upload.layout
+    }
+
+    /// The uniform block sizes of the main program, from the driver.
+    pub fn block_sizes(&mut self, lights: usize) -> Result<BlockSizes, ShaderError> {
+        Ok(self
+            .ensure_program(ProgramKey::uniform_main(lights, false))?
+            .blocks)
+    }
+
+    /// Offsets of named uniforms of the main program for `lights`
+    /// lights, from the driver's `UNIFORM_OFFSET` (None when inactive).
+    pub fn uniform_offsets(
+        &mut self,
+        lights: usize,
+        names: &[&str],
+    ) -> Result<Vec<Option<i32>>, ShaderError> {
+        let gl = Arc::clone(&self.gl);
+        let raw = self
+            .ensure_program(ProgramKey::uniform_main(lights, false))?
+            .program
+            .raw;
+        // SAFETY: introspection of a linked program of this context.
+        unsafe {
+            let indices = gl.get_uniform_indices(raw, names);
+            Ok(indices
+                .into_iter()
+                .map(|i| {
+                    i.map(|i| gl.get_active_uniforms_parameter(raw, &[i], glow::UNIFORM_OFFSET)[0])
+                })
+                .collect())
+        }
+    }
+}

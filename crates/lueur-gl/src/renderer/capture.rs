@@ -1,0 +1,255 @@
+//! What the shaders computed, read back with transform feedback: each
+//! vertex's Gouraud colour, and every vertex the terrain's evaluation
+//! shader emits. The tests compare them with the CPU reference.
+
+use std::sync::Arc;
+
+use glam::Vec3;
+use glow::HasContext;
+use lueur_core::extract::FrameData;
+
+use super::program::ProgramKey;
+use super::terrain::TerrainPatches;
+use super::{Renderer, gl_err, set_camera};
+use crate::shader::ShaderError;
+use crate::target::{Offscreen, OffscreenSpec};
+
+/// Varyings captured from the main vertex shader (Gouraud colours).
+pub const GOURAUD_FEEDBACK: &[&str] = &["Attribs.couleur"];
+
+/// Varyings captured from the terrain evaluation shader.
+pub const TERRAIN_FEEDBACK: &[&str] = &["Attribs.pos", "Attribs.texCoord", "Attribs.hauteur"];
+
+/// Bytes of one captured Gouraud colour (a `vec4`).
+const GOURAUD_STRIDE: usize = 16;
+
+/// Bytes of one captured terrain vertex: `vec3`, `vec2`, `float`.
+const TERRAIN_STRIDE: usize = 24;
+
+/// One vertex produced by the terrain's evaluation shader.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TerrainVertex {
+    /// Camera-space position.
+    pub pos_camera: Vec3,
+    /// Texture coordinates.
+    pub st: [f32; 2],
+    /// The heightmap's value.
+    pub height: f32,
+}
+
+/// A transform-feedback buffer and its primitive counter. Dropping it
+/// frees both.
+pub(crate) struct Feedback {
+    gl: Arc<glow::Context>,
+    buffer: glow::Buffer,
+    query: glow::Query,
+}
+
+impl Feedback {
+    fn new(gl: &Arc<glow::Context>, bytes: usize) -> Result<Self, ShaderError> {
+        // SAFETY: allocates an uninitialised buffer of `bytes` bytes.
+        unsafe {
+            let buffer = gl.create_buffer().map_err(gl_err)?;
+            gl.bind_buffer(glow::TRANSFORM_FEEDBACK_BUFFER, Some(buffer));
+            gl.buffer_data_size(
+                glow::TRANSFORM_FEEDBACK_BUFFER,
+                bytes.max(16) as i32,
+                glow::STREAM_READ,
+            );
+            let feedback = Self {
+                gl: Arc::clone(gl),
+                buffer,
+                query: gl.create_query().map_err(gl_err)?,
+            };
+            Ok(feedback)
+        }
+    }
+
+    /// Runs `draw` with its primitives (of `kind`) captured into the
+    /// buffer and counted.
+    ///
+    /// # Safety
+    /// `draw` must emit no more vertices than the buffer holds.
+    pub(crate) unsafe fn capture(&self, gl: &glow::Context, kind: u32, draw: impl FnOnce()) {
+        // SAFETY: the caller bounds what `draw` emits.
+        unsafe {
+            gl.bind_buffer_base(glow::TRANSFORM_FEEDBACK_BUFFER, 0, Some(self.buffer));
+            gl.begin_query(glow::PRIMITIVES_GENERATED, self.query);
+            gl.begin_transform_feedback(kind);
+            draw();
+            gl.end_transform_feedback();
+            gl.end_query(glow::PRIMITIVES_GENERATED);
+        }
+    }
+
+    /// The primitives the last capture generated (waits for them).
+    fn primitives(&self) -> u32 {
+        // SAFETY: the query has ended; reading its result waits for it.
+        unsafe {
+            self.gl
+                .get_query_parameter_u32(self.query, glow::QUERY_RESULT)
+        }
+    }
+
+    /// # Safety
+    /// `bytes` must not exceed the buffer's size.
+    unsafe fn read(&self, bytes: usize) -> Vec<u8> {
+        let mut out = vec![0u8; bytes];
+        // SAFETY: the caller keeps `bytes` within the buffer.
+        unsafe {
+            self.gl
+                .bind_buffer(glow::TRANSFORM_FEEDBACK_BUFFER, Some(self.buffer));
+            self.gl
+                .get_buffer_sub_data(glow::TRANSFORM_FEEDBACK_BUFFER, 0, &mut out);
+            self.gl.bind_buffer(glow::TRANSFORM_FEEDBACK_BUFFER, None);
+        }
+        out
+    }
+}
+
+impl Drop for Feedback {
+    fn drop(&mut self) {
+        // SAFETY: the objects belong to this context and are not used afterwards.
+        unsafe {
+            self.gl.delete_buffer(self.buffer);
+            self.gl.delete_query(self.query);
+        }
+    }
+}
+
+/// A 1×1 framebuffer bound while capturing: a surfaceless context has no
+/// default framebuffer, and drawing with none bound is an error even with
+/// rasterisation off. Dropping it unbinds and frees it.
+struct CaptureTarget {
+    gl: Arc<glow::Context>,
+    target: Option<Offscreen>,
+}
+
+impl CaptureTarget {
+    fn bind(gl: &Arc<glow::Context>) -> Result<Self, ShaderError> {
+        let t = Offscreen::new(gl, OffscreenSpec::rgba8(1, 1)).map_err(gl_err)?;
+        // SAFETY: binds a complete framebuffer of this context.
+        unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, Some(t.fbo)) };
+        Ok(Self {
+            gl: Arc::clone(gl),
+            target: Some(t),
+        })
+    }
+}
+
+impl Drop for CaptureTarget {
+    fn drop(&mut self) {
+        // SAFETY: unbinds before deleting.
+        unsafe { self.gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
+        if let Some(t) = self.target.take() {
+            t.delete(&self.gl);
+        }
+    }
+}
+
+/// Leaves no program or vertex array bound, as a frame does: a program
+/// in use when deleted would outlive the renderer.
+fn restore_bindings(gl: &glow::Context) {
+    // SAFETY: plain state.
+    unsafe {
+        gl.bind_vertex_array(None);
+        gl.use_program(None);
+    }
+}
+
+fn f32_at(bytes: &[u8], i: usize) -> f32 {
+    f32::from_ne_bytes(bytes[i * 4..i * 4 + 4].try_into().unwrap_or([0; 4]))
+}
+
+impl Renderer {
+    /// Captures each vertex's Gouraud colour (`AttribsOut.couleur`) for
+    /// draw `index` of the frame, with transform feedback.
+    pub fn capture_gouraud(
+        &mut self,
+        frame: &FrameData,
+        index: usize,
+    ) -> Result<Vec<[f32; 4]>, ShaderError> {
+        let d = *frame
+            .draws
+            .get(index)
+            .ok_or_else(|| ShaderError::Gl(format!("no draw {index}")))?;
+        let key = ProgramKey::uniform_main(frame.light_count, true);
+        let sizes = self.ensure_program(key)?.blocks;
+        let layout = self.upload_blocks(frame, sizes);
+        let mesh = self
+            .store
+            .mesh(d.mesh)
+            .ok_or_else(|| ShaderError::Gl("unknown mesh".into()))?;
+        let count = mesh.vertex_count as usize;
+        let p = &self.programs.ensure(&self.gl, &self.shaders, key)?.program;
+        let gl = &self.gl;
+        set_camera(gl, p, frame);
+        self.blocks.bind_slot(d.slot, &layout);
+        let f = Feedback::new(gl, count * GOURAUD_STRIDE)?;
+        let _target = CaptureTarget::bind(gl)?;
+        // SAFETY: the feedback buffer holds one vec4 per vertex drawn;
+        // rasterisation is off while capturing.
+        let bytes = unsafe {
+            gl.uniform_matrix_4_f32_slice(p.matr_model.as_ref(), false, &d.model.to_cols_array());
+            gl.uniform_matrix_3_f32_slice(
+                p.matr_normale.as_ref(),
+                false,
+                &d.normal_matrix.to_cols_array(),
+            );
+            gl.enable(glow::RASTERIZER_DISCARD);
+            gl.bind_vertex_array(Some(mesh.vao));
+            f.capture(gl, glow::POINTS, || {
+                gl.draw_arrays(glow::POINTS, 0, count as i32)
+            });
+            gl.disable(glow::RASTERIZER_DISCARD);
+            restore_bindings(gl);
+            f.read(count * GOURAUD_STRIDE)
+        };
+        Ok(bytes
+            .chunks_exact(GOURAUD_STRIDE)
+            .map(|c| std::array::from_fn(|i| f32_at(c, i)))
+            .collect())
+    }
+
+    /// Runs the terrain pass with transform feedback and returns the
+    /// number of triangles generated and every vertex the evaluation
+    /// shader produced (three per triangle).
+    pub fn capture_terrain(
+        &mut self,
+        frame: &FrameData,
+    ) -> Result<(u32, Vec<TerrainVertex>), ShaderError> {
+        let t = frame
+            .terrain
+            .ok_or_else(|| ShaderError::Gl("the frame has no terrain".into()))?;
+        let key = ProgramKey::terrain(frame, &frame.vars[t.slot as usize], true);
+        let sizes = self.ensure_program(key)?.blocks;
+        let layout = self.upload_blocks(frame, sizes);
+        let level = self.limits.max_tess_gen_level as usize + 2;
+        let patches = TerrainPatches::grid(t.terrain.patches) as usize;
+        let max_vertices = 3 * 2 * level * level * patches * patches;
+        let gl = Arc::clone(&self.gl);
+        let f = Feedback::new(&gl, max_vertices * TERRAIN_STRIDE)?;
+        let _target = CaptureTarget::bind(&gl)?;
+        // SAFETY: plain state.
+        unsafe { gl.enable(glow::RASTERIZER_DISCARD) };
+        self.draw_terrain(frame, &t, &layout, Some(&f));
+        // SAFETY: the query result is read after the draw that wrote it;
+        // the buffer holds at least `primitives × 3` vertices.
+        let (primitives, bytes) = unsafe {
+            gl.disable(glow::RASTERIZER_DISCARD);
+            restore_bindings(&gl);
+            let primitives = f.primitives();
+            let n = (primitives as usize * 3).min(max_vertices);
+            (primitives, f.read(n * TERRAIN_STRIDE))
+        };
+        let vertices = bytes
+            .chunks_exact(TERRAIN_STRIDE)
+            .map(|c| TerrainVertex {
+                pos_camera: Vec3::new(f32_at(c, 0), f32_at(c, 1), f32_at(c, 2)),
+                st: [f32_at(c, 3), f32_at(c, 4)],
+                height: f32_at(c, 5),
+            })
+            .collect();
+        Ok((primitives, vertices))
+    }
+}

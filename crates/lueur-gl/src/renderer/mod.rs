@@ -1,0 +1,289 @@
+//! The renderer: owns every GL object a frame needs and turns a
+//! [`FrameData`] into pixels, with the options of the frame's
+//! [`RenderConfig`](lueur_core::RenderConfig). A frame builds the
+//! programs it lacks, writes each uniform buffer once, then draws the
+//! terrain, the lit meshes and the overlay.
+//!
+//! One concern per file: `program` (keys, cache, reload), `blocks`
+//! (uniform block sizes, layout and upload), `store` (meshes and
+//! textures), `meshes`, `terrain` and `overlay` (the passes), `capture`
+//! (transform feedback) and `timer` (GPU time). Every GL object is freed
+//! when the renderer is dropped, which must happen while its context is
+//! still current.
+
+mod blocks;
+mod capture;
+mod meshes;
+mod overlay;
+mod program;
+mod store;
+mod terrain;
+mod timer;
+
+use std::sync::Arc;
+
+use glow::HasContext;
+use lueur_core::extract::FrameData;
+
+pub use blocks::BlockSizes;
+pub use capture::TerrainVertex;
+pub use program::{Features, shader_mode_for_driver};
+
+use crate::context::DriverInfo;
+use crate::shader::{Program, ShaderError, ShaderLibrary};
+use crate::target::{AOV_COUNT, Target};
+use blocks::UniformBuffers;
+use overlay::Overlay;
+use program::{ProgramCache, ProgramKey};
+use store::Store;
+use terrain::TerrainPatches;
+use timer::GpuTimer;
+
+/// What the driver allows.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Limits {
+    /// `GL_MAX_TESS_GEN_LEVEL`.
+    pub max_tess_gen_level: u32,
+    /// `GL_MAX_SAMPLES`.
+    pub max_samples: u32,
+    /// `GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT`.
+    pub ubo_offset_alignment: u32,
+    /// The driver's strings.
+    pub driver: DriverInfo,
+}
+
+impl Limits {
+    /// Reads the limits from the current context.
+    pub fn query(gl: &glow::Context) -> Self {
+        // SAFETY: GetIntegerv with valid enums on a current context.
+        unsafe {
+            Self {
+                max_tess_gen_level: gl.get_parameter_i32(glow::MAX_TESS_GEN_LEVEL).max(1) as u32,
+                max_samples: gl.get_parameter_i32(glow::MAX_SAMPLES).max(0) as u32,
+                ubo_offset_alignment: gl
+                    .get_parameter_i32(glow::UNIFORM_BUFFER_OFFSET_ALIGNMENT)
+                    .max(1) as u32,
+                driver: DriverInfo::query(gl),
+            }
+        }
+    }
+}
+
+/// What the last frame cost on the CPU side and wrote.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RenderStats {
+    /// Seconds spent building and writing the uniform buffers.
+    pub upload_secs: f64,
+    /// Bytes written to uniform buffers.
+    pub uniform_bytes: usize,
+    /// Uniform-buffer writes made.
+    pub uniform_writes: u32,
+    /// Draw calls issued.
+    pub draw_calls: u32,
+    /// Texture binds made for the meshes.
+    pub texture_binds: u32,
+}
+
+/// Draws frames.
+pub struct Renderer {
+    gl: Arc<glow::Context>,
+    shaders: ShaderLibrary,
+    programs: ProgramCache,
+    last_error: Option<String>,
+    store: Store,
+    blocks: UniformBuffers,
+    overlay: Overlay,
+    patches: TerrainPatches,
+    timer: GpuTimer,
+    limits: Limits,
+    stats: RenderStats,
+    last_mesh_program: Option<u32>,
+}
+
+fn gl_err(e: String) -> ShaderError {
+    ShaderError::Gl(e)
+}
+
+/// Makes `p` current and sets its camera matrices.
+fn set_camera(gl: &glow::Context, p: &Program, frame: &FrameData) {
+    // SAFETY: uniforms of the program made current here.
+    unsafe {
+        gl.use_program(Some(p.raw));
+        gl.uniform_matrix_4_f32_slice(p.matr_visu.as_ref(), false, &frame.view.to_cols_array());
+        gl.uniform_matrix_4_f32_slice(
+            p.matr_proj.as_ref(),
+            false,
+            &frame.projection.to_cols_array(),
+        );
+    }
+}
+
+impl Renderer {
+    /// Creates the renderer and builds the overlay's program. Fails when
+    /// the shaders do not compile: there is nothing to fall back on yet.
+    pub fn new(gl: Arc<glow::Context>, shaders: ShaderLibrary) -> Result<Self, ShaderError> {
+        let mut r = Self {
+            shaders,
+            programs: ProgramCache::default(),
+            last_error: None,
+            store: Store::new(&gl).map_err(gl_err)?,
+            blocks: UniformBuffers::new(&gl).map_err(gl_err)?,
+            overlay: Overlay::new(&gl).map_err(gl_err)?,
+            patches: TerrainPatches::new(&gl).map_err(gl_err)?,
+            timer: GpuTimer::new(&gl),
+            limits: Limits::query(&gl),
+            stats: RenderStats::default(),
+            last_mesh_program: None,
+            gl,
+        };
+        r.ensure_program(ProgramKey::Unlit)?;
+        Ok(r)
+    }
+
+    /// The GL context.
+    pub fn gl(&self) -> &Arc<glow::Context> {
+        &self.gl
+    }
+
+    /// What the driver allows.
+    pub fn limits(&self) -> &Limits {
+        &self.limits
+    }
+
+    /// The shader sources.
+    pub fn shaders(&self) -> &ShaderLibrary {
+        &self.shaders
+    }
+
+    /// The shader sources, for editing before a [`Self::rebuild_programs`].
+    pub fn shaders_mut(&mut self) -> &mut ShaderLibrary {
+        &mut self.shaders
+    }
+
+    /// The error of the last failed build, cleared by a good rebuild.
+    pub fn last_error(&self) -> Option<&str> {
+        self.last_error.as_deref()
+    }
+
+    /// What the last frame cost and wrote.
+    pub fn stats(&self) -> RenderStats {
+        self.stats
+    }
+
+    /// The GL name of the program that drew the last frame's first mesh
+    /// (tests use it to see whether a reload replaced it).
+    pub fn main_program_id(&self) -> Option<u32> {
+        self.last_mesh_program
+    }
+
+    /// Draws a frame. A zero-sized target draws nothing.
+    pub fn render(&mut self, frame: &FrameData, target: Target<'_>) {
+        let (tw, th) = target.size();
+        let w = frame.viewport.x.min(tw.saturating_sub(frame.origin.x));
+        let h = frame.viewport.y.min(th.saturating_sub(frame.origin.y));
+        if w == 0 || h == 0 {
+            return;
+        }
+        let aov = target.has_aov();
+        self.store.set_filter(frame.config.texture_filter);
+        // Build what this frame needs before touching the pipeline state.
+        if let Err(e) = self.prepare(frame, aov) {
+            log::error!("{e}");
+            self.last_error = Some(e.to_string());
+        }
+        let sizes = self
+            .programs
+            .get(&ProgramKey::for_block_sizes(frame, aov))
+            .map(|p| p.blocks)
+            .unwrap_or_default();
+        let gl = Arc::clone(&self.gl);
+        begin_frame(&gl, frame, target, w, h);
+        let layout = self.upload_blocks(frame, sizes);
+        let polygons = if frame.wireframe {
+            glow::LINE
+        } else {
+            glow::FILL
+        };
+        // SAFETY: polygon mode is plain state.
+        unsafe { gl.polygon_mode(glow::FRONT_AND_BACK, polygons) };
+        let timing = self.timer.begin();
+        if let Some(t) = &frame.terrain {
+            self.draw_terrain(frame, t, &layout, None);
+        }
+        self.last_mesh_program = frame
+            .draws
+            .first()
+            .and_then(|d| {
+                let key = ProgramKey::main(frame, &frame.vars[d.slot as usize], aov);
+                self.programs.get(&key)
+            })
+            .map(|p| p.program.raw.0.get());
+        let counts = self.draw_meshes(frame, &layout, aov);
+        self.stats.draw_calls = counts.draws + u32::from(frame.terrain.is_some());
+        self.stats.texture_binds = counts.texture_binds;
+        // SAFETY: plain state; the overlay writes the colour buffer only.
+        unsafe {
+            gl.polygon_mode(glow::FRONT_AND_BACK, glow::FILL);
+            if aov {
+                gl.draw_buffers(&[glow::COLOR_ATTACHMENT0]);
+            }
+        }
+        self.draw_overlay(frame);
+        if timing {
+            self.timer.end();
+        }
+        // SAFETY: restores the default bindings.
+        unsafe {
+            gl.bind_vertex_array(None);
+            gl.use_program(None);
+            if let Target::Offscreen(o) = target {
+                gl.draw_buffers(&o.draw_buffers());
+                gl.bind_framebuffer(glow::FRAMEBUFFER, None);
+            }
+        }
+    }
+}
+
+/// Binds the target, sets the pipeline state every pass starts from and
+/// clears the frame's `w`×`h` rectangle.
+fn begin_frame(gl: &glow::Context, frame: &FrameData, target: Target<'_>, w: u32, h: u32) {
+    // SAFETY: state setting and clears on the current context; the
+    // framebuffer bound is the target's.
+    unsafe {
+        match target {
+            Target::Default { .. } => gl.bind_framebuffer(glow::FRAMEBUFFER, None),
+            Target::Offscreen(o) => {
+                gl.bind_framebuffer(glow::FRAMEBUFFER, Some(o.fbo));
+                gl.draw_buffers(&o.draw_buffers());
+            }
+        }
+        gl.enable(glow::DEPTH_TEST);
+        gl.depth_func(glow::LESS);
+        gl.disable(glow::CULL_FACE);
+        gl.disable(glow::BLEND);
+        // A panel drawn over the last frame may have left this changed.
+        gl.depth_mask(true);
+        gl.color_mask(true, true, true, true);
+        let (x, y) = (frame.origin.x as i32, frame.origin.y as i32);
+        gl.viewport(x, y, w as i32, h as i32);
+        // Clear only this frame's rectangle: a split view draws two.
+        gl.enable(glow::SCISSOR_TEST);
+        gl.scissor(x, y, w as i32, h as i32);
+        let c = frame.clear_color;
+        gl.clear_color(c[0], c[1], c[2], c[3]);
+        gl.clear(glow::COLOR_BUFFER_BIT | glow::DEPTH_BUFFER_BIT);
+        if target.has_aov() {
+            for i in 1..=AOV_COUNT as u32 {
+                gl.clear_buffer_f32_slice(glow::COLOR, i, &[0.0; 4]);
+            }
+        }
+        gl.disable(glow::SCISSOR_TEST);
+    }
+}
+
+/// Waits until the GPU has finished every command (`glFinish`), for
+/// wall-clock timing where timer queries mean nothing (llvmpipe).
+pub fn finish(gl: &glow::Context) {
+    // SAFETY: glFinish has no preconditions beyond a current context.
+    unsafe { gl.finish() }
+}

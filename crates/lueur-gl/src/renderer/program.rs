@@ -1,0 +1,450 @@
+//! The renderer's programs: the keys they are cached under (which shader
+//! files, which switches compiled in, which pass), the cache, and the
+//! all-or-nothing rebuild after a shader edit.
+//!
+//! Programs are built lazily per key; a reload builds a complete new cache
+//! and swaps it in only if every program built, so a shader error never
+//! leaves the renderer without a program. Each program's uniform block
+//! sizes are read from the driver once, when it is linked.
+
+use std::collections::HashMap;
+use std::collections::hash_map::Entry;
+use std::sync::Arc;
+
+use lueur_core::extract::FrameData;
+use lueur_core::gpu::GpuVarsUnif;
+use lueur_core::render_config::ShaderMode;
+
+use super::Renderer;
+use super::blocks::BlockSizes;
+use super::capture::{GOURAUD_FEEDBACK, TERRAIN_FEEDBACK};
+use crate::context::DriverInfo;
+use crate::shader::{Program, ProgramSpec, ShaderError, ShaderLibrary, Stage, build_program};
+
+/// The shader switches fixed at compile time in a specialised program
+/// (the values of `varsUnif` it was built for).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Features {
+    /// `typeIllumination`.
+    pub illumination: i32,
+    /// `utiliseBlinn`.
+    pub blinn: bool,
+    /// `utiliseSpot`.
+    pub spot: bool,
+    /// `utiliseDirect`.
+    pub direct: bool,
+    /// `afficheNormales`.
+    pub normals: bool,
+    /// A colour texture is used.
+    pub color_texture: bool,
+    /// A normal texture is used.
+    pub normal_texture: bool,
+    /// `utiliseTangentes`.
+    pub tangents: bool,
+    /// A night texture is used.
+    pub night_texture: bool,
+    /// `jeterFonces`.
+    pub discard_dark: bool,
+}
+
+impl Features {
+    /// The features a draw's `varsUnif` switches on.
+    pub fn of(vars: &GpuVarsUnif) -> Self {
+        Self {
+            illumination: vars.type_illumination,
+            blinn: vars.utilise_blinn != 0,
+            spot: vars.utilise_spot != 0,
+            direct: vars.utilise_direct != 0,
+            normals: vars.affiche_normales != 0,
+            color_texture: vars.i_tex_coul != 0,
+            normal_texture: vars.i_tex_norm != 0,
+            tangents: vars.utilise_tangentes != 0,
+            night_texture: vars.i_tex_nuit != 0,
+            discard_dark: vars.jeter_fonces != 0,
+        }
+    }
+
+    /// The switches as `#define`s, under the names `lighting.glsl` gives
+    /// their uniforms' macros.
+    fn defines(&self) -> Vec<(String, String)> {
+        let b = |v: bool| v.to_string();
+        let n = |v: bool| i32::from(v).to_string();
+        [
+            ("TYPE_ILLUMINATION", self.illumination.to_string()),
+            ("UTILISE_BLINN", b(self.blinn)),
+            ("UTILISE_SPOT", b(self.spot)),
+            ("UTILISE_DIRECT", b(self.direct)),
+            ("AFFICHE_NORMALES", b(self.normals)),
+            ("ITEXCOUL", n(self.color_texture)),
+            ("ITEXNORM", n(self.normal_texture)),
+            ("UTILISE_TANGENTES", b(self.tangents)),
+            ("ITEXNUIT", n(self.night_texture)),
+            ("JETER_FONCES", b(self.discard_dark)),
+        ]
+        .into_iter()
+        .map(|(name, value)| (name.to_string(), value))
+        .collect()
+    }
+}
+
+/// The shader mode a driver runs best: specialised on a software
+/// rasteriser, which runs both sides of every branch on a uniform (the
+/// bench measures the same picture at a third to a sixth of the frame time
+/// on llvmpipe), the spec's uniform branching on a GPU.
+pub fn shader_mode_for_driver(driver: &DriverInfo) -> ShaderMode {
+    if driver.is_software() {
+        ShaderMode::Specialized
+    } else {
+        ShaderMode::Uniform
+    }
+}
+
+/// How a lit mesh is drawn.
+///
+/// A fragment shader that may `discard` (the TP's dark texels) makes the
+/// driver shade every fragment before testing its depth, hidden ones
+/// included. Such meshes are drawn in two passes instead: a depth pass
+/// (`depth.frag`) that only samples the colour texture and discards, then
+/// the full shading, without `discard`, of the fragments whose depth
+/// equals the stored one — each visible pixel is shaded once, and the
+/// picture is the same (`gl_Position` is `invariant`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub(crate) enum MeshPass {
+    /// One pass, `discard` where the shader says.
+    Single,
+    /// Depth only: the colour texture's dark texels discarded.
+    Depth,
+    /// Full shading of the depth pass's fragments, no `discard`.
+    Shade,
+}
+
+impl MeshPass {
+    /// The passes a draw takes: two when its shader may discard.
+    pub(crate) fn of(vars: &GpuVarsUnif) -> &'static [MeshPass] {
+        if vars.i_tex_coul != 0 && vars.jeter_fonces != 0 {
+            &[MeshPass::Depth, MeshPass::Shade]
+        } else {
+            &[MeshPass::Single]
+        }
+    }
+}
+
+/// What a cached program is built from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub(crate) enum ProgramKey {
+    /// A lit mesh.
+    Main {
+        lights: usize,
+        aov: bool,
+        features: Option<Features>,
+        feedback: bool,
+        pass: MeshPass,
+    },
+    /// The tessellated terrain.
+    Terrain {
+        lights: usize,
+        features: Option<Features>,
+        feedback: bool,
+        // Mesa 22's llvmpipe keeps a tessellation program's polygon mode
+        // from its first draws: after filled frames, a wireframe draw with
+        // the same program emits garbage lines. A program per mode avoids it.
+        wireframe: bool,
+        // Lit or coloured by height (F3) is compiled in, in both modes: it
+        // is lueur's switch, not the spec's, and a software rasteriser runs
+        // both sides of a branch on a uniform, so the unused lighting would
+        // cost every fragment of the height-coloured terrain.
+        lit: bool,
+    },
+    /// Axes, spot directions and light markers.
+    Unlit,
+}
+
+fn features_for(frame: &FrameData, vars: &GpuVarsUnif) -> Option<Features> {
+    (frame.config.shader_mode == ShaderMode::Specialized).then(|| Features::of(vars))
+}
+
+impl ProgramKey {
+    /// The program of one pass of a lit mesh drawn with `vars`.
+    pub(crate) fn mesh(frame: &FrameData, vars: &GpuVarsUnif, aov: bool, pass: MeshPass) -> Self {
+        ProgramKey::Main {
+            lights: frame.light_count.max(1),
+            // The depth pass writes no colour, so no AOV either.
+            aov: aov && pass != MeshPass::Depth,
+            features: features_for(frame, vars),
+            feedback: false,
+            pass,
+        }
+    }
+
+    /// The single-pass program of a lit mesh drawn with `vars`.
+    pub(crate) fn main(frame: &FrameData, vars: &GpuVarsUnif, aov: bool) -> Self {
+        Self::mesh(frame, vars, aov, MeshPass::Single)
+    }
+
+    /// The spec's uniform-driven lit program for `lights` lights.
+    pub(crate) fn uniform_main(lights: usize, feedback: bool) -> Self {
+        ProgramKey::Main {
+            lights: lights.max(1),
+            aov: false,
+            features: None,
+            feedback,
+            pass: MeshPass::Single,
+        }
+    }
+
+    /// The terrain's program for this frame.
+    pub(crate) fn terrain(frame: &FrameData, vars: &GpuVarsUnif, feedback: bool) -> Self {
+        ProgramKey::Terrain {
+            lights: frame.light_count.max(1),
+            features: features_for(frame, vars),
+            feedback,
+            wireframe: frame.wireframe,
+            lit: frame.terrain.is_some_and(|t| t.lit),
+        }
+    }
+
+    /// The program whose block sizes the frame's uploads follow: the
+    /// first mesh's (every lit program declares the same blocks), or the
+    /// terrain's, or the uniform-driven one for an empty frame.
+    pub(crate) fn for_block_sizes(frame: &FrameData, aov: bool) -> Self {
+        match (frame.draws.first(), &frame.terrain) {
+            (Some(d), _) => Self::main(frame, &frame.vars[d.slot as usize], aov),
+            (None, Some(t)) => Self::terrain(frame, &frame.vars[t.slot as usize], false),
+            (None, None) => Self::main(frame, &GpuVarsUnif::default(), aov),
+        }
+    }
+
+    fn spec(&self) -> ProgramSpec {
+        let stage = |kind, file| Stage { kind, file };
+        let common = |lights: usize, features: Option<Features>| {
+            let mut defines = vec![("NB_LUMIERES".to_string(), lights.max(1).to_string())];
+            defines.extend(features.iter().flat_map(Features::defines));
+            defines
+        };
+        let varyings = |on: bool, names: &[&str]| {
+            if on {
+                names.iter().map(|s| s.to_string()).collect()
+            } else {
+                Vec::new()
+            }
+        };
+        match *self {
+            ProgramKey::Main {
+                lights,
+                aov,
+                features,
+                feedback,
+                pass,
+            } => {
+                let mut defines = match (pass, features) {
+                    // The depth pass has discarded already: this one must not.
+                    (MeshPass::Shade, Some(f)) => common(
+                        lights,
+                        Some(Features {
+                            discard_dark: false,
+                            ..f
+                        }),
+                    ),
+                    (MeshPass::Shade, None) => {
+                        let mut d = common(lights, None);
+                        d.push(("JETER_FONCES".into(), "false".into()));
+                        d
+                    }
+                    _ => common(lights, features),
+                };
+                if aov {
+                    defines.push(("LUEUR_AOV".into(), "1".into()));
+                }
+                let fragment = match pass {
+                    MeshPass::Depth => "depth.frag",
+                    MeshPass::Single | MeshPass::Shade => "main.frag",
+                };
+                ProgramSpec {
+                    name: "main",
+                    stages: vec![
+                        stage(glow::VERTEX_SHADER, "main.vert"),
+                        stage(glow::FRAGMENT_SHADER, fragment),
+                    ],
+                    defines,
+                    feedback: varyings(feedback, GOURAUD_FEEDBACK),
+                }
+            }
+            ProgramKey::Terrain {
+                lights,
+                features,
+                feedback,
+                wireframe: _,
+                lit,
+            } => {
+                let mut defines = common(lights, features);
+                defines.push(("ECLAIRE_TERRAIN".into(), lit.to_string()));
+                ProgramSpec {
+                    name: "terrain",
+                    stages: vec![
+                        stage(glow::VERTEX_SHADER, "terrain.vert"),
+                        stage(glow::TESS_CONTROL_SHADER, "terrain.tesc"),
+                        stage(glow::TESS_EVALUATION_SHADER, "terrain.tese"),
+                        stage(glow::FRAGMENT_SHADER, "terrain.frag"),
+                    ],
+                    defines,
+                    feedback: varyings(feedback, TERRAIN_FEEDBACK),
+                }
+            }
+            ProgramKey::Unlit => ProgramSpec {
+                name: "unlit",
+                stages: vec![
+                    stage(glow::VERTEX_SHADER, "unlit.vert"),
+                    stage(glow::FRAGMENT_SHADER, "unlit.frag"),
+                ],
+                defines: Vec::new(),
+                feedback: Vec::new(),
+            },
+        }
+    }
+}
+
+/// A linked program and the sizes of its uniform blocks.
+#[derive(Debug)]
+pub(crate) struct Linked {
+    /// The program.
+    pub program: Program,
+    /// Its blocks' sizes, as the driver reported them at link time.
+    pub blocks: BlockSizes,
+}
+
+fn link(
+    gl: &Arc<glow::Context>,
+    lib: &ShaderLibrary,
+    key: &ProgramKey,
+) -> Result<Linked, ShaderError> {
+    let program = build_program(gl, lib, &key.spec())?;
+    let blocks = BlockSizes::query(gl, program.raw);
+    Ok(Linked { program, blocks })
+}
+
+/// The programs built so far, by key. Dropping a program deletes it.
+#[derive(Debug, Default)]
+pub(crate) struct ProgramCache {
+    programs: HashMap<ProgramKey, Linked>,
+}
+
+impl ProgramCache {
+    /// The program of `key`, built now if it was not yet.
+    pub(crate) fn ensure(
+        &mut self,
+        gl: &Arc<glow::Context>,
+        lib: &ShaderLibrary,
+        key: ProgramKey,
+    ) -> Result<&Linked, ShaderError> {
+        match self.programs.entry(key) {
+            Entry::Occupied(e) => Ok(e.into_mut()),
+            Entry::Vacant(e) => Ok(e.insert(link(gl, lib, &key)?)),
+        }
+    }
+
+    /// The program of `key`, if built.
+    pub(crate) fn get(&self, key: &ProgramKey) -> Option<&Linked> {
+        self.programs.get(key)
+    }
+
+    /// Rebuilds every program from `lib`; on the first error the old
+    /// programs all stay.
+    fn rebuild(&mut self, gl: &Arc<glow::Context>, lib: &ShaderLibrary) -> Result<(), ShaderError> {
+        let fresh = self
+            .programs
+            .keys()
+            .map(|key| link(gl, lib, key).map(|linked| (*key, linked)))
+            .collect::<Result<HashMap<_, _>, _>>()?;
+        self.programs = fresh;
+        Ok(())
+    }
+}
+
+impl Renderer {
+    pub(crate) fn ensure_program(&mut self, key: ProgramKey) -> Result<&Linked, ShaderError> {
+        self.programs.ensure(&self.gl, &self.shaders, key)
+    }
+
+    /// Re-reads the shader files and rebuilds every program in use. On
+    /// any error the previous programs stay and the error is returned
+    /// (and kept in [`Self::last_error`]).
+    pub fn reload_shaders(&mut self) -> Result<(), ShaderError> {
+        let mut lib = self.shaders.clone();
+        let result = lib.reload().and_then(|()| {
+            self.shaders = lib;
+            self.rebuild_programs()
+        });
+        if let Err(e) = &result {
+            self.last_error = Some(e.to_string());
+        }
+        result
+    }
+
+    /// Rebuilds every cached program from the current sources; all or
+    /// nothing.
+    pub fn rebuild_programs(&mut self) -> Result<(), ShaderError> {
+        let result = self.programs.rebuild(&self.gl, &self.shaders);
+        self.last_error = result.as_ref().err().map(ToString::to_string);
+        result
+    }
+
+    /// Builds every program `frame` needs (into a target with AOVs or
+    /// not); the first error is returned, the programs that built are kept.
+    pub fn prepare(&mut self, frame: &FrameData, aov: bool) -> Result<(), ShaderError> {
+        // A handful of distinct programs, however many draws.
+        let mut keys: Vec<ProgramKey> = Vec::new();
+        let mut add = |k: ProgramKey| {
+            if !keys.contains(&k) {
+                keys.push(k);
+            }
+        };
+        for d in &frame.draws {
+            let vars = &frame.vars[d.slot as usize];
+            for &pass in MeshPass::of(vars) {
+                add(ProgramKey::mesh(frame, vars, aov, pass));
+            }
+        }
+        if let Some(t) = &frame.terrain {
+            add(ProgramKey::terrain(
+                frame,
+                &frame.vars[t.slot as usize],
+                false,
+            ));
+        }
+        add(ProgramKey::for_block_sizes(frame, aov));
+        let mut first_error = None;
+        for key in keys {
+            if let Err(e) = self.ensure_program(key) {
+                first_error.get_or_insert(e);
+            }
+        }
+        first_error.map_or(Ok(()), Err)
+    }
+
+    /// The switches compiled into each lit-mesh program built so far:
+    /// `None` for the spec's uniform-driven program.
+    pub fn mesh_program_features(&self) -> Vec<Option<Features>> {
+        self.programs
+            .programs
+            .keys()
+            .filter_map(|k| match k {
+                ProgramKey::Main {
+                    features,
+                    feedback: false,
+                    pass: MeshPass::Single | MeshPass::Shade,
+                    ..
+                } => Some(*features),
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// Whether the terrain program has been built (a scene without a
+    /// terrain never builds it).
+    pub fn has_terrain_program(&self) -> bool {
+        self.programs
+            .programs
+            .keys()
+            .any(|k| matches!(k, ProgramKey::Terrain { .. }))
+    }
+}

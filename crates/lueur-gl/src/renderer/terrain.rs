@@ -1,0 +1,170 @@
+//! The terrain pass: a grid of four-corner patches in the xz plane, which
+//! the tessellation shaders subdivide and lift by the heightmap.
+
+use std::sync::Arc;
+
+use glow::HasContext;
+use lueur_core::TerrainDraw;
+use lueur_core::extract::{FrameData, normal_matrix};
+
+use super::blocks::BlockLayout;
+use super::capture::Feedback;
+use super::program::ProgramKey;
+use super::{Renderer, set_camera};
+use crate::mesh::location;
+
+/// Floats per patch corner: position xyz, then texture coordinates st.
+const CORNER_FLOATS: usize = 5;
+
+/// The most patches along a side.
+const MAX_PATCHES: u32 = 64;
+
+/// The patch corners, rebuilt when the terrain's size or grid changes.
+/// Dropping them frees the buffer and its vertex array.
+pub(crate) struct TerrainPatches {
+    gl: Arc<glow::Context>,
+    vao: glow::VertexArray,
+    vbo: glow::Buffer,
+    /// Half side and patches per side of the corners in `vbo`.
+    built: Option<(f32, u32)>,
+}
+
+impl TerrainPatches {
+    pub(crate) fn new(gl: &Arc<glow::Context>) -> Result<Self, String> {
+        let stride = (CORNER_FLOATS * 4) as i32;
+        // SAFETY: vertex array and buffer creation on the current context;
+        // the attributes lie inside one corner.
+        unsafe {
+            let vao = gl.create_vertex_array()?;
+            let vbo = gl.create_buffer()?;
+            gl.bind_vertex_array(Some(vao));
+            gl.bind_buffer(glow::ARRAY_BUFFER, Some(vbo));
+            gl.enable_vertex_attrib_array(location::POSITION);
+            gl.vertex_attrib_pointer_f32(location::POSITION, 3, glow::FLOAT, false, stride, 0);
+            gl.enable_vertex_attrib_array(location::TEXCOORD);
+            gl.vertex_attrib_pointer_f32(location::TEXCOORD, 2, glow::FLOAT, false, stride, 12);
+            gl.bind_vertex_array(None);
+            Ok(Self {
+                gl: Arc::clone(gl),
+                vao,
+                vbo,
+                built: None,
+            })
+        }
+    }
+
+    /// The patches per side drawn for a terrain asking for `patches`.
+    pub(crate) fn grid(patches: u32) -> u32 {
+        patches.clamp(1, MAX_PATCHES)
+    }
+
+    /// Fills the buffer with `patches`² patches covering a square of half
+    /// side `half_size`, unless it holds them already; returns the number
+    /// of corners.
+    fn ensure(&mut self, half_size: f32, patches: u32) -> i32 {
+        let patches = Self::grid(patches);
+        let corners = (patches * patches * 4) as i32;
+        if self.built == Some((half_size, patches)) {
+            return corners;
+        }
+        let mut data: Vec<f32> = Vec::with_capacity(corners as usize * CORNER_FLOATS);
+        let n = patches as f32;
+        for j in 0..patches {
+            for i in 0..patches {
+                // Corners (s, t): (0,0) (1,0) (1,1) (0,1); s along +x, t along −z.
+                for (ds, dt) in [(0, 0), (1, 0), (1, 1), (0, 1)] {
+                    let s = (i + ds) as f32 / n;
+                    let t = (j + dt) as f32 / n;
+                    data.extend_from_slice(&[
+                        -half_size + 2.0 * half_size * s,
+                        0.0,
+                        half_size - 2.0 * half_size * t,
+                        s,
+                        t,
+                    ]);
+                }
+            }
+        }
+        // SAFETY: uploads a slice of the size passed.
+        unsafe {
+            self.gl.bind_buffer(glow::ARRAY_BUFFER, Some(self.vbo));
+            self.gl.buffer_data_u8_slice(
+                glow::ARRAY_BUFFER,
+                bytemuck::cast_slice(&data),
+                glow::STATIC_DRAW,
+            );
+        }
+        self.built = Some((half_size, patches));
+        corners
+    }
+}
+
+impl Drop for TerrainPatches {
+    fn drop(&mut self) {
+        // SAFETY: the objects belong to this context and nothing uses them
+        // after the renderer is gone.
+        unsafe {
+            self.gl.delete_vertex_array(self.vao);
+            self.gl.delete_buffer(self.vbo);
+        }
+    }
+}
+
+impl Renderer {
+    /// Draws the terrain, capturing what the evaluation shader emits
+    /// into `feedback` when given.
+    pub(crate) fn draw_terrain(
+        &mut self,
+        frame: &FrameData,
+        t: &TerrainDraw,
+        layout: &BlockLayout,
+        feedback: Option<&Feedback>,
+    ) {
+        let count = self.patches.ensure(t.terrain.half_size, t.terrain.patches);
+        let key = ProgramKey::terrain(frame, &frame.vars[t.slot as usize], feedback.is_some());
+        let Some(linked) = self.programs.get(&key) else {
+            return;
+        };
+        let p = &linked.program;
+        let gl = &self.gl;
+        set_camera(gl, p, frame);
+        self.blocks.bind_slot(t.slot, layout);
+        let nm = normal_matrix(frame.view * t.model);
+        let uniform = |n: &str| p.extra.get(n);
+        // SAFETY: uniforms of the program in use; the patch VAO holds
+        // `count` corners.
+        unsafe {
+            gl.uniform_matrix_4_f32_slice(p.matr_model.as_ref(), false, &t.model.to_cols_array());
+            gl.uniform_matrix_3_f32_slice(p.matr_normale.as_ref(), false, &nm.to_cols_array());
+            gl.uniform_1_f32(uniform("hauteurEchelle"), t.terrain.height_scale);
+            gl.uniform_1_i32(uniform("lodDistance"), t.terrain.distance_lod as i32);
+            gl.uniform_3_f32(
+                uniform("positionOeil"),
+                frame.eye.x,
+                frame.eye.y,
+                frame.eye.z,
+            );
+            gl.active_texture(glow::TEXTURE2);
+            gl.bind_texture(
+                glow::TEXTURE_2D,
+                Some(
+                    self.store
+                        .texture_or(Some(t.terrain.heightmap), &self.store.white),
+                ),
+            );
+            gl.active_texture(glow::TEXTURE0);
+            gl.bind_texture(
+                glow::TEXTURE_2D,
+                Some(self.store.texture_or(t.color_texture, &self.store.white)),
+            );
+            gl.bind_vertex_array(Some(self.patches.vao));
+            gl.patch_parameter_i32(glow::PATCH_VERTICES, 4);
+            match feedback {
+                Some(f) => f.capture(gl, glow::TRIANGLES, || {
+                    gl.draw_arrays(glow::PATCHES, 0, count)
+                }),
+                None => gl.draw_arrays(glow::PATCHES, 0, count),
+            }
+        }
+    }
+}

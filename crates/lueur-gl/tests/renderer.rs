@@ -1,0 +1,284 @@
+//! The renderer's ownership of GL objects and its reading of the frame's
+//! render options, asked of the driver: which names are live objects,
+//! which filter a texture has.
+//!
+//! GL contexts are not `Send`: each test makes its own headless context
+//! (Mesa's llvmpipe) on its own thread, so the object counts of one test
+//! see no other test's objects.
+
+use glam::{Mat3, Mat4, UVec2, Vec3};
+use glow::HasContext;
+use lueur_core::extract::{DrawItem, FrameData, LightMarker, LineVertex, TerrainDraw};
+use lueur_core::settings::{Projection, TextureFilter};
+use lueur_core::{
+    Camera, GpuMaterial, GpuVarsUnif, Mesh, RenderConfig, ShaderMode, Terrain, TextureId,
+};
+use lueur_gl::{
+    DevicePreference, Headless, Offscreen, OffscreenSpec, Renderer, ShaderLibrary, Target,
+    create_headless,
+};
+use lueur_mesh::{TextureData, shapes};
+
+const SIZE: u32 = 64;
+
+/// Names below this are searched for live objects; a fresh context
+/// numbers its objects from 1, and these tests make far fewer.
+const NAMES: u32 = 2048;
+
+fn context() -> Headless {
+    create_headless(DevicePreference::Software)
+        .expect("a headless OpenGL 4.5 context (Mesa llvmpipe)")
+}
+
+/// Live GL objects of each kind glow can ask about.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+struct Live {
+    buffers: u32,
+    textures: u32,
+    programs: u32,
+    shaders: u32,
+    framebuffers: u32,
+    renderbuffers: u32,
+}
+
+fn live(gl: &glow::Context) -> Live {
+    let mut n = Live::default();
+    for name in (1..NAMES).filter_map(std::num::NonZeroU32::new) {
+        // SAFETY: the glIs* queries accept any name on a current context.
+        unsafe {
+            n.buffers += u32::from(gl.is_buffer(glow::NativeBuffer(name)));
+            n.textures += u32::from(gl.is_texture(glow::NativeTexture(name)));
+            n.programs += u32::from(gl.is_program(glow::NativeProgram(name)));
+            n.shaders += u32::from(gl.is_shader(glow::NativeShader(name)));
+            n.framebuffers += u32::from(gl.is_framebuffer(glow::NativeFramebuffer(name)));
+            n.renderbuffers += u32::from(gl.is_renderbuffer(glow::NativeRenderbuffer(name)));
+        }
+    }
+    n
+}
+
+fn checker() -> TextureData {
+    let (w, h) = (8u32, 8u32);
+    let pixels = (0..w * h)
+        .flat_map(|i| {
+            let v = if (i % w + i / w) % 2 == 0 { 255 } else { 20 };
+            [v, v, v, 255]
+        })
+        .collect();
+    TextureData {
+        width: w,
+        height: h,
+        pixels,
+    }
+}
+
+fn lit_vars(texture: bool) -> GpuVarsUnif {
+    GpuVarsUnif {
+        type_illumination: 1,
+        i_tex_coul: i32::from(texture),
+        jeter_fonces: 1,
+        tess_level_inner: 4.0,
+        tess_level_outer: 4.0,
+        ..GpuVarsUnif::default()
+    }
+}
+
+/// A frame drawing `meshes` (textured with `texture`, so with the depth
+/// pass), the terrain when given, the overlay's lines and a marker.
+fn frame(
+    meshes: &[Mesh],
+    texture: Option<TextureId>,
+    terrain: Option<TextureId>,
+    config: RenderConfig,
+) -> FrameData {
+    let mut f = FrameData::default();
+    f.viewport = UVec2::splat(SIZE);
+    let camera = Camera {
+        distance: 8.0,
+        ..Camera::default()
+    };
+    f.view = camera.view();
+    f.projection = camera.projection(Projection::Perspective, SIZE, SIZE);
+    f.light_count = 1;
+    f.light_source.diffuse[0] = [1.0; 4];
+    f.light_source.position[0] = [0.0, 5.0, 5.0, 1.0];
+    f.clear_color = [0.0, 0.0, 0.0, 1.0];
+    f.config = config;
+    for (slot, &mesh) in meshes.iter().enumerate() {
+        f.materials.push(GpuMaterial {
+            diffuse: [1.0; 4],
+            ..GpuMaterial::default()
+        });
+        f.vars.push(lit_vars(texture.is_some()));
+        f.draws.push(DrawItem {
+            mesh,
+            model: Mat4::IDENTITY,
+            normal_matrix: Mat3::from_mat4(f.view),
+            slot: slot as u32,
+            color_texture: texture,
+            normal_texture: None,
+            night_texture: None,
+        });
+    }
+    if let Some(heightmap) = terrain {
+        f.materials.push(GpuMaterial::default());
+        f.vars.push(lit_vars(texture.is_some()));
+        f.terrain = Some(TerrainDraw {
+            model: Mat4::IDENTITY,
+            terrain: Terrain {
+                half_size: 3.0,
+                patches: 2,
+                height_scale: 1.0,
+                heightmap,
+                distance_lod: false,
+            },
+            slot: meshes.len() as u32,
+            color_texture: texture,
+            lit: true,
+        });
+    }
+    let color = [1.0, 0.0, 0.0, 1.0];
+    f.lines = vec![
+        LineVertex {
+            position: [0.0; 3],
+            color,
+        },
+        LineVertex {
+            position: [1.0, 0.0, 0.0],
+            color,
+        },
+    ];
+    f.light_markers = vec![LightMarker {
+        position: Vec3::new(0.0, 2.0, 0.0),
+        color,
+    }];
+    f
+}
+
+fn draw(renderer: &mut Renderer, frame: &FrameData) {
+    let gl = std::sync::Arc::clone(renderer.gl());
+    let target = Offscreen::new(&gl, OffscreenSpec::rgba8(SIZE, SIZE)).expect("target");
+    renderer.render(frame, Target::Offscreen(&target));
+    assert_eq!(renderer.last_error(), None);
+    target.delete(&gl);
+}
+
+#[test]
+fn dropping_the_renderer_frees_every_gl_object_it_made() {
+    let ctx = context();
+    let before = live(&ctx.gl);
+    let mut renderer =
+        Renderer::new(std::sync::Arc::clone(&ctx.gl), ShaderLibrary::embedded()).expect("starts");
+    let sphere = renderer
+        .add_mesh(&shapes::sphere(1.0, 16, 8))
+        .expect("mesh");
+    let texture = renderer.add_texture(&checker()).expect("texture");
+    let heightmap = renderer.add_heightmap(&checker()).expect("heightmap");
+    renderer.enable_gpu_timer().expect("timer query");
+    for mode in [ShaderMode::Uniform, ShaderMode::Specialized] {
+        let config = RenderConfig {
+            shader_mode: mode,
+            ..RenderConfig::default()
+        };
+        let f = frame(&[sphere], Some(texture), Some(heightmap), config);
+        draw(&mut renderer, &f);
+        renderer.capture_terrain(&f).expect("terrain capture");
+        renderer.capture_gouraud(&f, 0).expect("Gouraud capture");
+    }
+    let during = live(&ctx.gl);
+    // 3 uniform buffers, lines, patches, two meshes (the marker's too) of two each.
+    assert!(during.buffers >= before.buffers + 9, "{during:?}");
+    // White, flat normal, the texture and the heightmap.
+    assert!(during.textures >= before.textures + 4, "{during:?}");
+    // Unlit, and per mode: depth, shade, terrain, the captures' two.
+    assert!(during.programs >= before.programs + 9, "{during:?}");
+    drop(renderer);
+    assert_eq!(live(&ctx.gl), before);
+}
+
+#[test]
+fn a_removed_mesh_frees_its_buffers_and_is_drawn_no_more() {
+    let ctx = context();
+    let mut renderer =
+        Renderer::new(std::sync::Arc::clone(&ctx.gl), ShaderLibrary::embedded()).expect("starts");
+    let kept = renderer
+        .add_mesh(&shapes::sphere(1.0, 16, 8))
+        .expect("mesh");
+    let temporary = renderer.add_mesh(&shapes::sphere(0.5, 8, 4)).expect("mesh");
+    let f = frame(&[kept, temporary], None, None, RenderConfig::default());
+    draw(&mut renderer, &f);
+    assert_eq!(renderer.stats().draw_calls, 2);
+    let buffers = live(&ctx.gl).buffers;
+
+    assert!(renderer.remove_mesh(temporary));
+    assert_eq!(
+        live(&ctx.gl).buffers,
+        buffers - 2,
+        "vertex and index buffers"
+    );
+    assert_eq!(renderer.mesh_counts(temporary), None);
+    assert!(renderer.mesh_counts(kept).is_some());
+    draw(&mut renderer, &f);
+    assert_eq!(renderer.stats().draw_calls, 1);
+    assert!(!renderer.remove_mesh(temporary), "already gone");
+    // A handle is not given out twice: the stale one stays empty.
+    let next = renderer.add_mesh(&shapes::sphere(0.5, 8, 4)).expect("mesh");
+    assert_ne!(next, temporary);
+    assert_eq!(renderer.mesh_counts(temporary), None);
+}
+
+/// How many live textures have `min` as their minification filter.
+fn textures_filtered(gl: &glow::Context, min: u32) -> usize {
+    (1..NAMES)
+        .filter_map(std::num::NonZeroU32::new)
+        .map(glow::NativeTexture)
+        // SAFETY: queries of live textures of this context, bound to query them.
+        .filter(|&t| unsafe {
+            gl.is_texture(t) && {
+                gl.bind_texture(glow::TEXTURE_2D, Some(t));
+                gl.get_tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_MIN_FILTER) == min as i32
+            }
+        })
+        .count()
+}
+
+#[test]
+fn the_frame_s_texture_filter_reaches_the_textures_but_not_the_heightmap() {
+    let ctx = context();
+    let gl = &ctx.gl;
+    let mut renderer =
+        Renderer::new(std::sync::Arc::clone(gl), ShaderLibrary::embedded()).expect("starts");
+    let sphere = renderer
+        .add_mesh(&shapes::sphere(1.0, 16, 8))
+        .expect("mesh");
+    let colour = renderer.add_texture(&checker()).expect("texture");
+    let heightmap = renderer.add_heightmap(&checker()).expect("heightmap");
+    let linear = textures_filtered(gl, glow::LINEAR);
+    for (filter, min) in [
+        (TextureFilter::Nearest, glow::NEAREST),
+        (TextureFilter::Mipmapped, glow::LINEAR_MIPMAP_LINEAR),
+    ] {
+        let config = RenderConfig {
+            texture_filter: filter,
+            ..RenderConfig::default()
+        };
+        draw(
+            &mut renderer,
+            &frame(&[sphere], Some(colour), Some(heightmap), config),
+        );
+        assert_eq!(renderer.texture_filter(), filter);
+        assert_eq!(
+            textures_filtered(gl, min),
+            1,
+            "{filter:?}: the colour texture"
+        );
+        assert_eq!(
+            textures_filtered(gl, glow::LINEAR),
+            linear - 1,
+            "{filter:?}: the heightmap and the fallbacks stay bilinear"
+        );
+    }
+    // A texture added now takes the last frame's filter.
+    renderer.add_texture(&checker()).expect("texture");
+    assert_eq!(textures_filtered(gl, glow::LINEAR_MIPMAP_LINEAR), 2);
+}

@@ -1,0 +1,23 @@
+#version 450 core
+// The depth pass of a mesh whose dark texels are discarded: it samples
+// the colour texture, discards the dark texels and writes depth only
+// (colour writes are off). main.frag then shades, without discarding,
+// the fragments whose depth equals the stored one, so each visible pixel
+// is shaded once.
+
+#include "lighting.glsl"
+#include "texels.glsl"
+
+in Attribs {
+#include "attribs.glsl"
+} AttribsIn;
+
+void main()
+{
+    if (ITEXCOUL != 0)
+    {
+        vec4 texelCoul = texture(laTextureCoul, glisser(AttribsIn.texCoord));
+        if (JETER_FONCES && estFonce(texelCoul))
+            discard;
+    }
+}
