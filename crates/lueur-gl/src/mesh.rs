@@ -1,7 +1,8 @@
 //! Meshes on the GPU: one interleaved vertex buffer, one index buffer and
 //! a VAO whose attribute locations follow the course (0 position,
-//! 2 normal, 8 texture coordinates, 9 tangent). A mesh frees its GL
-//! objects when dropped.
+//! 2 normal, 8 texture coordinates, 9 tangent); and unindexed float
+//! vertices for the overlay's lines and the terrain's patches. Both free
+//! their GL objects when dropped.
 
 use std::sync::Arc;
 
@@ -138,6 +139,67 @@ impl Drop for GpuMesh {
             self.gl.delete_vertex_array(self.vao);
             self.gl.delete_buffer(self.vbo);
             self.gl.delete_buffer(self.ebo);
+        }
+    }
+}
+
+/// Unindexed vertices of interleaved floats in one buffer, and the vertex
+/// array that reads them. Dropping them frees both.
+#[derive(Debug)]
+pub(crate) struct FloatVertices {
+    gl: Arc<glow::Context>,
+    /// The vertex array.
+    pub vao: glow::VertexArray,
+    vbo: glow::Buffer,
+}
+
+impl FloatVertices {
+    /// An empty buffer whose vertices are `stride` bytes apart, each
+    /// attribute `(location, floats, byte offset)` of `attribs`.
+    pub(crate) fn new(
+        gl: &Arc<glow::Context>,
+        stride: usize,
+        attribs: &[(u32, i32, i32)],
+    ) -> Result<Self, String> {
+        // SAFETY: vertex array and buffer creation on the current context;
+        // the caller's attributes lie inside one vertex.
+        unsafe {
+            let vao = gl.create_vertex_array()?;
+            let vbo = gl.create_buffer()?;
+            gl.bind_vertex_array(Some(vao));
+            gl.bind_buffer(glow::ARRAY_BUFFER, Some(vbo));
+            for &(loc, size, offset) in attribs {
+                gl.enable_vertex_attrib_array(loc);
+                gl.vertex_attrib_pointer_f32(loc, size, glow::FLOAT, false, stride as i32, offset);
+            }
+            gl.bind_vertex_array(None);
+            Ok(Self {
+                gl: Arc::clone(gl),
+                vao,
+                vbo,
+            })
+        }
+    }
+
+    /// Replaces the buffer's contents with `data` (`glow::STATIC_DRAW`,
+    /// `glow::STREAM_DRAW`: how often it changes).
+    pub(crate) fn fill(&self, data: &[u8], usage: u32) {
+        // SAFETY: uploads a slice of the size passed.
+        unsafe {
+            self.gl.bind_buffer(glow::ARRAY_BUFFER, Some(self.vbo));
+            self.gl
+                .buffer_data_u8_slice(glow::ARRAY_BUFFER, data, usage);
+        }
+    }
+}
+
+impl Drop for FloatVertices {
+    fn drop(&mut self) {
+        // SAFETY: the objects belong to this context and nothing uses them
+        // after this value is gone.
+        unsafe {
+            self.gl.delete_vertex_array(self.vao);
+            self.gl.delete_buffer(self.vbo);
         }
     }
 }

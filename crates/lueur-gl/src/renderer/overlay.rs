@@ -9,53 +9,27 @@ use lueur_core::extract::{FrameData, LineVertex};
 
 use super::program::ProgramKey;
 use super::{Renderer, set_camera};
-use crate::mesh::{GpuMesh, location};
+use crate::mesh::{FloatVertices, GpuMesh, location};
 
 /// Radius of a light's marker, in world units.
 const MARKER_RADIUS: f32 = 0.3;
 
-/// The overlay's buffers. Dropping them frees them.
+/// The overlay's vertices. Dropping them frees them.
 pub(crate) struct Overlay {
-    gl: Arc<glow::Context>,
-    lines_vao: glow::VertexArray,
-    lines_vbo: glow::Buffer,
+    lines: FloatVertices,
     marker: GpuMesh,
 }
 
 impl Overlay {
     pub(crate) fn new(gl: &Arc<glow::Context>) -> Result<Self, String> {
-        let marker = GpuMesh::upload(gl, &lueur_mesh::shapes::sphere(1.0, 12, 8))?;
-        let stride = std::mem::size_of::<LineVertex>() as i32;
-        // SAFETY: vertex array and buffer creation on the current context;
-        // the attributes lie inside `LineVertex`.
-        unsafe {
-            let lines_vao = gl.create_vertex_array()?;
-            let lines_vbo = gl.create_buffer()?;
-            gl.bind_vertex_array(Some(lines_vao));
-            gl.bind_buffer(glow::ARRAY_BUFFER, Some(lines_vbo));
-            gl.enable_vertex_attrib_array(location::POSITION);
-            gl.vertex_attrib_pointer_f32(location::POSITION, 3, glow::FLOAT, false, stride, 0);
-            gl.enable_vertex_attrib_array(location::COLOR);
-            gl.vertex_attrib_pointer_f32(location::COLOR, 4, glow::FLOAT, false, stride, 12);
-            gl.bind_vertex_array(None);
-            Ok(Self {
-                gl: Arc::clone(gl),
-                lines_vao,
-                lines_vbo,
-                marker,
-            })
-        }
-    }
-}
-
-impl Drop for Overlay {
-    fn drop(&mut self) {
-        // SAFETY: the objects belong to this context and nothing uses them
-        // after the renderer is gone.
-        unsafe {
-            self.gl.delete_vertex_array(self.lines_vao);
-            self.gl.delete_buffer(self.lines_vbo);
-        }
+        Ok(Self {
+            lines: FloatVertices::new(
+                gl,
+                std::mem::size_of::<LineVertex>(),
+                &[(location::POSITION, 3, 0), (location::COLOR, 4, 12)],
+            )?,
+            marker: GpuMesh::upload(gl, &lueur_mesh::shapes::sphere(1.0, 12, 8))?,
+        })
     }
 }
 
@@ -80,13 +54,9 @@ impl Renderer {
                 &Mat4::IDENTITY.to_cols_array(),
             );
             if !frame.lines.is_empty() {
-                gl.bind_vertex_array(Some(o.lines_vao));
-                gl.bind_buffer(glow::ARRAY_BUFFER, Some(o.lines_vbo));
-                gl.buffer_data_u8_slice(
-                    glow::ARRAY_BUFFER,
-                    bytemuck::cast_slice(&frame.lines),
-                    glow::STREAM_DRAW,
-                );
+                o.lines
+                    .fill(bytemuck::cast_slice(&frame.lines), glow::STREAM_DRAW);
+                gl.bind_vertex_array(Some(o.lines.vao));
                 gl.draw_arrays(glow::LINES, 0, frame.lines.len() as i32);
             }
             for m in &frame.light_markers {

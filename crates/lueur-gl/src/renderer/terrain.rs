@@ -11,7 +11,7 @@ use super::blocks::BlockLayout;
 use super::capture::Feedback;
 use super::program::ProgramKey;
 use super::{Renderer, set_camera};
-use crate::mesh::location;
+use crate::mesh::{FloatVertices, location};
 
 /// Floats per patch corner: position xyz, then texture coordinates st.
 const CORNER_FLOATS: usize = 5;
@@ -20,37 +20,23 @@ const CORNER_FLOATS: usize = 5;
 const MAX_PATCHES: u32 = 64;
 
 /// The patch corners, rebuilt when the terrain's size or grid changes.
-/// Dropping them frees the buffer and its vertex array.
+/// Dropping them frees them.
 pub(crate) struct TerrainPatches {
-    gl: Arc<glow::Context>,
-    vao: glow::VertexArray,
-    vbo: glow::Buffer,
-    /// Half side and patches per side of the corners in `vbo`.
+    corners: FloatVertices,
+    /// Half side and patches per side of the corners held.
     built: Option<(f32, u32)>,
 }
 
 impl TerrainPatches {
     pub(crate) fn new(gl: &Arc<glow::Context>) -> Result<Self, String> {
-        let stride = (CORNER_FLOATS * 4) as i32;
-        // SAFETY: vertex array and buffer creation on the current context;
-        // the attributes lie inside one corner.
-        unsafe {
-            let vao = gl.create_vertex_array()?;
-            let vbo = gl.create_buffer()?;
-            gl.bind_vertex_array(Some(vao));
-            gl.bind_buffer(glow::ARRAY_BUFFER, Some(vbo));
-            gl.enable_vertex_attrib_array(location::POSITION);
-            gl.vertex_attrib_pointer_f32(location::POSITION, 3, glow::FLOAT, false, stride, 0);
-            gl.enable_vertex_attrib_array(location::TEXCOORD);
-            gl.vertex_attrib_pointer_f32(location::TEXCOORD, 2, glow::FLOAT, false, stride, 12);
-            gl.bind_vertex_array(None);
-            Ok(Self {
-                gl: Arc::clone(gl),
-                vao,
-                vbo,
-                built: None,
-            })
-        }
+        Ok(Self {
+            corners: FloatVertices::new(
+                gl,
+                CORNER_FLOATS * 4,
+                &[(location::POSITION, 3, 0), (location::TEXCOORD, 2, 12)],
+            )?,
+            built: None,
+        })
     }
 
     /// The patches per side drawn for a terrain asking for `patches`.
@@ -85,28 +71,10 @@ impl TerrainPatches {
                 }
             }
         }
-        // SAFETY: uploads a slice of the size passed.
-        unsafe {
-            self.gl.bind_buffer(glow::ARRAY_BUFFER, Some(self.vbo));
-            self.gl.buffer_data_u8_slice(
-                glow::ARRAY_BUFFER,
-                bytemuck::cast_slice(&data),
-                glow::STATIC_DRAW,
-            );
-        }
+        self.corners
+            .fill(bytemuck::cast_slice(&data), glow::STATIC_DRAW);
         self.built = Some((half_size, patches));
         corners
-    }
-}
-
-impl Drop for TerrainPatches {
-    fn drop(&mut self) {
-        // SAFETY: the objects belong to this context and nothing uses them
-        // after the renderer is gone.
-        unsafe {
-            self.gl.delete_vertex_array(self.vao);
-            self.gl.delete_buffer(self.vbo);
-        }
     }
 }
 
@@ -157,7 +125,7 @@ impl Renderer {
                 glow::TEXTURE_2D,
                 Some(self.store.texture_or(t.color_texture, &self.store.white)),
             );
-            gl.bind_vertex_array(Some(self.patches.vao));
+            gl.bind_vertex_array(Some(self.patches.corners.vao));
             gl.patch_parameter_i32(glow::PATCH_VERTICES, 4);
             match feedback {
                 Some(f) => f.capture(gl, glow::TRIANGLES, || {
