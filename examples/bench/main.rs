@@ -48,7 +48,8 @@ use anyhow::{Context as _, bail};
 use clap::Parser;
 use indicatif::{ProgressBar, ProgressStyle};
 use lueur::app::{App, AppOptions};
-use lueur_gl::{DevicePreference, ShaderMode};
+use lueur_core::ShaderMode;
+use lueur_gl::{DevicePreference, shader_mode_for_driver};
 
 use context::Bench;
 use plan::Plan;
@@ -163,7 +164,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         rows: &b.rows,
         notes: &b.notes,
         quick: cli.quick,
-        specialised_default: ShaderMode::for_driver(&b.ctx.driver) == ShaderMode::Specialized,
+        specialised_default: shader_mode_for_driver(&b.ctx.driver) == ShaderMode::Specialized,
     };
     let md = summary.markdown();
     let written = [

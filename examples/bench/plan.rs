@@ -2,8 +2,8 @@
 //! each section, short or full.
 
 use lueur::assets::MeshDetail;
+use lueur_core::settings::TextureFilter;
 use lueur_core::settings::{ModelKind, NormalTexture};
-use lueur_gl::TextureFilter;
 
 use crate::Cli;
 use crate::measure::Runs;

@@ -6,9 +6,9 @@ use std::path::PathBuf;
 use anyhow::bail;
 use clap::builder::PossibleValuesParser;
 use clap::{Parser, ValueEnum};
+use lueur_core::ShaderMode;
 use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE};
 use lueur_core::systems::is_mode_command;
-use lueur_gl::ShaderMode;
 
 use crate::app::{AppOptions, SceneSource};
 

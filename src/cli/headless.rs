@@ -6,8 +6,8 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 
+use lueur_gl::DevicePreference;
 use lueur_gl::{Offscreen, OffscreenSpec, Target};
-use lueur_platform::DevicePreference;
 
 use super::args::Cli;
 use super::print_messages;
@@ -26,7 +26,7 @@ pub(crate) fn run_headless(
     } else {
         DevicePreference::Hardware
     };
-    let ctx = lueur_platform::create_headless(pref)?;
+    let ctx = lueur_gl::create_headless(pref)?;
     let mut app = App::new(Arc::clone(&ctx.gl), options)?;
     let (w, h) = cli.size;
     app.set_viewport(w, h);

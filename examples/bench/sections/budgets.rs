@@ -2,7 +2,9 @@
 //! textured ones owe to their textures.
 
 use lueur::app::App;
-use lueur_gl::{Offscreen, ShaderMode, TextureFilter};
+use lueur_core::ShaderMode;
+use lueur_core::settings::TextureFilter;
+use lueur_gl::{Offscreen, shader_mode_for_driver};
 
 use crate::context::{Bench, frame_triangles, model_entity, set_model_scale, set_state};
 use crate::measure::{self, max_steps, measure, read, target};
@@ -33,7 +35,7 @@ pub fn budgets(b: &mut Bench) -> anyhow::Result<()> {
     let t = target(&b.app, w, h, 0)?;
     let runs = b.plan.runs;
     for state in budget_states() {
-        b.app.renderer.mode = ShaderMode::Uniform;
+        b.app.shader_mode = ShaderMode::Uniform;
         set_state(&mut b.app, &state.keys)?;
         let cost = measure(&mut b.app, &t, runs);
         let uniform = read(&b.app, &t);
@@ -73,7 +75,7 @@ pub fn budgets(b: &mut Bench) -> anyhow::Result<()> {
         });
         b.tick(state.name);
 
-        b.app.renderer.mode = ShaderMode::Specialized;
+        b.app.shader_mode = ShaderMode::Specialized;
         set_state(&mut b.app, &state.keys)?;
         let cost = measure(&mut b.app, &t, runs);
         let steps = max_steps(&uniform, &read(&b.app, &t));
@@ -100,7 +102,7 @@ pub fn budgets(b: &mut Bench) -> anyhow::Result<()> {
     }
     // Everything after this runs in the renderer's default mode for this
     // driver, as the viewer does.
-    b.app.renderer.mode = ShaderMode::for_driver(&b.ctx.driver);
+    b.app.shader_mode = shader_mode_for_driver(&b.ctx.driver);
 
     // The floor under every state: clear, axes, light markers, no model.
     set_state(&mut b.app, "")?;
@@ -124,7 +126,7 @@ pub fn budgets(b: &mut Bench) -> anyhow::Result<()> {
 /// instead of trilinear filtering. Measurements to explain a miss, not
 /// candidate fixes.
 fn attribute_textures(b: &mut Bench, state: &BudgetState, t: &Offscreen) -> anyhow::Result<()> {
-    b.app.renderer.mode = ShaderMode::for_driver(&b.ctx.driver);
+    b.app.shader_mode = shader_mode_for_driver(&b.ctx.driver);
     let model = model_entity(&b.app)?;
     let cases = [
         (
@@ -140,7 +142,7 @@ fn attribute_textures(b: &mut Bench, state: &BudgetState, t: &Offscreen) -> anyh
     ];
     for (variant, discard, filter) in cases {
         set_state(&mut b.app, &state.keys)?;
-        b.app.renderer.set_texture_filter(filter);
+        b.app.res.settings.texture_filter = filter;
         let set = b
             .app
             .world
@@ -162,6 +164,6 @@ fn attribute_textures(b: &mut Bench, state: &BudgetState, t: &Offscreen) -> anyh
         .query_one_mut::<&mut lueur_core::TextureSet>(model)
         .map_err(|e| anyhow::anyhow!("the TP model's textures: {e}"))?;
     set.discard_dark = true;
-    b.app.renderer.set_texture_filter(TextureFilter::default());
+    b.app.res.settings.texture_filter = TextureFilter::default();
     Ok(())
 }

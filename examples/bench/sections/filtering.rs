@@ -1,6 +1,6 @@
 //! Texture filtering against a supersampled ground truth.
 
-use lueur_gl::TextureFilter;
+use lueur_core::settings::TextureFilter;
 
 use crate::context::{Bench, set_model_scale, set_state};
 use crate::measure::{compare, measure, read, supersampled, target};
@@ -15,15 +15,14 @@ pub fn filtering(b: &mut Bench) -> anyhow::Result<()> {
     let (w, h) = SIZE;
     let t = target(&b.app, w, h, 0)?;
     for (scene, keys, scale) in b.plan.filter_scenes.clone() {
-        b.app.renderer.set_texture_filter(TextureFilter::default());
         set_state(&mut b.app, keys)?;
         set_model_scale(&mut b.app, scale)?;
         let truth = supersampled(&mut b.app, w, h, SUPERSAMPLING)?;
         let mask = truth.footprint();
         b.tick(&format!("{scene} ground truth"));
         for &filter in TextureFilter::ALL {
-            b.app.renderer.set_texture_filter(filter);
             set_state(&mut b.app, keys)?;
+            b.app.res.settings.texture_filter = filter;
             let cost = measure(&mut b.app, &t, b.plan.runs);
             let error = compare(&read(&b.app, &t), &truth.picture.rgb, &mask);
             b.rows.push(Row {
@@ -38,7 +37,7 @@ pub fn filtering(b: &mut Bench) -> anyhow::Result<()> {
             b.tick(&format!("{scene} {}", filter.label()));
         }
     }
-    b.app.renderer.set_texture_filter(TextureFilter::default());
+    b.app.res.settings.texture_filter = TextureFilter::default();
     set_model_scale(&mut b.app, lueur_core::scene::MODEL_SCALE)?;
     t.delete(&b.gl());
     Ok(())
