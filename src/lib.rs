@@ -5,13 +5,15 @@
 //!
 //! This crate glues the parts: [`app::App`] owns the ECS world, its
 //! resources and the renderer, [`cli`] is the viewer's command line
-//! with its window and headless front doors, and [`stats`] the frame-time
-//! statistics the viewer prints and the bench reads back.
+//! with its window and headless front doors, [`stats`] the frame-time
+//! statistics the viewer prints and the bench reads back, and [`picture`]
+//! the picture comparison the tests and the bench measure pictures with.
 
 pub mod app;
 pub mod assets;
 pub mod cli;
 pub mod hud;
+pub mod picture;
 pub mod scene_load;
 pub mod stats;
 pub mod watch;
