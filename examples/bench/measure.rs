@@ -3,7 +3,8 @@
 //! upload, draw, MSAA resolve, `glFinish`) after a warm-up, with the CPU
 //! parts timed separately; error is measured in linear RGB (lueur lights
 //! the stored values directly, so the framebuffer holds linear values)
-//! against a ground truth rendered with 4×4 supersampling.
+//! by `lueur::picture`, against a ground truth rendered with 4×4
+//! supersampling.
 
 use std::sync::Arc;
 use std::time::Instant;
@@ -11,6 +12,7 @@ use std::time::Instant;
 use anyhow::Context as _;
 use glam::{Mat4, Vec3};
 use lueur::App;
+use lueur::picture::{Expected, Picture};
 use lueur::stats::FrameStats;
 use lueur_gl::{Aov, ColorFormat, Offscreen, OffscreenSpec, Target};
 
@@ -54,17 +56,6 @@ pub struct Cost {
     pub uniform_writes: u32,
     /// Bytes those writes carried.
     pub uniform_bytes: usize,
-}
-
-/// A picture read back from a target: linear RGB, top row first.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Picture {
-    /// Width in pixels.
-    pub width: u32,
-    /// Height in pixels.
-    pub height: u32,
-    /// One RGB triple per pixel.
-    pub rgb: Vec<[f32; 3]>,
 }
 
 /// An offscreen target of the app's size.
@@ -149,30 +140,27 @@ pub fn frame(app: &mut App, target: &Offscreen) {
 }
 
 /// The last frame drawn into `target`, in linear RGB.
-pub fn read(app: &App, target: &Offscreen) -> Picture {
+pub fn read(app: &App, target: &Offscreen) -> anyhow::Result<Picture> {
     let px = target.read_rgba8(app.renderer.gl());
-    Picture {
-        width: target.spec.width,
-        height: target.spec.height,
-        rgb: px
-            .chunks_exact(4)
-            .map(|c| [c[0], c[1], c[2]].map(|v| f32::from(v) / 255.0))
-            .collect(),
-    }
+    Ok(Picture::from_rgba8(
+        target.spec.width,
+        target.spec.height,
+        &px,
+    )?)
 }
 
 /// Renders the app's current state once into a float target and reads it
 /// back (no 8-bit rounding), for searches that compare pictures.
-pub fn render_float(app: &mut App, target: &Offscreen) -> Picture {
+pub fn render_float(app: &mut App, target: &Offscreen) -> anyhow::Result<Picture> {
     app.set_viewport(target.spec.width, target.spec.height);
     app.step(0.0);
     app.render(Target::Offscreen(target));
     let px = target.read_color_f32(app.renderer.gl());
-    Picture {
-        width: target.spec.width,
-        height: target.spec.height,
-        rgb: px.iter().map(|p| [p[0], p[1], p[2]]).collect(),
-    }
+    Ok(Picture::from_rgba_f32(
+        target.spec.width,
+        target.spec.height,
+        &px,
+    )?)
 }
 
 /// A float target of this size, for [`render_float`] and the ground truth.
@@ -212,7 +200,7 @@ impl GroundTruth {
     /// Pixels entirely inside the scene's objects and off their occlusion
     /// edges: shading knobs are compared there, so edge aliasing (the same
     /// for every variant) does not swamp the shading error.
-    pub fn interior(&self) -> Vec<bool> {
+    pub fn interior_mask(&self) -> Vec<bool> {
         self.coverage
             .iter()
             .zip(&self.edge)
@@ -220,10 +208,16 @@ impl GroundTruth {
             .collect()
     }
 
-    /// Pixels the objects touch at all: edge antialiasing and texture
-    /// holes are compared there.
-    pub fn footprint(&self) -> Vec<bool> {
-        self.coverage.iter().map(|&c| c > 0).collect()
+    /// The picture at the [`GroundTruth::interior_mask`] pixels.
+    pub fn interior(&self) -> anyhow::Result<Expected> {
+        Ok(Expected::masked(&self.picture, &self.interior_mask())?)
+    }
+
+    /// The picture at the pixels the objects touch at all: edge
+    /// antialiasing and texture holes are compared there.
+    pub fn footprint(&self) -> anyhow::Result<Expected> {
+        let mask: Vec<bool> = self.coverage.iter().map(|&c| c > 0).collect();
+        Ok(Expected::masked(&self.picture, &mask)?)
     }
 }
 
@@ -314,72 +308,13 @@ pub fn supersampled(
             hi > lo && hi - lo > EDGE_SLOPE * pixel
         })
         .collect();
+    let rgb = sum.iter().map(|s| s.map(|v| (v / n) as f32)).collect();
     Ok(GroundTruth {
-        picture: Picture {
-            width,
-            height,
-            rgb: sum.iter().map(|s| s.map(|v| (v / n) as f32)).collect(),
-        },
+        picture: Picture::new(width, height, rgb)?,
         coverage,
         samples: (f * f) as u16,
         edge,
     })
-}
-
-/// Error of a picture against a reference, in linear RGB, over the
-/// pixels of a mask. Each of R, G, B of each pixel is one sample.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct ErrorStats {
-    /// Root of the mean squared channel error.
-    pub rmse: f64,
-    /// 99th percentile of the absolute channel error.
-    pub p99: f64,
-    /// Largest absolute channel error.
-    pub max: f64,
-    /// Pixels compared.
-    pub pixels: usize,
-}
-
-/// The statistics of a list of absolute errors.
-pub fn error_of(mut errors: Vec<f32>, pixels: usize) -> ErrorStats {
-    if errors.is_empty() {
-        return ErrorStats::default();
-    }
-    let sq: f64 = errors.iter().map(|&e| f64::from(e) * f64::from(e)).sum();
-    let rmse = (sq / errors.len() as f64).sqrt();
-    let k = ((errors.len() - 1) as f64 * 0.99).round() as usize;
-    let (_, p99, _) = errors.select_nth_unstable_by(k, f32::total_cmp);
-    let p99 = f64::from(*p99);
-    let max = errors.iter().copied().fold(0.0f32, f32::max);
-    ErrorStats {
-        rmse,
-        p99,
-        max: f64::from(max),
-        pixels,
-    }
-}
-
-/// Compares `picture` with `reference` wherever `mask` is true.
-pub fn compare(picture: &Picture, reference: &[[f32; 3]], mask: &[bool]) -> ErrorStats {
-    let mut errors = Vec::new();
-    let mut pixels = 0;
-    for ((p, r), &m) in picture.rgb.iter().zip(reference).zip(mask) {
-        if m {
-            pixels += 1;
-            errors.extend((0..3).map(|c| (p[c] - r[c]).abs()));
-        }
-    }
-    error_of(errors, pixels)
-}
-
-/// Largest channel difference between two pictures, in 8-bit steps.
-pub fn max_steps(a: &Picture, b: &Picture) -> f64 {
-    a.rgb
-        .iter()
-        .zip(&b.rgb)
-        .flat_map(|(x, y)| (0..3).map(move |c| (x[c] - y[c]).abs()))
-        .fold(0.0f32, f32::max) as f64
-        * 255.0
 }
 
 #[cfg(test)]
@@ -395,12 +330,5 @@ mod tests {
         assert!((corner.x + 1.0).abs() < 1e-6 && (corner.y - 1.0).abs() < 1e-6);
         let far = m * glam::Vec4::new(0.0, 0.5, 0.0, 1.0);
         assert!((far.x - 1.0).abs() < 1e-6 && (far.y + 1.0).abs() < 1e-6);
-    }
-
-    #[test]
-    fn error_statistics() {
-        let e = error_of(vec![0.0, 0.0, 0.3, 0.4], 1);
-        assert!((e.rmse - 0.25).abs() < 1e-6);
-        assert!((e.max - 0.4).abs() < 1e-6);
     }
 }

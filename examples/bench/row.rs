@@ -3,7 +3,9 @@
 
 use lueur::stats::FrameStats;
 
-use crate::measure::{Cost, ErrorStats};
+use lueur::picture::Comparison;
+
+use crate::measure::Cost;
 use crate::profile::Profile;
 
 /// The part of the bench a row belongs to.
@@ -83,7 +85,7 @@ pub struct Row {
     /// The budget, ms.
     pub budget_ms: Option<f64>,
     /// Error against the ground truth.
-    pub error: Option<ErrorStats>,
+    pub error: Option<Comparison>,
     /// The ground truth and the unit of the error.
     pub truth: String,
     /// Triangles drawn or generated.
@@ -115,6 +117,6 @@ impl Row {
 
     /// RMSE (NaN when not measured).
     pub fn rmse(&self) -> f64 {
-        self.error.map_or(f64::NAN, |e| e.rmse)
+        self.error.map_or(f64::NAN, |e| e.error.rmse)
     }
 }

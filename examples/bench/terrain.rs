@@ -10,7 +10,7 @@ use glam::{Vec2, Vec3};
 use lueur_gl::TerrainVertex;
 use lueur_mesh::TextureData;
 
-use crate::measure::{ErrorStats, error_of};
+use lueur::picture::ErrorStats;
 
 /// Where the terrain lies and how it is seen.
 #[derive(Clone, Copy, Debug)]
@@ -32,6 +32,8 @@ pub struct TerrainView {
 pub struct HeightError {
     /// In world units.
     pub world: ErrorStats,
+    /// Grid samples a captured triangle covered.
+    pub samples: usize,
     /// 99th percentile of the error projected to pixels.
     pub p99_px: f64,
     /// Grid samples no captured triangle covered (should be 0).
@@ -101,11 +103,10 @@ pub fn height_error(
         errors.push(e);
         pixels.push(e * view.viewport_height as f32 / (2.0 * d * tan));
     }
-    let covered = errors.len();
-    let px = error_of(pixels, covered);
     HeightError {
-        world: error_of(errors, covered),
-        p99_px: px.p99,
+        samples: errors.len(),
+        world: ErrorStats::of(errors),
+        p99_px: ErrorStats::of(pixels).p99,
         uncovered,
     }
 }

@@ -4,6 +4,7 @@
 //! Direct3D; and no NaN or garbage at the extremes of the parameters.
 
 use glam::{Quat, Vec3, Vec4};
+use lueur::picture::compare;
 use lueur_core::settings::{
     BumpMode, Illumination, ModelKind, NormalTexture, Projection, Specular, SpotStyle,
 };
@@ -84,7 +85,7 @@ fn every_normal_map_with_every_light_kind_matches_the_cpu_reference() {
                     .filter(|&i| frame.texel_normal[i][3] > 0.5)
                     .count();
                 assert_eq!(
-                    sampled, c.compared,
+                    sampled, c.pixels,
                     "{name}: the normal map was not sampled everywhere"
                 );
             }
@@ -113,18 +114,11 @@ fn tangent_space_bump_matches_its_reference_and_differs_from_the_simplification(
         let tangent = bump_reference(&frame, &l, BumpMode::TangentSpace);
         assert_matches(&name, SIZE, &frame.color, &tangent, 3_000);
         let simplified = bump_reference(&frame, &l, BumpMode::Simplified);
-        let c = compare(
-            &format!("{name}-vs-simplified"),
-            SIZE,
-            SIZE,
-            &frame.color,
-            &simplified,
-            TWO_STEPS,
-            1.0,
-        );
+        let (actual, expected) = pictures(SIZE, &frame.color, &simplified);
+        let c = compare(&actual, &expected, TWO_STEPS).expect("one size");
         assert!(
-            c.bad as f64 > 0.05 * c.compared as f64,
-            "{name}: the two bump modes look the same: {c:?}"
+            c.beyond_fraction() > 0.05,
+            "{name}: the two bump modes look the same: {c}"
         );
     }
 }

@@ -4,6 +4,7 @@
 //! (which catches a wrong or stale normal matrix).
 
 use glam::{Quat, Vec3};
+use lueur::picture::compare;
 use lueur_core::settings::{Illumination, ModelKind, Specular};
 use lueur_core::{Light, Selected, Transform};
 use lueur_gl::ColorFormat;
@@ -49,18 +50,11 @@ fn the_reference_comparison_catches_a_swapped_specular_model() {
     let mut wrong = lighting(&app, 0);
     wrong.blinn = false;
     let reference = phong_reference(&frame, &wrong);
-    let c = compare(
-        "swapped-specular",
-        SIZE,
-        SIZE,
-        &frame.color,
-        &reference,
-        TWO_STEPS,
-        1.0,
-    );
+    let (actual, expected) = pictures(SIZE, &frame.color, &reference);
+    let c = compare(&actual, &expected, TWO_STEPS).expect("one size");
     assert!(
-        c.bad as f64 > 0.02 * c.compared as f64,
-        "Blinn rendered, Phong expected, yet {c:?}"
+        c.beyond_fraction() > 0.02,
+        "Blinn rendered, Phong expected, yet {c}"
     );
 }
 

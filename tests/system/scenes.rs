@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use lueur::app::{App, AppOptions, SceneSource};
+use lueur::picture::{Expected, Picture, STEP, compare};
 use lueur_core::ShaderMode;
 
 use crate::support::*;
@@ -31,14 +32,6 @@ fn scene_app(ctx: &lueur_gl::Headless, source: SceneSource) -> App {
     App::new(Arc::clone(&ctx.gl), &options).expect("the scene loads")
 }
 
-fn drawn_fraction(px: &[u8]) -> f64 {
-    let n = px
-        .chunks_exact(4)
-        .filter(|p| p[..3].iter().any(|&c| c.abs_diff(51) > 3))
-        .count();
-    n as f64 / (px.len() / 4) as f64
-}
-
 #[test]
 fn every_example_scene_loads_and_renders_without_a_warning() {
     let ctx = context();
@@ -46,8 +39,7 @@ fn every_example_scene_loads_and_renders_without_a_warning() {
         let mut app = scene_app(&ctx, SceneSource::File(scene_path(name)));
         assert!(app.messages.is_empty(), "{name}: {:?}", app.messages);
         app.step(0.016);
-        let px = render_rgba8(&mut app, 160, 100);
-        let f = drawn_fraction(&px);
+        let f = drawn_fraction(&render_picture(&mut app, 160, 100));
         assert!(
             f > 0.1,
             "{name}: only {:.1} % of the picture is drawn",
@@ -106,13 +98,11 @@ fn a_scene_pays_only_for_what_it_declares() {
     );
 }
 
-/// The largest difference between two RGBA8 pictures, in 8-bit steps.
-fn largest_step(a: &[u8], b: &[u8]) -> u8 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| x.abs_diff(*y))
-        .max()
-        .unwrap_or(0)
+/// The largest channel difference between two pictures, in 8-bit steps.
+fn largest_step(a: &Picture, b: &Picture) -> f64 {
+    compare(a, &Expected::all(b), 0.0)
+        .expect("pictures of one size")
+        .max_steps()
 }
 
 #[test]
@@ -120,18 +110,18 @@ fn nine_in_the_gallery_hides_none_of_its_objects() {
     let ctx = context();
     let mut app = scene_app(&ctx, SceneSource::File(scene_path("gallery")));
     app.step(0.0);
-    let before = render_rgba8(&mut app, 200, 120);
+    let before = render_picture(&mut app, 200, 120);
     assert_eq!(app.frame.draws.len(), 9, "the gallery's nine objects");
     app.push_input(lueur_core::InputEvent::Command(
         lueur_core::Command::ToggleTessellation,
     ));
     app.step(0.0);
     assert!(app.res.settings.show_terrain);
-    let after = render_rgba8(&mut app, 200, 120);
+    let after = render_picture(&mut app, 200, 120);
     assert_eq!(app.frame.draws.len(), 9, "`9` hid an object of the gallery");
     assert_eq!(
         largest_step(&before, &after),
-        0,
+        0.0,
         "a scene without a terrain looks the same with `9`"
     );
 }
@@ -143,11 +133,15 @@ fn specialised_and_uniform_programs_draw_the_same_picture() {
         let mut app = scene_app(&ctx, SceneSource::File(scene_path(name)));
         app.step(0.0);
         app.shader_mode = ShaderMode::Specialized;
-        let special = render_rgba8(&mut app, 200, 120);
+        let special = render_picture(&mut app, 200, 120);
         app.shader_mode = ShaderMode::Uniform;
-        let uniform = render_rgba8(&mut app, 200, 120);
+        let uniform = render_picture(&mut app, 200, 120);
         let worst = largest_step(&special, &uniform);
-        assert!(worst <= 1, "{name}: the two programs differ by {worst}/255");
+        // 8-bit pictures differ by whole steps: under 1.5 is at most one.
+        assert!(
+            worst < 1.5,
+            "{name}: the two programs differ by {worst}/255"
+        );
         assert!(drawn_fraction(&special) > 0.1);
     }
     // And the TP, in both modes, through a few of its states.
@@ -158,12 +152,12 @@ fn specialised_and_uniform_programs_draw_the_same_picture() {
         }
         app.step(0.0);
         app.shader_mode = ShaderMode::Specialized;
-        let special = render_rgba8(&mut app, 160, 120);
+        let special = render_picture(&mut app, 160, 120);
         app.shader_mode = ShaderMode::Uniform;
-        let uniform = render_rgba8(&mut app, 160, 120);
+        let uniform = render_picture(&mut app, 160, 120);
         let worst = largest_step(&special, &uniform);
         assert!(
-            worst <= 1,
+            worst < 1.5,
             "TP `{keys}`: the two programs differ by {worst}/255"
         );
     }
@@ -175,19 +169,25 @@ fn the_split_view_shows_both_spot_styles_side_by_side() {
     let mut app = scene_app(&ctx, SceneSource::File(scene_path("spots")));
     app.step(0.0);
     let (w, h) = (320u32, 160u32);
-    let px = render_rgba8(&mut app, w, h);
-    let half = |x0: u32| -> Vec<u8> {
-        (0..h)
-            .flat_map(|y| (x0..x0 + w / 2).flat_map(move |x| [(y * w + x) as usize]))
-            .flat_map(|i| px[i * 4..i * 4 + 3].to_vec())
-            .collect()
+    let px = render_picture(&mut app, w, h);
+    let half = |x0: u32| -> Picture {
+        let rgb = px
+            .rgb()
+            .chunks_exact(w as usize)
+            .flat_map(|row| &row[x0 as usize..(x0 + w / 2) as usize])
+            .copied()
+            .collect();
+        Picture::new(w / 2, h, rgb).expect("half the picture")
     };
     let (left, right) = (half(0), half(w / 2));
-    assert!(drawn_fraction_rgb(&left) > 0.3 && drawn_fraction_rgb(&right) > 0.3);
-    // The Direct3D half spreads the same light wider: more lit pixels.
-    let lit = |v: &[u8]| {
-        v.chunks_exact(3)
-            .filter(|p| p.iter().map(|&c| c as u32).sum::<u32>() > 200)
+    assert!(drawn_fraction(&left) > 0.3 && drawn_fraction(&right) > 0.3);
+    // The Direct3D half spreads the same light wider: more lit pixels
+    // (channels summing to over 200 of 765 steps; half a step of slack
+    // for the float sum of whole steps).
+    let lit = |p: &Picture| {
+        p.rgb()
+            .iter()
+            .filter(|c| c.iter().sum::<f32>() > 200.5 * STEP)
             .count()
     };
     assert!(
@@ -196,14 +196,6 @@ fn the_split_view_shows_both_spot_styles_side_by_side() {
         lit(&right),
         lit(&left)
     );
-}
-
-fn drawn_fraction_rgb(px: &[u8]) -> f64 {
-    let n = px
-        .chunks_exact(3)
-        .filter(|p| p.iter().any(|&c| c.abs_diff(51) > 3))
-        .count();
-    n as f64 / (px.len() / 3) as f64
 }
 
 fn temp_dir(tag: &str) -> PathBuf {
@@ -362,7 +354,6 @@ fn a_model_of_a_million_triangles_loads_with_a_progress_message() {
         app.messages
     );
     app.step(0.0);
-    let px = render_rgba8(&mut app, 96, 96);
-    assert!(drawn_fraction(&px) > 0.1);
+    assert!(drawn_fraction(&render_picture(&mut app, 96, 96)) > 0.1);
     let _ = std::fs::remove_dir_all(dir);
 }

@@ -1,13 +1,16 @@
 //! Shared machinery of the system tests: a headless context per test,
 //! the TP app, renders into AOV targets, the CPU reference for a frame's
-//! uniform blocks, and image comparison that writes `actual`/`expected`/
-//! `diff` PNGs under `target/test-output/` when it fails.
+//! uniform blocks, and the assertions over `lueur::picture` comparisons
+//! that write `actual`/`expected`/`diff` PNGs under `target/test-output/`
+//! when they fail.
 
 use std::path::PathBuf;
 use std::sync::Arc;
 
 use glam::{Mat3, Mat4, Vec3, Vec4};
 use lueur::app::{App, AppOptions};
+use lueur::picture::{self, Comparison, Expected, Limits, Picture};
+use lueur_core::extract::CLEAR_COLOR;
 use lueur_gl::{
     Aov, ColorFormat, DevicePreference, Headless, Offscreen, OffscreenSpec, Target, create_headless,
 };
@@ -97,132 +100,75 @@ pub fn render_rgba8(app: &mut App, width: u32, height: u32) -> Vec<u8> {
     px
 }
 
+/// [`render_rgba8`] as a picture.
+pub fn render_picture(app: &mut App, width: u32, height: u32) -> Picture {
+    Picture::from_rgba8(width, height, &render_rgba8(app, width, height)).expect("a whole frame")
+}
+
 /// The CPU reference of draw `draw`'s lighting, read from the frame's
 /// uniform blocks as the shaders read them.
 pub fn lighting(app: &App, draw: usize) -> Lighting {
     Lighting::from_frame(&app.frame, app.frame.draws[draw].slot as usize)
 }
 
-/// Result of a per-pixel comparison.
-#[derive(Debug)]
-pub struct Comparison {
-    /// Pixels compared.
-    pub compared: usize,
-    /// Pixels above the tolerance.
-    pub bad: usize,
-    /// Largest error of any channel.
-    pub max_error: f32,
-}
-
-impl Comparison {
-    /// Fraction of compared pixels within the tolerance.
-    pub fn good_fraction(&self) -> f64 {
-        if self.compared == 0 {
-            0.0
-        } else {
-            1.0 - self.bad as f64 / self.compared as f64
-        }
-    }
-}
-
 /// Folder for failure images.
 pub fn output_dir() -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("target")
-        .join("test-output");
-    let _ = std::fs::create_dir_all(&dir);
-    dir
+        .join("test-output")
 }
 
-fn to_png(px: &[[f32; 4]], width: u32, height: u32) -> Vec<u8> {
-    px.iter()
-        .flat_map(|p| {
-            let c = |v: f32| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
-            [c(p[0]), c(p[1]), c(p[2]), 255]
-        })
-        .take((width * height * 4) as usize)
-        .collect()
-}
-
-/// Writes `name-actual.png`, `name-expected.png` and `name-diff.png`
-/// (the error ×10) under `target/test-output/`.
-pub fn write_failure(
-    name: &str,
-    width: u32,
-    height: u32,
-    actual: &[[f32; 4]],
-    expected: &[Option<[f32; 4]>],
-) {
-    let dir = output_dir();
-    let exp: Vec<[f32; 4]> = expected
-        .iter()
-        .map(|e| e.unwrap_or([1.0, 0.0, 1.0, 1.0]))
-        .collect();
-    let diff: Vec<[f32; 4]> = actual
-        .iter()
-        .zip(expected)
-        .map(|(a, e)| match e {
-            Some(e) => std::array::from_fn(|i| {
-                if i == 3 {
-                    1.0
-                } else {
-                    (a[i] - e[i]).abs() * 10.0
-                }
-            }),
-            None => [0.0, 0.0, 0.0, 1.0],
-        })
-        .collect();
-    for (suffix, img) in [
-        ("actual", actual),
-        ("expected", &exp[..]),
-        ("diff", &diff[..]),
-    ] {
-        let path = dir.join(format!("{name}-{suffix}.png"));
-        let _ = image::save_buffer(
-            &path,
-            &to_png(img, width, height),
-            width,
-            height,
-            image::ColorType::Rgba8,
-        );
+/// Writes `name`'s actual, expected and difference pictures under
+/// `target/test-output/` and says where, for a failure message.
+pub fn write_failure(name: &str, actual: &Picture, expected: &Expected) -> String {
+    match picture::write_pngs(&output_dir(), name, actual, expected) {
+        Ok(w) => format!(
+            "pictures in {}, {}, {}",
+            w.actual.display(),
+            w.expected.display(),
+            w.diff.display()
+        ),
+        Err(e) => format!("no failure pictures: {e}"),
     }
 }
 
-/// Compares the RGB of `actual` with `expected` wherever `expected` is
-/// `Some`, writing the failure images when more than `max_bad_fraction`
-/// of the pixels differ by more than `tolerance`.
-pub fn compare(
+/// Compares `actual` with `expected` and asserts the comparison is within
+/// `limits`, writing the failure pictures when it is not.
+pub fn assert_picture(
     name: &str,
-    width: u32,
-    height: u32,
-    actual: &[[f32; 4]],
-    expected: &[Option<[f32; 4]>],
-    tolerance: f32,
-    max_bad_fraction: f64,
+    actual: &Picture,
+    expected: &Expected,
+    limits: &Limits,
 ) -> Comparison {
-    let mut c = Comparison {
-        compared: 0,
-        bad: 0,
-        max_error: 0.0,
-    };
-    for (a, e) in actual.iter().zip(expected) {
-        let Some(e) = e else { continue };
-        c.compared += 1;
-        let err = (0..3).map(|i| (a[i] - e[i]).abs()).fold(0.0, f32::max);
-        c.max_error = c.max_error.max(err);
-        if err > tolerance {
-            c.bad += 1;
-        }
-    }
-    if c.compared == 0 || (c.bad as f64) > max_bad_fraction * c.compared as f64 {
-        write_failure(name, width, height, actual, expected);
+    let c = limits
+        .compare(actual, expected)
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+    let violations = limits.violations(&c);
+    if !violations.is_empty() {
+        panic!(
+            "{name}: {}\n{c}\n{}",
+            violations.join("; "),
+            write_failure(name, actual, expected)
+        );
     }
     c
 }
 
+/// A square AOV colour render and its CPU reference, as pictures.
+pub fn pictures(
+    size: u32,
+    actual: &[[f32; 4]],
+    reference: &[Option<[f32; 4]>],
+) -> (Picture, Expected) {
+    (
+        Picture::from_rgba_f32(size, size, actual).expect("a square render"),
+        Expected::from_rgba(size, size, reference).expect("a square reference"),
+    )
+}
+
 /// Compares a square render with its reference at the lighting
 /// tolerance ([`TWO_STEPS`] on all but [`MAX_BAD_FRACTION`] of the
-/// pixels) and asserts that, and that at least `min_pixels` were compared.
+/// pixels) and asserts that, and that more than `min_pixels` were compared.
 pub fn assert_matches(
     name: &str,
     size: u32,
@@ -230,20 +176,62 @@ pub fn assert_matches(
     reference: &[Option<[f32; 4]>],
     min_pixels: usize,
 ) -> Comparison {
-    let c = compare(
-        name,
-        size,
-        size,
-        actual,
-        reference,
-        TWO_STEPS,
-        MAX_BAD_FRACTION,
-    );
-    assert!(
-        c.compared > min_pixels && c.good_fraction() >= 1.0 - MAX_BAD_FRACTION,
-        "{name}: {c:?}"
-    );
-    c
+    let (actual, expected) = pictures(size, actual, reference);
+    let limits = Limits {
+        tolerance: TWO_STEPS,
+        max_beyond_fraction: MAX_BAD_FRACTION,
+        min_pixels,
+        ..Limits::default()
+    };
+    assert_picture(name, &actual, &expected, &limits)
+}
+
+/// Compares a render with the stored reference `tests/references/NAME.png`
+/// under `limits`. A missing reference fails the test; with
+/// `LUEUR_UPDATE_REFERENCES=1` a missing or different one is written
+/// instead (look at it before committing it).
+pub fn assert_matches_reference(name: &str, actual: &Picture, limits: &Limits) {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests")
+        .join("references")
+        .join(format!("{name}.png"));
+    let update = std::env::var_os("LUEUR_UPDATE_REFERENCES").is_some();
+    let write = || {
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir).expect("the references folder");
+        }
+        actual.save(&path).expect("write the reference");
+        eprintln!("wrote {}", path.display());
+    };
+    let reference = match Picture::load(&path) {
+        Ok(r) => r,
+        Err(_) if update => return write(),
+        Err(e) => panic!("{e}; run with LUEUR_UPDATE_REFERENCES=1 to create it, then look at it"),
+    };
+    let expected = Expected::all(&reference);
+    let within = limits
+        .compare(actual, &expected)
+        .map(|c| limits.violations(&c).is_empty());
+    if update && !matches!(within, Ok(true)) {
+        return write();
+    }
+    assert_picture(name, actual, &expected, limits);
+}
+
+/// Fraction of a picture's pixels that differ from the background grey
+/// by more than three 8-bit steps in a channel.
+pub fn drawn_fraction(picture: &Picture) -> f64 {
+    let grey = CLEAR_COLOR;
+    let background = Picture::new(
+        picture.width(),
+        picture.height(),
+        vec![[grey[0], grey[1], grey[2]]; picture.rgb().len()],
+    )
+    .expect("a picture of the same size");
+    // Half a step above three: 8-bit values differ by whole steps.
+    picture::compare(picture, &Expected::all(&background), 3.5 * picture::STEP)
+        .expect("same size")
+        .beyond_fraction()
 }
 
 /// `reference` times the colour texel the GPU sampled, where it sampled one.

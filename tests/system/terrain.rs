@@ -6,6 +6,7 @@
 //! above, the heightmap itself.
 
 use glam::Vec3;
+use lueur::picture::{Limits, Picture, STEP};
 use lueur_core::Terrain;
 use lueur_core::commands::parse_input_sequence;
 use lueur_core::settings::Projection;
@@ -289,51 +290,15 @@ fn seen_from_above_the_terrain_is_the_heightmap() {
     assert!(mean < 0.02 && p90 < 0.05, "mean {mean}, p90 {p90}");
 }
 
-/// Compares a render with `tests/references/NAME.png` (mean absolute
-/// error ≤ 1/255 and 99th percentile ≤ 24/255: llvmpipe is deterministic,
-/// the slack is for another driver's rasterisation of edges). With
-/// `LUEUR_UPDATE_REFERENCES=1` a missing or different reference is written.
-fn check_reference(name: &str, px: &[u8], w: u32, h: u32) {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests")
-        .join("references");
-    let path = dir.join(format!("{name}.png"));
-    let update = std::env::var_os("LUEUR_UPDATE_REFERENCES").is_some();
-    let reference = match image::open(&path) {
-        Ok(img) => img.to_rgba8(),
-        Err(e) if update => {
-            let _ = std::fs::create_dir_all(&dir);
-            image::save_buffer(&path, px, w, h, image::ColorType::Rgba8)
-                .expect("write the reference");
-            eprintln!("wrote {} ({e})", path.display());
-            return;
-        }
-        Err(e) => panic!(
-            "{}: {e}; run with LUEUR_UPDATE_REFERENCES=1 to create it, then look at it",
-            path.display()
-        ),
-    };
-    let mut diffs: Vec<u8> = px
-        .chunks_exact(4)
-        .zip(reference.as_raw().chunks_exact(4))
-        .flat_map(|(a, b)| (0..3).map(move |i| a[i].abs_diff(b[i])))
-        .collect();
-    let mean = diffs.iter().map(|&d| d as f64).sum::<f64>() / diffs.len() as f64;
-    diffs.sort_unstable();
-    let p99 = diffs[diffs.len() * 99 / 100];
-    if mean > 1.0 || p99 > 24 {
-        let out = output_dir().join(format!("{name}-actual.png"));
-        let _ = image::save_buffer(&out, px, w, h, image::ColorType::Rgba8);
-        if update {
-            image::save_buffer(&path, px, w, h, image::ColorType::Rgba8)
-                .expect("write the reference");
-            return;
-        }
-        panic!(
-            "{name}: mean {mean:.2}, p99 {p99} (of 255) against {}; actual in {}",
-            path.display(),
-            out.display()
-        );
+/// The bounds of the terrain pictures against their references: mean
+/// absolute error ≤ 1/255 and 99th percentile ≤ 24/255 (llvmpipe is
+/// deterministic, the slack is for another driver's rasterisation of
+/// edges).
+fn terrain_limits() -> Limits {
+    Limits {
+        max_mean: f64::from(STEP),
+        max_p99: 24.0 * f64::from(STEP),
+        ..Limits::default()
     }
 }
 
@@ -345,29 +310,19 @@ fn terrain_pictures_at_levels_8_25_60_and_wireframe_match_their_references() {
     let (w, h) = (320, 240);
     let target = Offscreen::new(&gl, OffscreenSpec::rgba8(w, h)).expect("target");
     app.set_viewport(w, h);
-    for (k, (name, level, wire)) in [
+    for (name, level, wire) in [
         ("terrain-8", 8, false),
         ("terrain-25", 25, false),
         ("terrain-60", 60, false),
         ("terrain-8-wireframe", 8, true),
-    ]
-    .into_iter()
-    .enumerate()
-    {
+    ] {
         app.res.settings.tess_inner = level;
         app.res.settings.tess_outer = level;
         app.res.settings.wireframe = wire;
         app.step(0.0);
         app.render(Target::Offscreen(&target));
-        let px = target.read_rgba8(&gl);
-        let _ = image::save_buffer(
-            output_dir().join(format!("{k}-{name}.png")),
-            &px,
-            w,
-            h,
-            image::ColorType::Rgba8,
-        );
-        check_reference(name, &px, w, h);
+        let px = Picture::from_rgba8(w, h, &target.read_rgba8(&gl)).expect("a whole frame");
+        assert_matches_reference(name, &px, &terrain_limits());
     }
     target.delete(&gl);
 }

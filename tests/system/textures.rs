@@ -6,6 +6,7 @@
 //! from the mesh under test.
 
 use glam::{Quat, Vec3, Vec4};
+use lueur::picture::{Limits, STEP, compare};
 use lueur_core::settings::TextureFilter;
 use lueur_core::settings::{ColorTexture, Illumination, ModelKind};
 use lueur_core::{Material, Selected, TextureSet};
@@ -100,8 +101,12 @@ fn check_cube(
         expected[i] = Some(tex.sample_bilinear(s, t));
         per_face[face] += 1;
     }
-    let c = compare(name, SIZE, SIZE, &frame.color, &expected, 4.0 / 255.0, 0.01);
-    (per_face, c.bad)
+    let (actual, expected) = pictures(SIZE, &frame.color, &expected);
+    let c = compare(&actual, &expected, 4.0 * STEP).expect("one size");
+    if c.beyond_fraction() > 0.01 {
+        eprintln!("{name}: {c}; {}", write_failure(name, &actual, &expected));
+    }
+    (per_face, c.beyond)
 }
 
 #[test]
@@ -221,8 +226,14 @@ fn textures_modulate_the_lighting_in_phong_and_gouraud() {
             })
             .collect();
         let name = format!("lit-texture-gouraud-{}", model.label());
-        let c = compare(&name, SIZE, SIZE, &textured.color, &expected, 1e-4, 0.0);
-        assert!(c.compared > 3_000 && c.bad == 0, "{name}: {c:?}");
+        let (actual, expected) = pictures(SIZE, &textured.color, &expected);
+        let limits = Limits {
+            tolerance: 1e-4,
+            max_beyond_fraction: 0.0,
+            min_pixels: 3_000,
+            ..Limits::default()
+        };
+        assert_picture(&name, &actual, &expected, &limits);
     }
 }
 

@@ -45,7 +45,10 @@ pub fn cost_ms(r: &Row) -> String {
 
 pub fn err3(r: &Row) -> String {
     r.error.map_or("– | – | –".into(), |e| {
-        format!("{:.4} | {:.4} | {:.4}", e.rmse, e.p99, e.max)
+        format!(
+            "{:.4} | {:.4} | {:.4}",
+            e.error.rmse, e.error.p99, e.error.max
+        )
     })
 }
 

@@ -7,7 +7,9 @@ use lueur_core::settings::TextureFilter;
 use lueur_gl::{Offscreen, shader_mode_for_driver};
 
 use crate::context::{Bench, frame_triangles, model_entity, set_model_scale, set_state};
-use crate::measure::{self, max_steps, measure, read, target};
+use lueur::picture::{Expected, compare};
+
+use crate::measure::{self, measure, read, target};
 use crate::plan::{BudgetState, SIZE, budget_states};
 use crate::row::{Row, Section};
 use crate::{profile, report};
@@ -38,7 +40,7 @@ pub fn budgets(b: &mut Bench) -> anyhow::Result<()> {
         b.app.shader_mode = ShaderMode::Uniform;
         set_state(&mut b.app, &state.keys)?;
         let cost = measure(&mut b.app, &t, runs);
-        let uniform = read(&b.app, &t);
+        let uniform = Expected::all(&read(&b.app, &t)?);
         let profile = if b.plan.profile {
             let p = profiled(&mut b.app, &t);
             if p.is_none() && b.notes.iter().all(|n| !n.contains("perf")) {
@@ -78,7 +80,7 @@ pub fn budgets(b: &mut Bench) -> anyhow::Result<()> {
         b.app.shader_mode = ShaderMode::Specialized;
         set_state(&mut b.app, &state.keys)?;
         let cost = measure(&mut b.app, &t, runs);
-        let steps = max_steps(&uniform, &read(&b.app, &t));
+        let steps = compare(&read(&b.app, &t)?, &uniform, 0.0)?.max_steps();
         let profile = if b.plan.profile {
             profiled(&mut b.app, &t)
         } else {

@@ -2,12 +2,13 @@
 
 use anyhow::Context as _;
 use glam::Vec3;
+use lueur::picture::{Expected, compare};
 use lueur_core::settings::BumpMode;
 use lueur_gl::{Aov, ColorFormat, Offscreen, OffscreenSpec, Target};
 use lueur_shading::{Lighting, bump_tangent_space};
 
 use crate::context::{Bench, set_state};
-use crate::measure::{compare, measure, read, target};
+use crate::measure::{measure, read, target};
 use crate::plan::{SIZE, model_keys};
 use crate::row::{Row, Section};
 
@@ -50,11 +51,10 @@ pub fn bump(b: &mut Bench) -> anyhow::Result<()> {
             let draw = f.draws.first().context("the bump scene draws nothing")?;
             let lighting = Lighting::from_frame(f, draw.slot as usize);
             let v3 = |p: [f32; 4]| Vec3::new(p[0], p[1], p[2]);
-            let mask: Vec<bool> = pos.iter().map(|p| p[3] > 0.5).collect();
-            let reference: Vec<[f32; 3]> = (0..pos.len())
+            let reference: Vec<Option<[f32; 3]>> = (0..pos.len())
                 .map(|i| {
-                    if !mask[i] {
-                        return [0.0; 3];
+                    if pos[i][3] <= 0.5 {
+                        return None;
                     }
                     let n = if tex[i][3] > 0.5 {
                         bump_tangent_space(v3(nor[i]), v3(tan[i]), tan[i][3], v3(tex[i]))
@@ -62,9 +62,10 @@ pub fn bump(b: &mut Bench) -> anyhow::Result<()> {
                         v3(nor[i])
                     };
                     let c = lighting.shade(v3(pos[i]), n);
-                    [c.x, c.y, c.z]
+                    Some([c.x, c.y, c.z])
                 })
                 .collect();
+            let reference = Expected::new(w, h, reference)?;
             let scene = format!("{} + {}", model.label(), map.label());
             b.tick(&format!("{scene} reference"));
             for (variant, mode) in [
@@ -77,7 +78,7 @@ pub fn bump(b: &mut Bench) -> anyhow::Result<()> {
                 };
                 set_state(&mut b.app, &k)?;
                 let cost = measure(&mut b.app, &t, b.plan.runs);
-                let error = compare(&read(&b.app, &t), &reference, &mask);
+                let error = compare(&read(&b.app, &t)?, &reference, 0.0)?;
                 b.rows.push(Row {
                     keys: k,
                     size: SIZE,

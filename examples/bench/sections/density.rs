@@ -1,10 +1,11 @@
 //! Gouraud vs Phong across mesh density.
 
 use lueur::assets::{MeshDetail, model_mesh};
+use lueur::picture::compare;
 use lueur_core::settings::ModelKind;
 
 use crate::context::{Bench, frame_triangles, set_state, swap_mesh};
-use crate::measure::{compare, measure, read, supersampled, target};
+use crate::measure::{measure, read, supersampled, target};
 use crate::plan::{SIZE, SUPERSAMPLING, model_keys};
 use crate::row::{Row, Section};
 
@@ -20,7 +21,7 @@ pub fn density(b: &mut Bench) -> anyhow::Result<()> {
         let original = swap_mesh(&mut b.app, model, dense)?;
         set_state(&mut b.app, &keys)?;
         let truth = supersampled(&mut b.app, w, h, SUPERSAMPLING)?;
-        let mask = truth.interior();
+        let expected = truth.interior()?;
         b.tick(&format!("{} ground truth", model.label()));
         for &segments in &b.plan.densities.clone() {
             let detail = MeshDetail {
@@ -36,7 +37,7 @@ pub fn density(b: &mut Bench) -> anyhow::Result<()> {
             for (variant, extra) in [("gouraud", " p"), ("phong", "")] {
                 set_state(&mut b.app, &format!("{keys}{extra}"))?;
                 let cost = measure(&mut b.app, &t, b.plan.runs);
-                let error = compare(&read(&b.app, &t), &truth.picture.rgb, &mask);
+                let error = compare(&read(&b.app, &t)?, &expected, 0.0)?;
                 let param = if model == ModelKind::Teapot {
                     detail.teapot
                 } else {

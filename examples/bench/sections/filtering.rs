@@ -3,7 +3,9 @@
 use lueur_core::settings::TextureFilter;
 
 use crate::context::{Bench, set_model_scale, set_state};
-use crate::measure::{compare, measure, read, supersampled, target};
+use lueur::picture::compare;
+
+use crate::measure::{measure, read, supersampled, target};
 use crate::plan::{SIZE, SUPERSAMPLING};
 use crate::row::{Row, Section};
 
@@ -18,13 +20,13 @@ pub fn filtering(b: &mut Bench) -> anyhow::Result<()> {
         set_state(&mut b.app, keys)?;
         set_model_scale(&mut b.app, scale)?;
         let truth = supersampled(&mut b.app, w, h, SUPERSAMPLING)?;
-        let mask = truth.footprint();
+        let expected = truth.footprint()?;
         b.tick(&format!("{scene} ground truth"));
         for &filter in TextureFilter::ALL {
             set_state(&mut b.app, keys)?;
             b.app.res.settings.texture_filter = filter;
             let cost = measure(&mut b.app, &t, b.plan.runs);
-            let error = compare(&read(&b.app, &t), &truth.picture.rgb, &mask);
+            let error = compare(&read(&b.app, &t)?, &expected, 0.0)?;
             b.rows.push(Row {
                 param: f64::from(scale),
                 keys: keys.into(),

@@ -1,7 +1,9 @@
 //! Multisampling against a supersampled ground truth.
 
 use crate::context::{Bench, set_state};
-use crate::measure::{self, compare, max_steps, measure, read, supersampled, target};
+use lueur::picture::{Expected, Picture, compare};
+
+use crate::measure::{measure, read, supersampled, target};
 use crate::plan::{SIZE, SUPERSAMPLING};
 use crate::row::{Row, Section};
 
@@ -13,9 +15,9 @@ pub fn msaa(b: &mut Bench) -> anyhow::Result<()> {
     for (scene, keys) in b.plan.msaa_scenes.clone() {
         set_state(&mut b.app, keys)?;
         let truth = supersampled(&mut b.app, w, h, SUPERSAMPLING)?;
-        let mask = truth.footprint();
+        let expected = truth.footprint()?;
         b.tick(&format!("{scene} ground truth"));
-        let mut previous: Option<(u32, measure::Picture)> = None;
+        let mut previous: Option<(u32, Picture)> = None;
         for &samples in &b.plan.samples.clone() {
             if samples > max {
                 b.notes
@@ -26,10 +28,10 @@ pub fn msaa(b: &mut Bench) -> anyhow::Result<()> {
             let t = target(&b.app, w, h, samples)?;
             set_state(&mut b.app, keys)?;
             let cost = measure(&mut b.app, &t, b.plan.runs);
-            let picture = read(&b.app, &t);
-            let error = compare(&picture, &truth.picture.rgb, &mask);
+            let picture = read(&b.app, &t)?;
+            let error = compare(&picture, &expected, 0.0)?;
             if let Some((p, prev)) = &previous {
-                if *p > 0 && max_steps(prev, &picture) == 0.0 {
+                if *p > 0 && compare(&picture, &Expected::all(prev), 0.0)?.error.max == 0.0 {
                     b.notes.push(format!(
                         "{scene}: MSAA {p}× and {samples}× draw exactly the same picture (the driver rounds {p}× up)."
                     ));

@@ -5,7 +5,9 @@ use lueur_core::Material;
 use lueur_core::settings::{ModelKind, Specular};
 
 use crate::context::{Bench, set_shininess, set_state, swap_mesh};
-use crate::measure::{self, compare, measure, read, render_float, supersampled, target};
+use lueur::picture::{Comparison, ErrorStats, Expected, compare};
+
+use crate::measure::{self, measure, read, render_float, supersampled, target};
 use crate::plan::{SIZE, SUPERSAMPLING, model_keys};
 use crate::row::{Row, Section};
 
@@ -25,16 +27,18 @@ pub fn specular(b: &mut Bench) -> anyhow::Result<()> {
         set_state(&mut b.app, &keys)?;
         set_shininess(&mut b.app, s)?;
         let truth = supersampled(&mut b.app, w, h, SUPERSAMPLING)?;
-        let mask = truth.interior();
+        let interior = truth.interior()?;
         swap_mesh(&mut b.app, model, original)?;
         b.tick(&format!("specular {s} ground truth"));
 
         set_state(&mut b.app, &keys)?;
-        let phong = render_float(&mut b.app, &ft);
+        let phong = Expected::masked(&render_float(&mut b.app, &ft)?, &truth.interior_mask())?;
         b.app.res.settings.specular = Specular::Blinn;
         let mut distance = |e: f32| -> anyhow::Result<f64> {
             set_shininess(&mut b.app, e)?;
-            Ok(compare(&render_float(&mut b.app, &ft), &phong.rgb, &mask).rmse)
+            Ok(compare(&render_float(&mut b.app, &ft)?, &phong, 0.0)?
+                .error
+                .rmse)
         };
         let (best, best_rmse) =
             golden_section((s * 0.5).ln(), (s * 16.0).ln(), b.plan.search_steps, |x| {
@@ -46,9 +50,12 @@ pub fn specular(b: &mut Bench) -> anyhow::Result<()> {
             param: f64::from(s),
             size: SIZE,
             value: Some(f64::from(best)),
-            error: Some(measure::ErrorStats {
-                rmse: best_rmse,
-                ..Default::default()
+            error: Some(Comparison {
+                error: ErrorStats {
+                    rmse: best_rmse,
+                    ..ErrorStats::default()
+                },
+                ..Comparison::default()
             }),
             truth: "RMSE between the Blinn and the Phong picture (same mesh, float)".into(),
             note: format!(
@@ -70,7 +77,7 @@ pub fn specular(b: &mut Bench) -> anyhow::Result<()> {
             set_state(&mut b.app, &format!("{keys}{extra}"))?;
             set_shininess(&mut b.app, exponent)?;
             let cost = measure(&mut b.app, &t, b.plan.runs);
-            let error = compare(&read(&b.app, &t), &truth.picture.rgb, &mask);
+            let error = compare(&read(&b.app, &t)?, &interior, 0.0)?;
             b.rows.push(Row {
                 param: f64::from(s),
                 keys: format!("{keys}{extra}"),

@@ -3,6 +3,7 @@
 use anyhow::Context as _;
 use lueur::app::App;
 use lueur::assets::HEIGHTMAP_FILE;
+use lueur::picture::Comparison;
 use lueur_core::Terrain;
 
 use crate::context::{Bench, set_state};
@@ -82,7 +83,11 @@ pub fn tessellation(b: &mut Bench) -> anyhow::Result<()> {
                 keys: "9 x".into(),
                 size: SIZE,
                 cost: Some(cost),
-                error: Some(e.world),
+                error: Some(Comparison {
+                    pixels: e.samples,
+                    error: e.world,
+                    ..Comparison::default()
+                }),
                 truth: format!(
                     "heightmap, bilinear, {g}×{g} samples; world units (height range {})",
                     terrain.height_scale,
