@@ -16,7 +16,7 @@ use lueur_core::ShaderMode;
 use crate::support::*;
 use crate::viewer_cli::run_viewer;
 
-pub const SCENES: &[&str] = &["earth", "spots", "terrain", "gallery", "stress"];
+const SCENES: &[&str] = &["earth", "spots", "terrain", "gallery", "stress"];
 
 fn scene_path(name: &str) -> PathBuf {
     lueur::assets::default_assets_dir()
@@ -69,26 +69,29 @@ fn a_scene_pays_only_for_what_it_declares() {
         assert!(f.color_texture && f.night_texture, "{f:?}");
     }
     assert!(!app.renderer.has_terrain_program());
-    assert_eq!(
-        app.renderer.block_sizes(1).expect("sizes").light_source,
-        5 * 16 + 32
-    );
-    assert_eq!(
-        app.renderer.block_sizes(1).expect("sizes").light_source,
-        5 * 16 + 32
-    );
+    let sizes = app.renderer.block_sizes(1).expect("sizes");
+    assert_eq!(sizes.light_source, 5 * 16 + 32);
     // Colour and night textures: the one object binds two units.
     assert_eq!(app.renderer.stats().texture_binds, 2);
+    let one_object = app.renderer.stats();
 
     // The stress scene: 10,000 objects, no textures at all.
     let mut app = scene_app(&ctx, SceneSource::File(scene_path("stress")));
     let _ = render_rgba8(&mut app, 64, 64);
     assert_eq!(app.frame.draws.len(), 10_000);
-    assert_eq!(app.renderer.stats().texture_binds, 0);
+    let stats = app.renderer.stats();
+    assert_eq!(stats.texture_binds, 0);
+    // The blocks of all 10,000 draws go up in as many buffer writes as
+    // the one object's did, and every draw's blocks are in them.
     assert_eq!(
-        app.renderer.stats().uniform_writes,
-        3,
-        "one write per uniform buffer per frame"
+        stats.uniform_writes, one_object.uniform_writes,
+        "uniform writes grow with the objects"
+    );
+    let per_draw = sizes.material + sizes.vars;
+    assert!(
+        stats.uniform_bytes >= 10_000 * per_draw,
+        "{} bytes written for 10,000 draws of {per_draw} bytes",
+        stats.uniform_bytes
     );
     assert!(
         app.renderer
@@ -345,7 +348,6 @@ fn a_model_of_a_million_triangles_loads_with_a_progress_message() {
     drop(text);
     let mut app = scene_app(&ctx, SceneSource::Obj(obj));
     let triangles = 2 * nx * nz;
-    assert!(triangles >= 1_000_000);
     assert!(
         app.messages
             .iter()
@@ -355,5 +357,12 @@ fn a_model_of_a_million_triangles_loads_with_a_progress_message() {
     );
     app.step(0.0);
     assert!(drawn_fraction(&render_picture(&mut app, 96, 96)) > 0.1);
+    // Every triangle of the file reached the GPU.
+    assert_eq!(app.frame.draws.len(), 1);
+    let (_, indices) = app
+        .renderer
+        .mesh_counts(app.frame.draws[0].mesh)
+        .expect("the model's mesh is uploaded");
+    assert_eq!(indices as usize, 3 * triangles);
     let _ = std::fs::remove_dir_all(dir);
 }

@@ -62,12 +62,16 @@ fn headless_renders_the_keyed_state_and_prints_it() {
         "--print-state",
     ]);
     let state = state_of(&out);
-    assert_eq!(state["settings"]["model"], "Sphere");
-    assert_eq!(state["settings"]["illumination"], "Gouraud");
-    assert_eq!(state["settings"]["specular"], "Blinn");
-    assert_eq!(state["viewport"], serde_json::json!([320, 200]));
-    assert_eq!(state["frame"], 4, "one start-up step and three frames");
-    assert_eq!(state["lights"].as_array().map(Vec::len), Some(3));
+    assert_eq!(at(&state, "/settings/model"), "Sphere");
+    assert_eq!(at(&state, "/settings/illumination"), "Gouraud");
+    assert_eq!(at(&state, "/settings/specular"), "Blinn");
+    assert_eq!(at(&state, "/viewport"), &serde_json::json!([320, 200]));
+    assert_eq!(
+        at(&state, "/frame"),
+        4,
+        "one start-up step and three frames"
+    );
+    assert_eq!(at(&state, "/lights").as_array().map(Vec::len), Some(3));
     let img = image::open(&png).expect("the PNG was written");
     assert_eq!((img.width(), img.height()), (320, 200));
     let _ = std::fs::remove_file(png);
@@ -113,12 +117,12 @@ fn state_after(keys: &str) -> serde_json::Value {
     state_of(&out)
 }
 
-fn at<'a>(state: &'a serde_json::Value, path: &str) -> &'a serde_json::Value {
-    path.split('.')
-        .fold(state, |v, k| match k.parse::<usize>() {
-            Ok(i) => &v[i],
-            Err(_) => &v[k],
-        })
+/// The value at a JSON pointer (`/settings/model`) of a state, which
+/// must have it.
+fn at<'a>(state: &'a serde_json::Value, pointer: &str) -> &'a serde_json::Value {
+    state
+        .pointer(pointer)
+        .unwrap_or_else(|| panic!("the state has no {pointer}: {state}"))
 }
 
 #[test]
@@ -127,78 +131,78 @@ fn every_appendix_a_key_changes_the_state_it_should_and_is_in_the_help() {
     let base = state_after("");
     // key sequence, then (path, expected value after it).
     let cases: Vec<(&str, Vec<(&str, serde_json::Value)>)> = vec![
-        ("x", vec![("settings.show_axes", json!(false))]),
-        ("9", vec![("settings.show_terrain", json!(true))]),
-        ("v", vec![("shaders.reloads", json!(1))]),
-        ("p", vec![("settings.illumination", json!("Gouraud"))]),
-        ("y", vec![("settings.spots", json!(true))]),
-        ("r", vec![("settings.specular", json!("Blinn"))]),
-        ("d", vec![("settings.spot_style", json!("Direct3D"))]),
-        ("h", vec![("model.material.shininess", json!(99.0))]),
+        ("x", vec![("/settings/show_axes", json!(false))]),
+        ("9", vec![("/settings/show_terrain", json!(true))]),
+        ("v", vec![("/shaders/reloads", json!(1))]),
+        ("p", vec![("/settings/illumination", json!("Gouraud"))]),
+        ("y", vec![("/settings/spots", json!(true))]),
+        ("r", vec![("/settings/specular", json!("Blinn"))]),
+        ("d", vec![("/settings/spot_style", json!("Direct3D"))]),
+        ("h", vec![("/model/material/shininess", json!(99.0))]),
         (
             "c",
             vec![
-                ("lights.0.spot_angle_deg", json!(21.0)),
-                ("lights.2.spot_angle_deg", json!(21.0)),
+                ("/lights/0/spot_angle_deg", json!(21.0)),
+                ("/lights/2/spot_angle_deg", json!(21.0)),
             ],
         ),
-        ("f", vec![("lights.1.spot_angle_deg", json!(19.0))]),
-        ("w", vec![("lights.0.spot_exponent", json!(2.0))]),
-        ("w w s", vec![("lights.0.spot_exponent", json!(2.0))]),
-        ("m", vec![("settings.model", json!("Torus"))]),
+        ("f", vec![("/lights/1/spot_angle_deg", json!(19.0))]),
+        ("w", vec![("/lights/0/spot_exponent", json!(2.0))]),
+        ("w w s", vec![("/lights/0/spot_exponent", json!(2.0))]),
+        ("m", vec![("/settings/model", json!("Torus"))]),
         (
             "t",
             vec![
-                ("settings.color_texture", json!("Earth")),
-                ("model.i_tex_coul", json!(1)),
+                ("/settings/color_texture", json!("Earth")),
+                ("/model/i_tex_coul", json!(1)),
             ],
         ),
         (
             "e e",
             vec![
-                ("settings.normal_texture", json!("Bubbles")),
-                ("model.i_tex_norm", json!(2)),
+                ("/settings/normal_texture", json!("Bubbles")),
+                ("/model/i_tex_norm", json!(2)),
             ],
         ),
         (
             "i",
             vec![
-                ("settings.tess_inner", json!(9)),
-                ("settings.tess_outer", json!(8)),
+                ("/settings/tess_inner", json!(9)),
+                ("/settings/tess_outer", json!(8)),
             ],
         ),
-        ("k", vec![("settings.tess_inner", json!(7))]),
+        ("k", vec![("/settings/tess_inner", json!(7))]),
         (
             "o",
             vec![
-                ("settings.tess_outer", json!(9)),
-                ("settings.tess_inner", json!(8)),
+                ("/settings/tess_outer", json!(9)),
+                ("/settings/tess_inner", json!(8)),
             ],
         ),
-        ("l", vec![("settings.tess_outer", json!(7))]),
+        ("l", vec![("/settings/tess_outer", json!(7))]),
         (
             "u",
             vec![
-                ("settings.tess_inner", json!(9)),
-                ("settings.tess_outer", json!(9)),
+                ("/settings/tess_inner", json!(9)),
+                ("/settings/tess_outer", json!(9)),
             ],
         ),
         (
             "j",
             vec![
-                ("settings.tess_inner", json!(7)),
-                ("settings.tess_outer", json!(7)),
+                ("/settings/tess_inner", json!(7)),
+                ("/settings/tess_outer", json!(7)),
             ],
         ),
         (
             "slash",
-            vec![("settings.projection", json!("Orthographic"))],
+            vec![("/settings/projection", json!("Orthographic"))],
         ),
-        ("g", vec![("settings.wireframe", json!(true))]),
-        ("n", vec![("settings.show_normals", json!(true))]),
-        ("a", vec![("settings.time_running", json!(true))]),
-        ("space", vec![("settings.auto_rotate", json!(true))]),
-        ("wheel:2", vec![("lights.0.spot_angle_deg", json!(22.0))]),
+        ("g", vec![("/settings/wireframe", json!(true))]),
+        ("n", vec![("/settings/show_normals", json!(true))]),
+        ("a", vec![("/settings/time_running", json!(true))]),
+        ("space", vec![("/settings/auto_rotate", json!(true))]),
+        ("wheel:2", vec![("/lights/0/spot_angle_deg", json!(22.0))]),
     ];
     for (keys, expected) in &cases {
         let s = state_after(keys);
@@ -230,49 +234,49 @@ fn every_appendix_a_key_changes_the_state_it_should_and_is_in_the_help() {
         "--print-state",
     ]));
     let _ = std::fs::remove_file(png);
-    assert_eq!(quit["frame"], 2, "`q` did not stop the run");
+    assert_eq!(at(&quit, "/frame"), 2, "`q` did not stop the run");
     // `b` divides the shininess.
-    let b = at(&state_after("b"), "model.material.shininess")
+    let b = at(&state_after("b"), "/model/material/shininess")
         .as_f64()
         .unwrap();
     assert!((b - 90.0 / 1.1).abs() < 1e-3);
     // Time and motion: `a` slides, `z` resets, SPACE turns, `0` restores.
     let slid = state_after("a wait:1");
-    assert!((at(&slid, "model.slide_offset").as_f64().unwrap() - 0.05).abs() < 2e-3);
+    assert!((at(&slid, "/model/slide_offset").as_f64().unwrap() - 0.05).abs() < 2e-3);
     let reset = state_after("a wait:1 z");
-    assert!(at(&reset, "model.slide_offset").as_f64().unwrap() < 0.002);
+    assert!(at(&reset, "/model/slide_offset").as_f64().unwrap() < 0.002);
     let turned = state_after("space wait:1");
-    assert!(at(&turned, "model.spin_rad").as_f64().unwrap() > 0.4);
+    assert!(at(&turned, "/model/spin_rad").as_f64().unwrap() > 0.4);
     assert_ne!(
-        at(&turned, "lights.0.position_world"),
-        at(&base, "lights.0.position_world")
+        at(&turned, "/lights/0/position_world"),
+        at(&base, "/lights/0/position_world")
     );
     let back = state_after("space wait:1 space 0");
     assert_eq!(
-        at(&back, "model.model_matrix"),
-        at(&base, "model.model_matrix")
+        at(&back, "/model/model_matrix"),
+        at(&base, "/model/model_matrix")
     );
     assert_eq!(
-        at(&back, "lights.0.position_world"),
-        at(&base, "lights.0.position_world")
+        at(&back, "/lights/0/position_world"),
+        at(&base, "/lights/0/position_world")
     );
     // The mouse: left turns the model, right moves a light, middle turns a spot.
     let dragged = state_after("lmb:80,0 rmb:20,10 mmb:0,40");
     assert_ne!(
-        at(&dragged, "model.model_matrix"),
-        at(&base, "model.model_matrix")
+        at(&dragged, "/model/model_matrix"),
+        at(&base, "/model/model_matrix")
     );
     let moved = (0..3)
         .filter(|i| {
-            at(&dragged, &format!("lights.{i}.position_world"))
-                != at(&base, &format!("lights.{i}.position_world"))
+            at(&dragged, &format!("/lights/{i}/position_world"))
+                != at(&base, &format!("/lights/{i}/position_world"))
         })
         .count();
     assert_eq!(moved, 1, "exactly the nearest light moves");
     let turned_spots = (0..3)
         .filter(|i| {
-            at(&dragged, &format!("lights.{i}.spot_direction_world"))
-                != at(&base, &format!("lights.{i}.spot_direction_world"))
+            at(&dragged, &format!("/lights/{i}/spot_direction_world"))
+                != at(&base, &format!("/lights/{i}/spot_direction_world"))
         })
         .count();
     assert_eq!(turned_spots, 1, "exactly the nearest spot turns");
@@ -290,7 +294,7 @@ fn every_appendix_a_key_changes_the_state_it_should_and_is_in_the_help() {
             "--print-state",
         ]);
         let _ = std::fs::remove_file(png);
-        assert_eq!(at(&state_of(&out), "shaders.mode"), mode);
+        assert_eq!(at(&state_of(&out), "/shaders/mode"), mode);
     }
     // Every key is in the help.
     let help = run_viewer(&["--help-keys"]);

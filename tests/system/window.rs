@@ -1,8 +1,10 @@
 //! The viewer in a real window, on a private Xvfb display: keys typed
 //! with xdotool change the picture as they say, F12 writes screenshots,
-//! a resize changes the framebuffer, and `q` quits. Xvfb and xdotool must
-//! be installed (`.ci/run` installs them); set LUEUR_SKIP_WINDOW_TEST=1 to
-//! skip this test on a machine without them.
+//! a resize changes the framebuffer, and `q` quits. It needs Xvfb and
+//! xdotool, so it is ignored by a plain `cargo test` (reported as
+//! ignored, not passed) and run by `cargo test --test system -- --ignored`,
+//! which `.ci/run` does after installing them; there a missing Xvfb fails
+//! the test.
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
@@ -71,11 +73,8 @@ fn press_and_capture(display: &str, dir: &Path, keys: &[&str]) -> image::RgbaIma
 }
 
 #[test]
+#[ignore = "needs Xvfb and xdotool: cargo test --test system -- --ignored"]
 fn keys_typed_in_a_real_window_change_the_picture() {
-    if std::env::var_os("LUEUR_SKIP_WINDOW_TEST").is_some() {
-        eprintln!("skipped: LUEUR_SKIP_WINDOW_TEST is set");
-        return;
-    }
     // Xvfb picks a free display itself and writes its number once it is ready.
     let mut xvfb = Command::new("Xvfb")
         .args([
@@ -90,7 +89,7 @@ fn keys_typed_in_a_real_window_change_the_picture() {
         .stdout(Stdio::piped())
         .stderr(Stdio::null())
         .spawn()
-        .expect("Xvfb is installed (apt-get install xvfb), or set LUEUR_SKIP_WINDOW_TEST=1");
+        .expect("Xvfb is installed (apt-get install xvfb)");
     let mut line = String::new();
     let stdout = xvfb.stdout.take().expect("Xvfb's stdout");
     std::io::BufRead::read_line(&mut std::io::BufReader::new(stdout), &mut line)

@@ -2,9 +2,12 @@
 //! `FrontMaterial`, `LightModel` and `varsUnif`.
 //!
 //! Only `f32`, `i32`, `u32` and 16-byte arrays appear, a `vec3` is four
-//! floats, a GLSL `bool` is a `u32`, and every offset is asserted at
-//! compile time beside its struct; a GL test compares them with the
-//! driver's `UNIFORM_OFFSET` and `UNIFORM_BLOCK_DATA_SIZE`.
+//! floats, a GLSL `bool` is a `u32`. Each struct is declared through
+//! [`std140_block!`] with the GLSL name and std140 offset of every member:
+//! the macro asserts each offset and the block's size at compile time
+//! beside the struct, and gives the same table to the GL test that
+//! compares it with the driver's `UNIFORM_OFFSET` and
+//! `UNIFORM_BLOCK_DATA_SIZE`. Pure data: no OpenGL here.
 
 use std::mem::{offset_of, size_of};
 
@@ -16,51 +19,148 @@ pub const MAX_LIGHTS: usize = 8;
 /// The TP's number of lights.
 pub const TP_LIGHTS: usize = 3;
 
-/// `LightSource` with `N` lights.
-// NOTE: must match the `LightSourceParameters` block in shaders/lighting.glsl,
-// whose arrays are sized by the injected `NB_LUMIERES`.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct GpuLightSource<const N: usize = TP_LIGHTS> {
-    /// `vec4 ambient[N]`.
-    pub ambient: [[f32; 4]; N],
-    /// `vec4 diffuse[N]`.
-    pub diffuse: [[f32; 4]; N],
-    /// `vec4 specular[N]`.
-    pub specular: [[f32; 4]; N],
-    /// `vec4 position[N]`, world space.
-    pub position: [[f32; 4]; N],
-    /// `vec3 spotDirection[N]`, world space; std140 pads each array
-    /// element to 16 bytes, so the fourth float is padding.
-    pub spot_direction: [[f32; 4]; N],
-    /// `float spotExponent`.
-    pub spot_exponent: f32,
-    /// `float spotAngleOuverture`, degrees.
-    pub spot_angle_deg: f32,
-    /// `float constantAttenuation`.
-    pub constant_attenuation: f32,
-    /// `float linearAttenuation`.
-    pub linear_attenuation: f32,
-    /// `float quadraticAttenuation`.
-    pub quadratic_attenuation: f32,
-    /// The block's size is rounded up to a multiple of 16 bytes.
-    pub _pad: [f32; 3],
+/// One member of a uniform block: its name as the driver reports it
+/// (`glGetUniformIndices`) and its std140 byte offset.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Std140Member {
+    /// Name as the driver reports it.
+    pub glsl: &'static str,
+    /// Byte offset from the start of the block.
+    pub offset: usize,
 }
 
-const _: () = {
-    type L = GpuLightSource<TP_LIGHTS>;
-    assert!(offset_of!(L, ambient) == 0);
-    assert!(offset_of!(L, diffuse) == 48);
-    assert!(offset_of!(L, specular) == 96);
-    assert!(offset_of!(L, position) == 144);
-    assert!(offset_of!(L, spot_direction) == 192);
-    assert!(offset_of!(L, spot_exponent) == 240);
-    assert!(offset_of!(L, spot_angle_deg) == 244);
-    assert!(offset_of!(L, constant_attenuation) == 248);
-    assert!(offset_of!(L, linear_attenuation) == 252);
-    assert!(offset_of!(L, quadratic_attenuation) == 256);
-    assert!(size_of::<L>() == 272);
-};
+/// A uniform block as its Rust mirror lays it out.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Std140Block {
+    /// The block's name in GLSL.
+    pub name: &'static str,
+    /// `UNIFORM_BLOCK_DATA_SIZE`: the size rounded up to 16 bytes.
+    pub size: usize,
+    /// Every member the shaders declare, in order.
+    pub members: Vec<Std140Member>,
+}
+
+/// Declares a std140 mirror struct together with the GLSL name and the
+/// offset of each member (`field: Type => "glslName" @ offset`; padding
+/// fields have neither). It emits the struct, a compile-time assert of
+/// every offset and of the size, and a `layout` function returning them
+/// as a [`Std140Block`]. A block whose arrays are sized by the number of
+/// lights is generic over `const N`, names the count in its offsets and
+/// size (`lights n`), and is asserted for each count listed.
+#[macro_export]
+macro_rules! std140_block {
+    (
+        $(#[$meta:meta])*
+        $vis:vis struct $name:ident<const $N:ident: usize = $default:tt>;
+        block $block:literal, lights $n:ident in [$($count:expr),* $(,)?], size $size:expr;
+        {
+            $(
+                $(#[$fmeta:meta])*
+                $fvis:vis $field:ident: $ty:ty $(=> $glsl:literal @ $off:expr)?
+            ),* $(,)?
+        }
+    ) => {
+        $(#[$meta])*
+        $vis struct $name<const $N: usize = $default> {
+            $( $(#[$fmeta])* $fvis $field: $ty, )*
+        }
+
+        const _: () = {
+            #[allow(unused_variables)]
+            const fn check<const $N: usize>() {
+                let $n = $N;
+                $( $( assert!(offset_of!($name<$N>, $field) == $off, $glsl); )? )*
+                assert!(size_of::<$name<$N>>() == $size);
+            }
+            $( check::<{ $count }>(); )*
+        };
+
+        impl<const $N: usize> $name<$N> {
+            /// The block's members and size as declared with `lights`
+            /// lights.
+            #[allow(unused_variables)]
+            pub fn layout(lights: usize) -> $crate::gpu::Std140Block {
+                let $n = lights;
+                $crate::gpu::Std140Block {
+                    name: $block,
+                    size: $size,
+                    members: vec![
+                        $( $( $crate::gpu::Std140Member { glsl: $glsl, offset: $off }, )? )*
+                    ],
+                }
+            }
+        }
+    };
+    (
+        $(#[$meta:meta])*
+        $vis:vis struct $name:ident;
+        block $block:literal, size $size:expr;
+        {
+            $(
+                $(#[$fmeta:meta])*
+                $fvis:vis $field:ident: $ty:ty $(=> $glsl:literal @ $off:expr)?
+            ),* $(,)?
+        }
+    ) => {
+        $(#[$meta])*
+        $vis struct $name {
+            $( $(#[$fmeta])* $fvis $field: $ty, )*
+        }
+
+        const _: () = {
+            $( $( assert!(offset_of!($name, $field) == $off, $glsl); )? )*
+            assert!(size_of::<$name>() == $size);
+        };
+
+        impl $name {
+            /// The block's members and size.
+            pub fn layout() -> $crate::gpu::Std140Block {
+                $crate::gpu::Std140Block {
+                    name: $block,
+                    size: $size,
+                    members: vec![
+                        $( $( $crate::gpu::Std140Member { glsl: $glsl, offset: $off }, )? )*
+                    ],
+                }
+            }
+        }
+    };
+}
+
+std140_block! {
+    /// `LightSource` with `N` lights.
+    // NOTE: must match the `LightSourceParameters` block in shaders/lighting.glsl,
+    // whose arrays are sized by the injected `NB_LUMIERES`.
+    #[repr(C)]
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct GpuLightSource<const N: usize = TP_LIGHTS>;
+    block "LightSourceParameters", lights n in [1, TP_LIGHTS, MAX_LIGHTS], size 80 * n + 32;
+    {
+        /// `vec4 ambient[N]`.
+        pub ambient: [[f32; 4]; N] => "LightSourceParameters.ambient[0]" @ 0,
+        /// `vec4 diffuse[N]`.
+        pub diffuse: [[f32; 4]; N] => "LightSourceParameters.diffuse[0]" @ 16 * n,
+        /// `vec4 specular[N]`.
+        pub specular: [[f32; 4]; N] => "LightSourceParameters.specular[0]" @ 32 * n,
+        /// `vec4 position[N]`, world space.
+        pub position: [[f32; 4]; N] => "LightSourceParameters.position[0]" @ 48 * n,
+        /// `vec3 spotDirection[N]`, world space; std140 pads each array
+        /// element to 16 bytes, so the fourth float is padding.
+        pub spot_direction: [[f32; 4]; N] => "LightSourceParameters.spotDirection[0]" @ 64 * n,
+        /// `float spotExponent`.
+        pub spot_exponent: f32 => "LightSourceParameters.spotExponent" @ 80 * n,
+        /// `float spotAngleOuverture`, degrees.
+        pub spot_angle_deg: f32 => "LightSourceParameters.spotAngleOuverture" @ 80 * n + 4,
+        /// `float constantAttenuation`.
+        pub constant_attenuation: f32 => "LightSourceParameters.constantAttenuation" @ 80 * n + 8,
+        /// `float linearAttenuation`.
+        pub linear_attenuation: f32 => "LightSourceParameters.linearAttenuation" @ 80 * n + 12,
+        /// `float quadraticAttenuation`.
+        pub quadratic_attenuation: f32 => "LightSourceParameters.quadraticAttenuation" @ 80 * n + 16,
+        /// The block's size is rounded up to a multiple of 16 bytes.
+        pub _pad: [f32; 3],
+    }
+}
 
 impl<const N: usize> Default for GpuLightSource<N> {
     fn default() -> Self {
@@ -81,17 +181,6 @@ impl<const N: usize> Default for GpuLightSource<N> {
 }
 
 impl<const N: usize> GpuLightSource<N> {
-    /// Byte offset of `spotExponent` for `n` lights: five arrays of
-    /// 16-byte elements come first.
-    pub const fn scalars_offset(n: usize) -> usize {
-        5 * 16 * n
-    }
-
-    /// Size of the block for `n` lights, rounded up to 16 bytes.
-    pub const fn block_size(n: usize) -> usize {
-        Self::scalars_offset(n) + 32
-    }
-
     /// Appends the std140 bytes of the block declared with `n` lights
     /// (the first `n` entries of each array; `n` is capped at `N`). The
     /// struct is `repr(C)` with no implicit padding (16-byte arrays, then
@@ -121,256 +210,95 @@ impl<const N: usize> GpuLightSource<N> {
     }
 }
 
-/// `FrontMaterial`.
-// NOTE: must match the `MaterialParameters` block in shaders/lighting.glsl.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
-pub struct GpuMaterial {
-    /// `vec4 emission`.
-    pub emission: [f32; 4],
-    /// `vec4 ambient`.
-    pub ambient: [f32; 4],
-    /// `vec4 diffuse`.
-    pub diffuse: [f32; 4],
-    /// `vec4 specular`.
-    pub specular: [f32; 4],
-    /// `float shininess`.
-    pub shininess: f32,
-    /// The block's size is rounded up to a multiple of 16 bytes.
-    pub _pad: [f32; 3],
+std140_block! {
+    /// `FrontMaterial`.
+    // NOTE: must match the `MaterialParameters` block in shaders/lighting.glsl.
+    #[repr(C)]
+    #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+    pub struct GpuMaterial;
+    block "MaterialParameters", size 80;
+    {
+        /// `vec4 emission`.
+        pub emission: [f32; 4] => "MaterialParameters.emission" @ 0,
+        /// `vec4 ambient`.
+        pub ambient: [f32; 4] => "MaterialParameters.ambient" @ 16,
+        /// `vec4 diffuse`.
+        pub diffuse: [f32; 4] => "MaterialParameters.diffuse" @ 32,
+        /// `vec4 specular`.
+        pub specular: [f32; 4] => "MaterialParameters.specular" @ 48,
+        /// `float shininess`.
+        pub shininess: f32 => "MaterialParameters.shininess" @ 64,
+        /// The block's size is rounded up to a multiple of 16 bytes.
+        pub _pad: [f32; 3],
+    }
 }
 
-const _: () = {
-    assert!(offset_of!(GpuMaterial, emission) == 0);
-    assert!(offset_of!(GpuMaterial, ambient) == 16);
-    assert!(offset_of!(GpuMaterial, diffuse) == 32);
-    assert!(offset_of!(GpuMaterial, specular) == 48);
-    assert!(offset_of!(GpuMaterial, shininess) == 64);
-    assert!(size_of::<GpuMaterial>() == 80);
-};
-
-/// `LightModel`.
-// NOTE: must match the `LightModelParameters` block in shaders/lighting.glsl.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
-pub struct GpuLightModel {
-    /// `vec4 ambient`, the global ambient light.
-    pub ambient: [f32; 4],
-    /// `bool twoSide` (a GLSL bool is 4 bytes in std140).
-    pub two_side: u32,
-    /// The block's size is rounded up to a multiple of 16 bytes.
-    pub _pad: [u32; 3],
+std140_block! {
+    /// `LightModel`.
+    // NOTE: must match the `LightModelParameters` block in shaders/lighting.glsl.
+    #[repr(C)]
+    #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+    pub struct GpuLightModel;
+    block "LightModelParameters", size 32;
+    {
+        /// `vec4 ambient`, the global ambient light.
+        pub ambient: [f32; 4] => "LightModelParameters.ambient" @ 0,
+        /// `bool twoSide` (a GLSL bool is 4 bytes in std140).
+        pub two_side: u32 => "LightModelParameters.twoSide" @ 16,
+        /// The block's size is rounded up to a multiple of 16 bytes.
+        pub _pad: [u32; 3],
+    }
 }
 
-const _: () = {
-    assert!(offset_of!(GpuLightModel, ambient) == 0);
-    assert!(offset_of!(GpuLightModel, two_side) == 16);
-    assert!(size_of::<GpuLightModel>() == 32);
-};
-
-/// `varsUnif`: the application's switches, then lueur's additions.
-// NOTE: must match the `varsUnif` block in shaders/lighting.glsl.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
-pub struct GpuVarsUnif {
-    /// `int typeIllumination`: 0 Gouraud, 1 Phong.
-    pub type_illumination: i32,
-    /// `bool utiliseBlinn`.
-    pub utilise_blinn: u32,
-    /// `bool utiliseSpot`.
-    pub utilise_spot: u32,
-    /// `bool utiliseDirect`: Direct3D-style spot.
-    pub utilise_direct: u32,
-    /// `bool afficheNormales`.
-    pub affiche_normales: u32,
-    /// `float tempsGlissement`, the slide offset in `[0, 1)`.
-    pub temps_glissement: f32,
-    /// `int iTexCoul`: 0 = none.
-    pub i_tex_coul: i32,
-    /// `int iTexNorm`: 0 = none.
-    pub i_tex_norm: i32,
-    /// `bool utiliseTangentes`: tangent-space bump mapping.
-    pub utilise_tangentes: u32,
-    /// `float TessLevelInner`.
-    pub tess_level_inner: f32,
-    /// `float TessLevelOuter`.
-    pub tess_level_outer: f32,
-    /// `int iTexNuit`: the night texture, 0 = none.
-    pub i_tex_nuit: i32,
-    /// `bool jeterFonces`: discard texels with `length(rgb) < 0.5`.
-    pub jeter_fonces: u32,
-    /// The block's size is rounded up to a multiple of 16 bytes.
-    pub _pad: [u32; 3],
+std140_block! {
+    /// `varsUnif`: the application's switches, then lueur's additions.
+    /// The block has no instance name, so the driver names its members
+    /// without a prefix.
+    // NOTE: must match the `varsUnif` block in shaders/lighting.glsl.
+    #[repr(C)]
+    #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+    pub struct GpuVarsUnif;
+    block "varsUnif", size 64;
+    {
+        /// `int typeIllumination`: 0 Gouraud, 1 Phong.
+        pub type_illumination: i32 => "typeIllumination" @ 0,
+        /// `bool utiliseBlinn`.
+        pub utilise_blinn: u32 => "utiliseBlinn" @ 4,
+        /// `bool utiliseSpot`.
+        pub utilise_spot: u32 => "utiliseSpot" @ 8,
+        /// `bool utiliseDirect`: Direct3D-style spot.
+        pub utilise_direct: u32 => "utiliseDirect" @ 12,
+        /// `bool afficheNormales`.
+        pub affiche_normales: u32 => "afficheNormales" @ 16,
+        /// `float tempsGlissement`, the slide offset in `[0, 1)`.
+        pub temps_glissement: f32 => "tempsGlissement" @ 20,
+        /// `int iTexCoul`: 0 = none.
+        pub i_tex_coul: i32 => "iTexCoul" @ 24,
+        /// `int iTexNorm`: 0 = none.
+        pub i_tex_norm: i32 => "iTexNorm" @ 28,
+        /// `bool utiliseTangentes`: tangent-space bump mapping.
+        pub utilise_tangentes: u32 => "utiliseTangentes" @ 32,
+        /// `float TessLevelInner`.
+        pub tess_level_inner: f32 => "TessLevelInner" @ 36,
+        /// `float TessLevelOuter`.
+        pub tess_level_outer: f32 => "TessLevelOuter" @ 40,
+        /// `int iTexNuit`: the night texture, 0 = none.
+        pub i_tex_nuit: i32 => "iTexNuit" @ 44,
+        /// `bool jeterFonces`: discard texels with `length(rgb) < 0.5`.
+        pub jeter_fonces: u32 => "jeterFonces" @ 48,
+        /// The block's size is rounded up to a multiple of 16 bytes.
+        pub _pad: [u32; 3],
+    }
 }
 
-const _: () = {
-    assert!(offset_of!(GpuVarsUnif, type_illumination) == 0);
-    assert!(offset_of!(GpuVarsUnif, utilise_blinn) == 4);
-    assert!(offset_of!(GpuVarsUnif, utilise_spot) == 8);
-    assert!(offset_of!(GpuVarsUnif, utilise_direct) == 12);
-    assert!(offset_of!(GpuVarsUnif, affiche_normales) == 16);
-    assert!(offset_of!(GpuVarsUnif, temps_glissement) == 20);
-    assert!(offset_of!(GpuVarsUnif, i_tex_coul) == 24);
-    assert!(offset_of!(GpuVarsUnif, i_tex_norm) == 28);
-    assert!(offset_of!(GpuVarsUnif, utilise_tangentes) == 32);
-    assert!(offset_of!(GpuVarsUnif, tess_level_inner) == 36);
-    assert!(offset_of!(GpuVarsUnif, tess_level_outer) == 40);
-    assert!(offset_of!(GpuVarsUnif, i_tex_nuit) == 44);
-    assert!(offset_of!(GpuVarsUnif, jeter_fonces) == 48);
-    assert!(size_of::<GpuVarsUnif>() == 64);
-};
-
-/// The members of each block with their Rust offsets, in the names the
-/// driver reports, for the layout test against `UNIFORM_OFFSET`.
-pub fn expected_offsets(n_lights: usize) -> Vec<(&'static str, &'static str, usize)> {
-    let s = GpuLightSource::<TP_LIGHTS>::scalars_offset(n_lights);
-    let a = 16 * n_lights;
-    vec![
-        (
-            "LightSourceParameters",
-            "LightSourceParameters.ambient[0]",
-            0,
-        ),
-        (
-            "LightSourceParameters",
-            "LightSourceParameters.diffuse[0]",
-            a,
-        ),
-        (
-            "LightSourceParameters",
-            "LightSourceParameters.specular[0]",
-            2 * a,
-        ),
-        (
-            "LightSourceParameters",
-            "LightSourceParameters.position[0]",
-            3 * a,
-        ),
-        (
-            "LightSourceParameters",
-            "LightSourceParameters.spotDirection[0]",
-            4 * a,
-        ),
-        (
-            "LightSourceParameters",
-            "LightSourceParameters.spotExponent",
-            s,
-        ),
-        (
-            "LightSourceParameters",
-            "LightSourceParameters.spotAngleOuverture",
-            s + 4,
-        ),
-        (
-            "LightSourceParameters",
-            "LightSourceParameters.constantAttenuation",
-            s + 8,
-        ),
-        (
-            "LightSourceParameters",
-            "LightSourceParameters.linearAttenuation",
-            s + 12,
-        ),
-        (
-            "LightSourceParameters",
-            "LightSourceParameters.quadraticAttenuation",
-            s + 16,
-        ),
-        (
-            "MaterialParameters",
-            "MaterialParameters.emission",
-            offset_of!(GpuMaterial, emission),
-        ),
-        (
-            "MaterialParameters",
-            "MaterialParameters.ambient",
-            offset_of!(GpuMaterial, ambient),
-        ),
-        (
-            "MaterialParameters",
-            "MaterialParameters.diffuse",
-            offset_of!(GpuMaterial, diffuse),
-        ),
-        (
-            "MaterialParameters",
-            "MaterialParameters.specular",
-            offset_of!(GpuMaterial, specular),
-        ),
-        (
-            "MaterialParameters",
-            "MaterialParameters.shininess",
-            offset_of!(GpuMaterial, shininess),
-        ),
-        (
-            "LightModelParameters",
-            "LightModelParameters.ambient",
-            offset_of!(GpuLightModel, ambient),
-        ),
-        (
-            "LightModelParameters",
-            "LightModelParameters.twoSide",
-            offset_of!(GpuLightModel, two_side),
-        ),
-        (
-            "varsUnif",
-            "typeIllumination",
-            offset_of!(GpuVarsUnif, type_illumination),
-        ),
-        (
-            "varsUnif",
-            "utiliseBlinn",
-            offset_of!(GpuVarsUnif, utilise_blinn),
-        ),
-        (
-            "varsUnif",
-            "utiliseSpot",
-            offset_of!(GpuVarsUnif, utilise_spot),
-        ),
-        (
-            "varsUnif",
-            "utiliseDirect",
-            offset_of!(GpuVarsUnif, utilise_direct),
-        ),
-        (
-            "varsUnif",
-            "afficheNormales",
-            offset_of!(GpuVarsUnif, affiche_normales),
-        ),
-        (
-            "varsUnif",
-            "tempsGlissement",
-            offset_of!(GpuVarsUnif, temps_glissement),
-        ),
-        ("varsUnif", "iTexCoul", offset_of!(GpuVarsUnif, i_tex_coul)),
-        ("varsUnif", "iTexNorm", offset_of!(GpuVarsUnif, i_tex_norm)),
-        (
-            "varsUnif",
-            "utiliseTangentes",
-            offset_of!(GpuVarsUnif, utilise_tangentes),
-        ),
-        (
-            "varsUnif",
-            "TessLevelInner",
-            offset_of!(GpuVarsUnif, tess_level_inner),
-        ),
-        (
-            "varsUnif",
-            "TessLevelOuter",
-            offset_of!(GpuVarsUnif, tess_level_outer),
-        ),
-    ]
-}
-
-/// Expected `UNIFORM_BLOCK_DATA_SIZE` of each block for `n_lights`.
-pub fn expected_block_sizes(n_lights: usize) -> [(&'static str, usize); 4] {
+/// The four blocks as declared with `lights` lights, in binding order,
+/// for the layout test against the driver.
+pub fn std140_blocks(lights: usize) -> [Std140Block; 4] {
     [
-        (
-            "LightSourceParameters",
-            GpuLightSource::<TP_LIGHTS>::block_size(n_lights),
-        ),
-        ("MaterialParameters", size_of::<GpuMaterial>()),
-        ("LightModelParameters", size_of::<GpuLightModel>()),
-        ("varsUnif", size_of::<GpuVarsUnif>()),
+        GpuLightSource::<TP_LIGHTS>::layout(lights),
+        GpuMaterial::layout(),
+        GpuLightModel::layout(),
+        GpuVarsUnif::layout(),
     ]
 }
 
@@ -400,15 +328,7 @@ mod tests {
     }
 
     #[test]
-    fn block_size_formula_matches_struct_for_other_counts() {
-        assert_eq!(
-            GpuLightSource::<1>::block_size(1),
-            size_of::<GpuLightSource<1>>()
-        );
-        assert_eq!(
-            GpuLightSource::<8>::block_size(8),
-            size_of::<GpuLightSource<8>>()
-        );
+    fn written_bytes_follow_the_declared_layout_for_any_count() {
         let mut bytes = Vec::new();
         GpuLightSource::<MAX_LIGHTS>::default().write_to(MAX_LIGHTS, &mut bytes);
         assert_eq!(bytes.len(), size_of::<GpuLightSource<MAX_LIGHTS>>());
@@ -418,9 +338,21 @@ mod tests {
         l.spot_exponent = 42.0;
         let mut short = Vec::new();
         l.write_to(2, &mut short);
-        assert_eq!(short.len(), GpuLightSource::<MAX_LIGHTS>::block_size(2));
+        let layout = GpuLightSource::<MAX_LIGHTS>::layout(2);
+        assert_eq!(short.len(), layout.size);
         let at = |off: usize| f32::from_ne_bytes(short[off..off + 4].try_into().unwrap());
-        assert_eq!(at(3 * 32 + 16 + 4), 2.0);
-        assert_eq!(at(GpuLightSource::<MAX_LIGHTS>::scalars_offset(2)), 42.0);
+        let offset = |name: &str| {
+            layout
+                .members
+                .iter()
+                .find(|m| m.glsl == name)
+                .expect("a member")
+                .offset
+        };
+        assert_eq!(
+            at(offset("LightSourceParameters.position[0]") + 16 + 4),
+            2.0
+        );
+        assert_eq!(at(offset("LightSourceParameters.spotExponent")), 42.0);
     }
 }

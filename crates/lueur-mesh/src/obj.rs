@@ -836,12 +836,26 @@ f 1/1/1 2/2/1 3/3/1 4/4/1
     }
 
     #[test]
-    fn random_input_never_panics() {
+    fn random_input_gives_valid_meshes_or_errors_naming_the_source() {
         const WORDS: [&str; 16] = [
             "v", "vt", "vn", "f", "l", "o", "g", "usemtl", "mtllib", "1", "-1", "2/2", "3//1",
             "0.5", "nan", "\n",
         ];
         let mut state = 0x9E37_79B9_7F4A_7C15;
+        let (mut loaded, mut refused) = (0, 0);
+        let mut check = |result: Result<LoadedModel, MeshError>| match result {
+            Ok(model) => {
+                loaded += 1;
+                for m in &model.meshes {
+                    assert!(m.data.validate().is_ok(), "{}: {:?}", m.name, m.data);
+                }
+            }
+            Err(e) => {
+                refused += 1;
+                let message = e.to_string();
+                assert!(message.contains(MEMORY), "{message}");
+            }
+        };
         for _ in 0..500 {
             let len = xorshift(&mut state) % 60;
             let mut soup = String::new();
@@ -849,9 +863,31 @@ f 1/1/1 2/2/1 3/3/1 4/4/1
                 soup.push_str(WORDS[(xorshift(&mut state) % 16) as usize]);
                 soup.push(' ');
             }
-            let _ = load_obj_from_bytes(soup.as_bytes(), Some(soup.as_bytes()));
+            check(load_obj_from_bytes(soup.as_bytes(), Some(soup.as_bytes())));
+            // Lines of the right shape with numbers and indices that may be
+            // out of range, negative or not numbers at all.
+            let mut lines = String::new();
+            for _ in 0..len {
+                let r = xorshift(&mut state);
+                let num = |k: u64| ["0", "1", "-1", "0.5", "2", "nan", "1e30"][(k % 7) as usize];
+                let idx =
+                    |k: u64| ["1", "2", "3", "4", "-1", "0", "9", "2/1", "3//1"][(k % 9) as usize];
+                let line = match r % 4 {
+                    0 | 1 => format!("v {} {} {}", num(r >> 8), num(r >> 16), num(r >> 24)),
+                    2 => format!("f {} {} {}", idx(r >> 8), idx(r >> 16), idx(r >> 24)),
+                    _ => format!("vt {} {}", num(r >> 8), num(r >> 16)),
+                };
+                lines.push_str(&line);
+                lines.push('\n');
+            }
+            check(load_obj_from_bytes(lines.as_bytes(), None));
             let bytes: Vec<u8> = (0..len).map(|_| xorshift(&mut state) as u8).collect();
-            let _ = load_obj_from_bytes(&bytes, Some(&bytes));
+            check(load_obj_from_bytes(&bytes, Some(&bytes)));
         }
+        // The soup reaches both outcomes, so both kinds of check ran.
+        assert!(
+            loaded > 0 && refused > 0,
+            "{loaded} loaded, {refused} refused"
+        );
     }
 }

@@ -169,9 +169,10 @@ mod tests {
     }
 
     #[test]
-    fn garbage_never_panics() {
+    fn garbage_is_refused_with_the_file_and_a_position_inside_it() {
         let mut seed = 12345u64;
         let alphabet = b"()[]{}:,\"0123456789.-eE abcdefghijklmnopqrstuvwxyzSCTO_\n";
+        let mut refused = 0;
         for _ in 0..2000 {
             let len = (seed % 200) as usize;
             let text: String = (0..len)
@@ -182,7 +183,21 @@ mod tests {
                     alphabet[(seed >> 33) as usize % alphabet.len()] as char
                 })
                 .collect();
-            let _ = parse_scene(&text, "fuzz.ron");
+            if let Err(e) = parse_scene(&text, "fuzz.ron") {
+                assert!(e.to_string().starts_with("fuzz.ron"), "{e}");
+                if let Some((line, col)) = e.position {
+                    let lines = text.split('\n').count();
+                    assert!(
+                        line >= 1 && line <= lines && col >= 1,
+                        "{e} in {lines} lines"
+                    );
+                }
+                refused += 1;
+            }
         }
+        assert!(
+            refused > 1_000,
+            "only {refused} of 2000 garbage texts refused"
+        );
     }
 }
