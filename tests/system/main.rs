@@ -9,6 +9,7 @@ mod docs;
 mod extremes;
 mod illumination;
 mod layout;
+mod minimal;
 mod reload;
 mod scenes;
 mod support;
