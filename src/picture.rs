@@ -478,7 +478,7 @@ pub struct Written {
 }
 
 /// Writes `NAME-actual.png`, `NAME-expected.png` and `NAME-diff.png`
-/// into `dir` (created if missing).
+/// into `dir` (created if missing, with any folder `name` holds).
 pub fn write_pngs(
     dir: &Path,
     name: &str,
@@ -496,8 +496,10 @@ pub fn write_pngs(
         expected: dir.join(format!("{name}-expected.png")),
         diff: dir.join(format!("{name}-diff.png")),
     };
-    std::fs::create_dir_all(dir).map_err(|e| PictureError::Write {
-        path: dir.to_path_buf(),
+    // `name` may hold a folder of its own (`budget/phong-cube`).
+    let folder = written.actual.parent().unwrap_or(dir);
+    std::fs::create_dir_all(folder).map_err(|e| PictureError::Write {
+        path: folder.to_path_buf(),
         source: image::ImageError::IoError(e),
     })?;
     let diff: Vec<u8> = actual
@@ -627,7 +629,8 @@ mod tests {
         let dir = std::env::temp_dir().join(format!("lueur-picture-{}", std::process::id()));
         let actual = Picture::from_rgba8(2, 1, &[100, 100, 100, 255, 50, 50, 50, 255]).unwrap();
         let expected = Expected::new(2, 1, vec![Some([100.0 / 255.0; 3]), None]).unwrap();
-        let w = write_pngs(&dir, "case", &actual, &expected).unwrap();
+        let w = write_pngs(&dir, "sub/case", &actual, &expected).unwrap();
+        assert_eq!(w.actual, dir.join("sub").join("case-actual.png"));
         assert_eq!(Picture::load(&w.actual).unwrap(), actual);
         let exp = Picture::load(&w.expected).unwrap().to_rgba8();
         assert_eq!(exp, vec![100, 100, 100, 255, 255, 0, 255, 255]);

@@ -4,6 +4,7 @@
 //! checked against the CPU reference of the same formulas, layouts against
 //! the driver's answers, captured vertex data against the CPU.
 
+mod budget;
 mod bump_spots;
 mod docs;
 mod extremes;
