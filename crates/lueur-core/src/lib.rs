@@ -2,10 +2,13 @@
 //! update a frame, and the extraction of a frame into plain data and the
 //! std140 mirrors of the shaders' uniform blocks.
 //!
-//! Nothing here touches OpenGL, windows or files: it depends on hecs and
-//! glam only (plus serde and ron for the state report and the scene
-//! files), so every system is tested by building a world and stepping it
-//! with a fixed `dt`.
+//! Nothing here touches OpenGL, windows or files: it depends on hecs,
+//! glam and bytemuck (plus serde and ron for the state report and the
+//! scene files' text) and on no other lueur crate, so every system is
+//! tested by building a world and stepping it with a fixed `dt`. The
+//! renderer (lueur-gl), the CPU reference (lueur-shading), the window
+//! (lueur-platform) and the application build on it; contexts are made
+//! by lueur-gl alone.
 #![forbid(unsafe_code)]
 
 pub mod camera;
