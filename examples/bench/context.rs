@@ -17,8 +17,8 @@ use crate::plan::{DENSE, Plan};
 use crate::row::Row;
 
 /// The context, the app every knob section shares, and the rows so far.
+/// Fields drop in order: the app (and its GL objects) before the context.
 pub struct Bench {
-    pub ctx: Headless,
     pub app: App,
     pub options: AppOptions,
     pub plan: Plan,
@@ -26,6 +26,7 @@ pub struct Bench {
     pub rows: Vec<Row>,
     pub dense: Vec<(ModelKind, Mesh)>,
     pub notes: Vec<String>,
+    pub ctx: Headless,
 }
 
 impl Bench {

@@ -61,6 +61,13 @@ pub fn density(b: &mut Bench) -> anyhow::Result<()> {
                 });
                 b.tick(&format!("{} {variant} {param}", model.label()));
             }
+            // Each density's mesh is measured once: free it before the next.
+            swap_mesh(&mut b.app, model, dense)?;
+            anyhow::ensure!(
+                b.app.renderer.remove_mesh(mesh),
+                "the {segments}-segment {} was already freed",
+                model.label()
+            );
         }
         swap_mesh(&mut b.app, model, original)?;
     }
