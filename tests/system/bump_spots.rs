@@ -4,7 +4,6 @@
 //! Direct3D; and no NaN or garbage at the extremes of the parameters.
 
 use glam::{Quat, Vec3, Vec4};
-use lueur::picture::compare;
 use lueur_core::settings::{
     BumpMode, Illumination, ModelKind, NormalTexture, Projection, Specular, SpotStyle,
 };
@@ -114,8 +113,7 @@ fn tangent_space_bump_matches_its_reference_and_differs_from_the_simplification(
         let tangent = bump_reference(&frame, &l, BumpMode::TangentSpace);
         assert_matches(&name, SIZE, &frame.color, &tangent, 3_000);
         let simplified = bump_reference(&frame, &l, BumpMode::Simplified);
-        let (actual, expected) = pictures(SIZE, &frame.color, &simplified);
-        let c = compare(&actual, &expected, TWO_STEPS).expect("one size");
+        let c = compare_lighting(SIZE, &frame.color, &simplified);
         assert!(
             c.beyond_fraction() > 0.05,
             "{name}: the two bump modes look the same: {c}"
@@ -130,10 +128,11 @@ fn in_gouraud_mode_the_normal_map_changes_nothing() {
     app.res.settings.model = ModelKind::Torus;
     app.res.settings.illumination = Illumination::Gouraud;
     app.step(0.0);
-    let plain = render_rgba8(&mut app, 128, 128);
+    let plain = render_picture(&mut app, 128, 128);
     app.res.settings.normal_texture = NormalTexture::Bubbles;
     app.step(0.0);
-    assert_eq!(plain, render_rgba8(&mut app, 128, 128));
+    let bumped = render_picture(&mut app, 128, 128);
+    assert_same("gouraud-normal-map", &bumped, &plain);
 }
 
 /// A plane at z = 0 facing +Z, lit by light 0 alone from (0, 0, 10)

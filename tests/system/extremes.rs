@@ -6,6 +6,7 @@
 //! are read from float targets, so a NaN cannot hide behind 8-bit rounding.
 
 use glam::Vec3;
+use lueur::picture::{Expected, Limits, Picture, STEP, compare};
 use lueur_core::settings::{ModelKind, Projection};
 use lueur_core::{Material, TextureSet};
 use lueur_gl::{ColorFormat, Offscreen, OffscreenSpec, Target};
@@ -26,6 +27,15 @@ fn finite_in_unit_range(frame: &AovFrame, name: &str) {
 fn matches_reference(app: &lueur::App, frame: &AovFrame, name: &str) {
     let reference = phong_reference(frame, &lighting(app, 0));
     assert_matches(name, SIZE, &frame.color, &reference, 500);
+}
+
+/// A float render's colour, and the same expected wherever the model
+/// covers a pixel.
+fn covered_picture(frame: &AovFrame) -> (Picture, Expected) {
+    let picture = Picture::from_rgba_f32(SIZE, SIZE, &frame.color).expect("a square render");
+    let mask: Vec<bool> = frame.position.iter().map(|p| p[3] > 0.5).collect();
+    let expected = Expected::masked(&picture, &mask).expect("one mask entry per pixel");
+    (picture, expected)
 }
 
 fn mean_covered(frame: &AovFrame) -> f32 {
@@ -65,14 +75,15 @@ fn shininess_at_its_limits_spreads_or_removes_the_highlight() {
     set_shininess(&mut app, 1e-6);
     let tiny = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba32F);
     finite_in_unit_range(&tiny, "shininess 1e-6");
-    for i in zero.covered() {
-        for c in 0..3 {
-            assert!(
-                (zero.color[i][c] - tiny.color[i][c]).abs() < 1.0 / 255.0,
-                "pixel {i}"
-            );
-        }
-    }
+    let limits = Limits {
+        tolerance: STEP,
+        max_beyond_fraction: 0.0,
+        min_pixels: 500,
+        ..Limits::default()
+    };
+    let (_, zero_expected) = covered_picture(&zero);
+    let (tiny_picture, _) = covered_picture(&tiny);
+    assert_picture("shininess-1e-6", &tiny_picture, &zero_expected, &limits);
     // 10⁶: the highlight shrinks to nothing; the picture is the one
     // without any specular term.
     set_shininess(&mut app, 1e6);
@@ -85,13 +96,13 @@ fn shininess_at_its_limits_spreads_or_removes_the_highlight() {
         .specular = glam::Vec4::ZERO;
     app.step(0.0);
     let matte = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba32F);
-    let differing = huge
-        .covered()
-        .filter(|&i| (0..3).any(|c| (huge.color[i][c] - matte.color[i][c]).abs() > 2.0 / 255.0))
-        .count();
+    let (huge_px, _) = covered_picture(&huge);
+    let (_, matte_covered) = covered_picture(&matte);
+    let c = compare(&huge_px, &matte_covered, TWO_STEPS).expect("one size");
     assert!(
-        differing <= 2,
-        "{differing} pixels still show a highlight at shininess 10⁶"
+        c.beyond <= 2,
+        "{} pixels still show a highlight at shininess 10⁶",
+        c.beyond
     );
 }
 
@@ -135,7 +146,7 @@ fn after_a_billion_seconds_the_slide_offset_is_still_exact() {
     app.res.settings.color_texture = lueur_core::settings::ColorTexture::Earth;
     app.res.settings.time_running = true;
     app.step(0.25);
-    let short = render_rgba8(&mut app, SIZE, SIZE);
+    let short = render_picture(&mut app, SIZE, SIZE);
     let expected = app
         .world
         .get::<&TextureSet>(app.scene.model.unwrap())
@@ -155,7 +166,8 @@ fn after_a_billion_seconds_the_slide_offset_is_still_exact() {
     // 10⁹ s × 0.05 widths/s is a whole number of widths: the offset is the
     // one of 0.25 s, to f64 precision, and the picture is identical.
     assert!((offset - expected).abs() < 1e-9, "{offset} vs {expected}");
-    assert_eq!(render_rgba8(&mut app, SIZE, SIZE), short);
+    let long = render_picture(&mut app, SIZE, SIZE);
+    assert_same("slide-1e9", &long, &short);
 }
 
 #[test]

@@ -4,7 +4,6 @@
 //! (which catches a wrong or stale normal matrix).
 
 use glam::{Quat, Vec3};
-use lueur::picture::compare;
 use lueur_core::settings::{Illumination, ModelKind, Specular};
 use lueur_core::{Light, Selected, Transform};
 use lueur_gl::ColorFormat;
@@ -50,8 +49,7 @@ fn the_reference_comparison_catches_a_swapped_specular_model() {
     let mut wrong = lighting(&app, 0);
     wrong.blinn = false;
     let reference = phong_reference(&frame, &wrong);
-    let (actual, expected) = pictures(SIZE, &frame.color, &reference);
-    let c = compare(&actual, &expected, TWO_STEPS).expect("one size");
+    let c = compare_lighting(SIZE, &frame.color, &reference);
     assert!(
         c.beyond_fraction() > 0.02,
         "Blinn rendered, Phong expected, yet {c}"

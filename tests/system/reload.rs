@@ -6,6 +6,8 @@
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
+use lueur::picture::Picture;
+
 use crate::support::*;
 
 fn shader_copy(tag: &str) -> PathBuf {
@@ -29,7 +31,7 @@ fn a_broken_shader_keeps_the_last_good_program_and_a_fixed_one_is_used() {
     let mut app = lueur::App::new(std::sync::Arc::clone(&ctx.gl), &options).expect("starts");
     app.res.settings.show_axes = false;
     app.step(0.0);
-    let good = render_rgba8(&mut app, 96, 96);
+    let good = render_picture(&mut app, 96, 96);
     let program = app.renderer.main_program_id();
     let frag = dir.join("main.frag");
     let source = std::fs::read_to_string(&frag).unwrap();
@@ -59,17 +61,16 @@ fn a_broken_shader_keeps_the_last_good_program_and_a_fixed_one_is_used() {
         program,
         "the last good program stays"
     );
-    assert_eq!(
-        render_rgba8(&mut app, 96, 96),
-        good,
-        "the next frame still renders"
-    );
+    // The next frame still renders, with the last good program.
+    let kept = render_picture(&mut app, 96, 96);
+    assert_same("reload-broken", &kept, &good);
 
     // An empty file, as an editor may leave it mid-save.
     std::fs::write(&frag, "").unwrap();
     assert!(!app.reload_shaders());
     assert!(app.renderer.last_error().unwrap().contains("empty"));
-    assert_eq!(render_rgba8(&mut app, 96, 96), good);
+    let kept = render_picture(&mut app, 96, 96);
+    assert_same("reload-empty", &kept, &good);
 
     // Fixed, and changed: every fragment at half brightness.
     let halved = source
@@ -83,9 +84,9 @@ fn a_broken_shader_keeps_the_last_good_program_and_a_fixed_one_is_used() {
     std::fs::write(&frag, &halved).unwrap();
     assert!(app.reload_shaders(), "{:?}", app.renderer.last_error());
     assert!(app.renderer.last_error().is_none());
-    let dimmer = render_rgba8(&mut app, 96, 96);
+    let dimmer = render_picture(&mut app, 96, 96);
     assert_ne!(app.renderer.main_program_id(), program, "a new program");
-    let lum = |p: &[u8]| p.chunks_exact(4).map(|c| c[1] as u32).sum::<u32>();
+    let lum = |p: &Picture| p.rgb().iter().map(|c| c[1]).sum::<f32>();
     assert!(lum(&dimmer) < lum(&good), "the new program is used");
     let _ = std::fs::remove_dir_all(dir);
 }

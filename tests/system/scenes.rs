@@ -108,6 +108,17 @@ fn largest_step(a: &Picture, b: &Picture) -> f64 {
         .max_steps()
 }
 
+/// The app's current state drawn by the specialised programs, and its
+/// largest difference from the uniform programs' picture, in 8-bit steps.
+fn specialised_against_uniform(app: &mut App, width: u32, height: u32) -> (Picture, f64) {
+    app.shader_mode = ShaderMode::Specialized;
+    let special = render_picture(app, width, height);
+    app.shader_mode = ShaderMode::Uniform;
+    let uniform = render_picture(app, width, height);
+    let worst = largest_step(&special, &uniform);
+    (special, worst)
+}
+
 #[test]
 fn nine_in_the_gallery_hides_none_of_its_objects() {
     let ctx = context();
@@ -135,11 +146,7 @@ fn specialised_and_uniform_programs_draw_the_same_picture() {
     for name in ["gallery", "spots", "earth", "terrain"] {
         let mut app = scene_app(&ctx, SceneSource::File(scene_path(name)));
         app.step(0.0);
-        app.shader_mode = ShaderMode::Specialized;
-        let special = render_picture(&mut app, 200, 120);
-        app.shader_mode = ShaderMode::Uniform;
-        let uniform = render_picture(&mut app, 200, 120);
-        let worst = largest_step(&special, &uniform);
+        let (special, worst) = specialised_against_uniform(&mut app, 200, 120);
         // 8-bit pictures differ by whole steps: under 1.5 is at most one.
         assert!(
             worst < 1.5,
@@ -150,15 +157,8 @@ fn specialised_and_uniform_programs_draw_the_same_picture() {
     // And the TP, in both modes, through a few of its states.
     let mut app = tp_app(&ctx);
     for keys in ["", "p", "t e", "y d r", "m m t", "9"] {
-        for e in lueur_core::commands::parse_input_sequence(keys).unwrap() {
-            app.push_input(e);
-        }
-        app.step(0.0);
-        app.shader_mode = ShaderMode::Specialized;
-        let special = render_picture(&mut app, 160, 120);
-        app.shader_mode = ShaderMode::Uniform;
-        let uniform = render_picture(&mut app, 160, 120);
-        let worst = largest_step(&special, &uniform);
+        press(&mut app, keys);
+        let (_, worst) = specialised_against_uniform(&mut app, 160, 120);
         assert!(
             worst < 1.5,
             "TP `{keys}`: the two programs differ by {worst}/255"

@@ -55,6 +55,15 @@ impl AovFrame {
     }
 }
 
+/// Types `keys` (the viewer's `--keys` syntax) and steps once, with no
+/// time passing.
+pub fn press(app: &mut App, keys: &str) {
+    for e in lueur_core::commands::parse_input_sequence(keys).expect("keys") {
+        app.push_input(e);
+    }
+    app.step(0.0);
+}
+
 /// Steps nothing, extracts and renders the app's current state into a
 /// target with the AOV attachments.
 pub fn render_aov(app: &mut App, width: u32, height: u32, color: ColorFormat) -> AovFrame {
@@ -167,6 +176,18 @@ pub fn pictures(
 }
 
 /// Compares a square render with its reference at the lighting
+/// tolerance ([`TWO_STEPS`]), asserting nothing: for the checks that a
+/// wrong reference is caught.
+pub fn compare_lighting(
+    size: u32,
+    actual: &[[f32; 4]],
+    reference: &[Option<[f32; 4]>],
+) -> Comparison {
+    let (actual, expected) = pictures(size, actual, reference);
+    picture::compare(&actual, &expected, TWO_STEPS).expect("one size")
+}
+
+/// Compares a square render with its reference at the lighting
 /// tolerance ([`TWO_STEPS`] on all but [`MAX_BAD_FRACTION`] of the
 /// pixels) and asserts that, and that more than `min_pixels` were compared.
 pub fn assert_matches(
@@ -184,6 +205,12 @@ pub fn assert_matches(
         ..Limits::default()
     };
     assert_picture(name, &actual, &expected, &limits)
+}
+
+/// Asserts two renders are identical, writing the failure pictures when
+/// they are not.
+pub fn assert_same(name: &str, actual: &Picture, expected: &Picture) {
+    assert_picture(name, actual, &Expected::all(expected), &Limits::exact());
 }
 
 /// Compares a render with the stored reference `tests/references/NAME.png`

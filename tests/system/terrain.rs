@@ -8,7 +8,6 @@
 use glam::Vec3;
 use lueur::picture::{Limits, Picture, STEP};
 use lueur_core::Terrain;
-use lueur_core::commands::parse_input_sequence;
 use lueur_core::settings::Projection;
 use lueur_gl::{Offscreen, OffscreenSpec, Target};
 use lueur_mesh::TextureData;
@@ -35,13 +34,6 @@ fn terrain_app(ctx: &lueur_gl::Headless) -> lueur::App {
     app.set_viewport(256, 256);
     app.step(0.0);
     app
-}
-
-fn press(app: &mut lueur::App, keys: &str) {
-    for e in parse_input_sequence(keys).expect("keys") {
-        app.push_input(e);
-    }
-    app.step(0.0);
 }
 
 /// Triangles of one quad patch with equal spacing (OpenGL 4.5, 11.2.2.2):

@@ -318,7 +318,7 @@ fn after_ten_million_seconds_the_picture_is_the_same_as_after_the_wrapped_time()
     app.res.settings.color_texture = ColorTexture::Earth;
     app.res.settings.time_running = true;
     app.step(3.7);
-    let short = render_rgba8(&mut app, 128, 128);
+    let short = render_picture(&mut app, 128, 128);
     let offset_short = app
         .world
         .get::<&TextureSet>(app.scene.model.unwrap())
@@ -332,7 +332,7 @@ fn after_ten_million_seconds_the_picture_is_the_same_as_after_the_wrapped_time()
         app.step(1e4);
     }
     app.step(3.7);
-    let long = render_rgba8(&mut app, 128, 128);
+    let long = render_picture(&mut app, 128, 128);
     let ts = *app
         .world
         .get::<&TextureSet>(app.scene.model.unwrap())
@@ -345,10 +345,8 @@ fn after_ten_million_seconds_the_picture_is_the_same_as_after_the_wrapped_time()
     );
     let sent = app.frame.vars[app.frame.draws[0].slot as usize].temps_glissement;
     assert!((0.0..1.0).contains(&sent));
-    assert_eq!(
-        short, long,
-        "the picture after 10⁷ s differs from the one after 3.7 s"
-    );
+    // The picture after 10⁷ s is the one after 3.7 s.
+    assert_same("slide-1e7", &long, &short);
 }
 
 #[test]

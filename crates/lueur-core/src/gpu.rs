@@ -49,6 +49,19 @@ pub struct Std140Block {
 /// size (`lights n`), and is asserted for each count listed.
 #[macro_export]
 macro_rules! std140_block {
+    // The asserts of a declared type: each member's offset, then the size.
+    (@check $t:ty, $size:expr; $( $field:ident $glsl:literal $off:expr; )*) => {
+        $( assert!(offset_of!($t, $field) == $off, $glsl); )*
+        assert!(size_of::<$t>() == $size);
+    };
+    // The table the driver's answers are compared with.
+    (@table $block:literal, $size:expr; $( $glsl:literal $off:expr; )*) => {
+        $crate::gpu::Std140Block {
+            name: $block,
+            size: $size,
+            members: vec![ $( $crate::gpu::Std140Member { glsl: $glsl, offset: $off }, )* ],
+        }
+    };
     (
         $(#[$meta:meta])*
         $vis:vis struct $name:ident<const $N:ident: usize = $default:tt>;
@@ -69,8 +82,7 @@ macro_rules! std140_block {
             #[allow(unused_variables)]
             const fn check<const $N: usize>() {
                 let $n = $N;
-                $( $( assert!(offset_of!($name<$N>, $field) == $off, $glsl); )? )*
-                assert!(size_of::<$name<$N>>() == $size);
+                $crate::std140_block!(@check $name<$N>, $size; $( $( $field $glsl $off; )? )*);
             }
             $( check::<{ $count }>(); )*
         };
@@ -81,13 +93,7 @@ macro_rules! std140_block {
             #[allow(unused_variables)]
             pub fn layout(lights: usize) -> $crate::gpu::Std140Block {
                 let $n = lights;
-                $crate::gpu::Std140Block {
-                    name: $block,
-                    size: $size,
-                    members: vec![
-                        $( $( $crate::gpu::Std140Member { glsl: $glsl, offset: $off }, )? )*
-                    ],
-                }
+                $crate::std140_block!(@table $block, $size; $( $( $glsl $off; )? )*)
             }
         }
     };
@@ -108,20 +114,13 @@ macro_rules! std140_block {
         }
 
         const _: () = {
-            $( $( assert!(offset_of!($name, $field) == $off, $glsl); )? )*
-            assert!(size_of::<$name>() == $size);
+            $crate::std140_block!(@check $name, $size; $( $( $field $glsl $off; )? )*);
         };
 
         impl $name {
             /// The block's members and size.
             pub fn layout() -> $crate::gpu::Std140Block {
-                $crate::gpu::Std140Block {
-                    name: $block,
-                    size: $size,
-                    members: vec![
-                        $( $( $crate::gpu::Std140Member { glsl: $glsl, offset: $off }, )? )*
-                    ],
-                }
+                $crate::std140_block!(@table $block, $size; $( $( $glsl $off; )? )*)
             }
         }
     };
