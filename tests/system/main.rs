@@ -1,8 +1,11 @@
 //! System tests: the whole engine on a headless OpenGL 4.5 context
 //! (Mesa llvmpipe, no window, no X server). Each test makes its own
-//! context on its own thread, so the tests run in parallel; pictures are
-//! checked against the CPU reference of the same formulas, layouts against
-//! the driver's answers, captured vertex data against the CPU.
+//! context on its own thread (or runs the viewer, which makes its own),
+//! so the tests run in parallel; pictures are checked with
+//! `lueur::picture` against the CPU reference of the same formulas or the
+//! stored pictures of `tests/references/`, layouts against the driver's
+//! answers, captured vertex data against the CPU. The real-window test is
+//! ignored unless asked for (`-- --ignored`).
 
 mod budget;
 mod bump_spots;

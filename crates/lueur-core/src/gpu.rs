@@ -3,13 +3,11 @@
 //!
 //! Only `f32`, `i32`, `u32` and 16-byte arrays appear, a `vec3` is four
 //! floats, a GLSL `bool` is a `u32`. Each struct is declared through
-//! [`std140_block!`] with the GLSL name and std140 offset of every member:
-//! the macro asserts each offset and the block's size at compile time
-//! beside the struct, and gives the same table to the GL test that
-//! compares it with the driver's `UNIFORM_OFFSET` and
+//! [`std140_block!`](crate::std140_block) with the GLSL name and std140
+//! offset of every member: the macro asserts each offset and the block's
+//! size at compile time beside the struct, and gives the same table to
+//! the GL test that compares it with the driver's `UNIFORM_OFFSET` and
 //! `UNIFORM_BLOCK_DATA_SIZE`. Pure data: no OpenGL here.
-
-use std::mem::{offset_of, size_of};
 
 use bytemuck::{Pod, Zeroable};
 
@@ -51,15 +49,15 @@ pub struct Std140Block {
 macro_rules! std140_block {
     // The asserts of a declared type: each member's offset, then the size.
     (@check $t:ty, $size:expr; $( $field:ident $glsl:literal $off:expr; )*) => {
-        $( assert!(offset_of!($t, $field) == $off, $glsl); )*
-        assert!(size_of::<$t>() == $size);
+        $( assert!(::core::mem::offset_of!($t, $field) == $off, $glsl); )*
+        assert!(::core::mem::size_of::<$t>() == $size);
     };
     // The table the driver's answers are compared with.
     (@table $block:literal, $size:expr; $( $glsl:literal $off:expr; )*) => {
         $crate::gpu::Std140Block {
             name: $block,
             size: $size,
-            members: vec![ $( $crate::gpu::Std140Member { glsl: $glsl, offset: $off }, )* ],
+            members: ::std::vec![ $( $crate::gpu::Std140Member { glsl: $glsl, offset: $off }, )* ],
         }
     };
     (
@@ -303,6 +301,8 @@ pub fn std140_blocks(lights: usize) -> [Std140Block; 4] {
 
 #[cfg(test)]
 mod tests {
+    use std::mem::{offset_of, size_of};
+
     use super::*;
 
     #[test]
