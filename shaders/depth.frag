@@ -1,4 +1,3 @@
-#version 450 core
 // The depth pass of a mesh whose dark texels are discarded: it samples
 // the colour texture, discards the dark texels and writes depth only
 // (colour writes are off). main.frag then shades, without discarding,

@@ -2,12 +2,17 @@
 // vertex shader (Gouraud) and the fragment shader (Phong). All lighting
 // happens in camera space (Appendix D). The CPU reference of every
 // function here is crates/lueur-shading/src/lib.rs; keep them in step.
+//
+// No shader file has a #version line: lueur writes `#version 410 core`
+// (OpenGL 4.1, macOS's newest) before the defines. GLSL 4.10 has no
+// layout(binding): the renderer binds each block and sampler by its name
+// after linking (crates/lueur-gl/src/renderer/program.rs).
 
 #ifndef NB_LUMIERES
 #define NB_LUMIERES 3
 #endif
 
-layout(std140, binding = 0) uniform LightSourceParameters
+layout(std140) uniform LightSourceParameters
 {
     vec4 ambient[NB_LUMIERES];
     vec4 diffuse[NB_LUMIERES];
@@ -21,7 +26,7 @@ layout(std140, binding = 0) uniform LightSourceParameters
     float quadraticAttenuation;
 } LightSource;
 
-layout(std140, binding = 1) uniform MaterialParameters
+layout(std140) uniform MaterialParameters
 {
     vec4 emission;
     vec4 ambient;
@@ -30,13 +35,13 @@ layout(std140, binding = 1) uniform MaterialParameters
     float shininess;
 } FrontMaterial;
 
-layout(std140, binding = 2) uniform LightModelParameters
+layout(std140) uniform LightModelParameters
 {
     vec4 ambient; // global ambient light
     bool twoSide; // back faces lit with the flipped normal
 } LightModel;
 
-layout(std140, binding = 3) uniform varsUnif
+layout(std140) uniform varsUnif
 {
     int typeIllumination;   // 0: Gouraud, 1: Phong
     bool utiliseBlinn;      // Blinn rather than Phong specular

@@ -1,4 +1,3 @@
-#version 450 core
 // Fragment shader of every lit object: Phong lighting, colour and normal
 // textures, sliding, dark texels discarded.
 //
@@ -10,8 +9,8 @@
 #include "lighting.glsl"
 #include "texels.glsl"
 
-layout(binding = 1) uniform sampler2D laTextureNorm;
-layout(binding = 3) uniform sampler2D laTextureNuit;
+uniform sampler2D laTextureNorm;
+uniform sampler2D laTextureNuit;
 
 in Attribs {
 #include "attribs.glsl"

@@ -1,4 +1,3 @@
-#version 450 core
 // Vertex shader of every lit object. Gouraud lights here; Phong passes
 // the camera-space vectors on to the fragment shader.
 

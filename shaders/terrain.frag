@@ -1,4 +1,3 @@
-#version 450 core
 // Terrain colour: the heightmap's value, as the spec asks; or lit (and
 // textured) like any other object. The renderer compiles one program per
 // choice, with ECLAIRE_TERRAIN true or false: on a software rasteriser a

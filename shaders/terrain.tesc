@@ -1,4 +1,3 @@
-#version 450 core
 // Tessellation levels of each terrain patch. By default they are the
 // uniforms TessLevelInner/TessLevelOuter (keys i k o l u j). With
 // distance LOD, each edge's level comes from the distance between the eye

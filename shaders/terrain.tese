@@ -1,4 +1,3 @@
-#version 450 core
 // Terrain evaluation: bilinear interpolation of the patch's corners and
 // texture coordinates, then the height from the heightmap, then every
 // matrix transform (the vertex shader does none).
@@ -19,7 +18,7 @@ out Attribs {
     float hauteur;   // the heightmap's value, in [0, 1]
 } AttribsOut;
 
-layout(binding = 2) uniform sampler2D laTextureHauteur;
+uniform sampler2D laTextureHauteur;
 uniform float hauteurEchelle; // the course uses 5
 
 float hauteurA(vec2 st)

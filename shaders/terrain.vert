@@ -1,4 +1,3 @@
-#version 450 core
 // Terrain patches: corners pass through untransformed; the evaluation
 // shader does every matrix transform (Part 3a).
 

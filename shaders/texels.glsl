@@ -2,7 +2,7 @@
 // tempsGlissement, and the TP's rule for the dark texels that
 // jeterFonces discards. Needs lighting.glsl (varsUnif) first.
 
-layout(binding = 0) uniform sampler2D laTextureCoul;
+uniform sampler2D laTextureCoul;
 
 // Subtracting the offset moves the picture towards +s: on the sphere,
 // eastwards, so the Earth turns the right way.

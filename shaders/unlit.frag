@@ -1,4 +1,3 @@
-#version 450 core
 // Axes, spot directions and light markers.
 
 in vec4 couleur;

@@ -1,4 +1,3 @@
-#version 450 core
 // Axes, spot directions and light markers: positions and colours, no lighting.
 
 uniform mat4 matrVisu;

@@ -339,6 +339,28 @@ impl App {
                 mode: self.shader_mode.label(),
             },
             driver: self.renderer.limits().driver.renderer.clone(),
+            gl: GlState::of(&self.renderer.limits().driver),
+        }
+    }
+}
+
+/// The context's side of the state report.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct GlState {
+    /// The OpenGL version, e.g. `4.1`.
+    pub version: String,
+    /// `core` or `compatibility`.
+    pub profile: &'static str,
+    /// The GLSL version the driver accepts, e.g. `4.10`.
+    pub glsl: String,
+}
+
+impl GlState {
+    fn of(driver: &lueur_gl::DriverInfo) -> Self {
+        Self {
+            version: driver.gl.to_string(),
+            profile: driver.profile.label(),
+            glsl: driver.glsl.clone(),
         }
     }
 }
@@ -366,4 +388,6 @@ pub struct AppState {
     pub shaders: ShaderState,
     /// `GL_RENDERER`.
     pub driver: String,
+    /// The context's version and profile.
+    pub gl: GlState,
 }

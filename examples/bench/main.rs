@@ -113,7 +113,8 @@ fn run(cli: Cli) -> anyhow::Result<()> {
     };
     let load_before = report::load_average();
     let cpu_at_start = report::CpuTicks::now();
-    let ctx = lueur_gl::create_headless(pref).context("headless OpenGL 4.5 context")?;
+    let ctx =
+        lueur_gl::create_headless(pref).context("headless OpenGL 4.1 (or newer) core context")?;
     let mut options = AppOptions::default();
     if let Some(dir) = &cli.shaders {
         if !dir.is_dir() {

@@ -42,7 +42,7 @@ pub struct Cli {
     /// PNG to write (headless; default `shot.png`).
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Print the final state as JSON.
+    /// Print the final state as JSON (in a window, when it closes).
     #[arg(long)]
     pub print_state: bool,
     /// Asset folder (default: the source tree's `assets/`).
@@ -55,6 +55,10 @@ pub struct Cli {
     /// Present without waiting for vsync (to measure).
     #[arg(long)]
     pub no_vsync: bool,
+    /// Open the window's OpenGL context through EGL rather than the
+    /// platform's own interface (GLX on X11).
+    #[arg(long, conflicts_with = "headless")]
+    pub egl: bool,
     /// A scene file (RON) to show instead of the TP scene.
     #[arg(long)]
     pub scene: Option<PathBuf>,

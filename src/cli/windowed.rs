@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use lueur_core::{InputEvent, Requests};
 use lueur_gl::Target;
-use lueur_platform::{Flow, WindowApp, WindowOptions, run_window};
+use lueur_platform::{Flow, GlInterface, WindowApp, WindowOptions, run_window};
 
 use super::args::Cli;
 use super::print_messages;
@@ -22,6 +22,7 @@ struct Windowed {
     watcher: Option<ShaderWatcher>,
     fixed_dt: Option<f64>,
     stats: bool,
+    print_state: bool,
     times: Vec<f64>,
     frames_seen: u64,
     frames_left: Option<u32>,
@@ -102,6 +103,12 @@ impl WindowApp for Windowed {
         if let Some(s) = FrameStats::of(&self.times) {
             eprintln!("{s}");
         }
+        if self.print_state {
+            match serde_json::to_string_pretty(&self.app.state()) {
+                Ok(json) => println!("{json}"),
+                Err(e) => eprintln!("viewer: {e}"),
+            }
+        }
     }
 }
 
@@ -115,10 +122,16 @@ pub(crate) fn run_windowed(
         width: cli.size.0,
         height: cli.size.1,
         vsync: !cli.no_vsync,
+        interface: if cli.egl {
+            GlInterface::Egl
+        } else {
+            GlInterface::Native
+        },
     };
     let options = options.clone();
     let fixed_dt = cli.dt;
     let stats = cli.stats;
+    let print_state = cli.print_state;
     let frames_left = cli.frames;
     let no_hud = cli.no_hud;
     run_window(
@@ -151,6 +164,7 @@ pub(crate) fn run_windowed(
                 watcher,
                 fixed_dt,
                 stats,
+                print_state,
                 times: Vec::new(),
                 frames_seen: 0,
                 frames_left,

@@ -18,7 +18,7 @@ use lueur_shading::Lighting;
 /// process a context costs a couple of milliseconds).
 pub fn context() -> Headless {
     create_headless(DevicePreference::Software)
-        .expect("a headless OpenGL 4.5 context (Mesa llvmpipe)")
+        .expect("a headless OpenGL 4.1 (or newer) core context (Mesa llvmpipe)")
 }
 
 /// The TP app on `ctx`, with the axes and light markers hidden so only

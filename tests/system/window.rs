@@ -81,6 +81,9 @@ fn keys_typed_in_a_real_window_change_the_picture() {
         .args([
             "-displayfd",
             "1",
+            // No reset when the last client leaves: the viewer connecting
+            // just after an xdotool call left would find no server.
+            "-noreset",
             "-screen",
             "0",
             "800x600x24",

@@ -1,24 +1,93 @@
-//! OpenGL 4.5 core contexts, made only here: headless with
-//! [`create_headless`] (an EGL device, no surface, no X server), and on a
-//! window with [`WindowContext::new`] (any glutin display; lueur-platform
-//! opens the window and calls it). Context creation needs `unsafe`, which
-//! only this crate may use.
+//! OpenGL core contexts, made only here: headless with [`create_headless`]
+//! (an EGL device, no surface, no X server), and on a window with
+//! [`WindowContext::new`] (any glutin display; lueur-platform opens the
+//! window and calls it). Both ask for the newest core profile the driver
+//! gives, down to OpenGL 4.1 (the newest macOS offers), and refuse an
+//! older one with an error that says so. macOS has no EGL, so no headless
+//! context there: [`create_headless`] says so. Context creation needs
+//! `unsafe`, which only this crate may use.
 
 use std::ffi::CStr;
+use std::fmt;
 use std::num::NonZeroU32;
 use std::sync::Arc;
 
 use glow::HasContext;
-use glutin::api::egl::device::Device;
-use glutin::api::egl::display::Display as EglDisplay;
-use glutin::config::{Api, Config, ConfigSurfaceTypes, ConfigTemplateBuilder};
+#[cfg(not(target_os = "macos"))]
+use glutin::api::egl::{device::Device, display::Display as EglDisplay};
+use glutin::config::Config;
+#[cfg(not(target_os = "macos"))]
+use glutin::config::{Api, ConfigSurfaceTypes, ConfigTemplateBuilder};
 use glutin::context::{
-    ContextApi, ContextAttributesBuilder, GlProfile, NotCurrentGlContext, PossiblyCurrentContext,
-    Version,
+    ContextApi, ContextAttributes, ContextAttributesBuilder, GlProfile, NotCurrentGlContext,
+    PossiblyCurrentContext, Version,
 };
 use glutin::display::{Display, GlDisplay};
 use glutin::surface::{GlSurface, Surface, SurfaceAttributesBuilder, SwapInterval, WindowSurface};
 use raw_window_handle::RawWindowHandle;
+
+/// An OpenGL version, `major.minor`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct GlVersion {
+    /// `GL_MAJOR_VERSION`.
+    pub major: u32,
+    /// `GL_MINOR_VERSION`.
+    pub minor: u32,
+}
+
+impl GlVersion {
+    /// The version `major.minor`.
+    pub const fn new(major: u32, minor: u32) -> Self {
+        Self { major, minor }
+    }
+}
+
+impl fmt::Display for GlVersion {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}.{}", self.major, self.minor)
+    }
+}
+
+/// The oldest OpenGL lueur runs on, core profile: the newest macOS offers.
+pub const MIN_GL: GlVersion = GlVersion::new(4, 1);
+
+/// The core versions asked for, newest first; the first the driver
+/// accepts is used. A driver gives at least the version asked for, often
+/// its newest.
+#[cfg(not(target_os = "macos"))]
+const CORE_VERSIONS: &[GlVersion] = &[
+    GlVersion::new(4, 6),
+    GlVersion::new(4, 5),
+    GlVersion::new(4, 4),
+    GlVersion::new(4, 3),
+    GlVersion::new(4, 2),
+    MIN_GL,
+];
+
+/// On macOS glutin's CGL takes the profile from the config, where it
+/// picks the 4.1 core profile, forward compatible as macOS requires of
+/// every core context; the version asked for is not used.
+#[cfg(target_os = "macos")]
+const CORE_VERSIONS: &[GlVersion] = &[MIN_GL];
+
+/// The profile of a context.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ContextProfile {
+    /// The core profile: no fixed-function pipeline.
+    Core,
+    /// The compatibility profile.
+    Compatibility,
+}
+
+impl ContextProfile {
+    /// `core` or `compatibility`, as the state report writes it.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Core => "core",
+            Self::Compatibility => "compatibility",
+        }
+    }
+}
 
 /// Why no context could be made.
 #[derive(Debug, thiserror::Error)]
@@ -29,8 +98,13 @@ pub enum ContextError {
     )]
     NoDevice(String),
     /// Every device refused.
-    #[error("no EGL device gave an OpenGL 4.5 core context: {0}")]
+    #[error("no EGL device gave an OpenGL 4.1 (or newer) core context: {0}")]
     AllDevicesFailed(String),
+    /// The driver refused every core version from the newest down to 4.1.
+    #[error(
+        "the driver gives no OpenGL core context of version 4.1 or newer, which lueur needs ({0})"
+    )]
+    NoCoreContext(String),
     /// A glutin call failed.
     #[error("{what}: {source}")]
     Glutin {
@@ -39,16 +113,22 @@ pub enum ContextError {
         /// glutin's error.
         source: glutin::error::Error,
     },
-    /// The driver's OpenGL is too old.
-    #[error("OpenGL 4.5 is required, the driver gives {0}")]
+    /// The context made is older than 4.1.
+    #[error("OpenGL 4.1 core is required, the driver gives {0}")]
     TooOld(String),
+    /// macOS has no EGL, so no context without a window.
+    #[cfg(target_os = "macos")]
+    #[error(
+        "macOS has no EGL: headless rendering needs Linux (or another system with EGL); the viewer runs in a window"
+    )]
+    NoEgl,
 }
 
 fn glutin_err(what: &'static str) -> impl FnOnce(glutin::error::Error) -> ContextError {
     move |source| ContextError::Glutin { what, source }
 }
 
-/// What the driver is.
+/// What the driver is, and what context it gave.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct DriverInfo {
     /// `GL_VENDOR`.
@@ -57,17 +137,40 @@ pub struct DriverInfo {
     pub renderer: String,
     /// `GL_VERSION`.
     pub version: String,
+    /// The context's version (`GL_MAJOR_VERSION`, `GL_MINOR_VERSION`).
+    pub gl: GlVersion,
+    /// The context's profile (`GL_CONTEXT_PROFILE_MASK`).
+    pub profile: ContextProfile,
+    /// The GLSL version the driver accepts, the number that starts
+    /// `GL_SHADING_LANGUAGE_VERSION` (e.g. `4.10`).
+    pub glsl: String,
 }
 
 impl DriverInfo {
-    /// Reads the driver's strings from a current context.
+    /// Reads the driver's strings and the context's version from a
+    /// current context.
     pub fn query(gl: &glow::Context) -> Self {
-        // SAFETY: GetString with valid enums on a current context.
+        // SAFETY: GetString and GetIntegerv with enums of OpenGL 3.2 on a
+        // current context.
         unsafe {
+            let int = |e| gl.get_parameter_i32(e).max(0) as u32;
+            let profile = if int(glow::CONTEXT_PROFILE_MASK) & glow::CONTEXT_CORE_PROFILE_BIT != 0 {
+                ContextProfile::Core
+            } else {
+                ContextProfile::Compatibility
+            };
+            let glsl = gl.get_parameter_string(glow::SHADING_LANGUAGE_VERSION);
             Self {
                 vendor: gl.get_parameter_string(glow::VENDOR),
                 renderer: gl.get_parameter_string(glow::RENDERER),
                 version: gl.get_parameter_string(glow::VERSION),
+                gl: GlVersion::new(int(glow::MAJOR_VERSION), int(glow::MINOR_VERSION)),
+                profile,
+                glsl: glsl
+                    .split_whitespace()
+                    .next()
+                    .unwrap_or_default()
+                    .to_string(),
             }
         }
     }
@@ -82,19 +185,37 @@ impl DriverInfo {
     }
 }
 
-fn check_version(gl: &glow::Context) -> Result<(), ContextError> {
-    let v = gl.version();
-    if (v.major, v.minor) < (4, 5) {
-        return Err(ContextError::TooOld(DriverInfo::query(gl).version));
+fn check_version(gl: &glow::Context) -> Result<DriverInfo, ContextError> {
+    let driver = DriverInfo::query(gl);
+    if driver.gl < MIN_GL {
+        return Err(ContextError::TooOld(driver.version));
     }
-    Ok(())
+    Ok(driver)
 }
 
-fn core_45(raw_window: Option<RawWindowHandle>) -> glutin::context::ContextAttributes {
+fn core_attributes(version: GlVersion, raw_window: Option<RawWindowHandle>) -> ContextAttributes {
+    // Both fit a u8: they come from CORE_VERSIONS.
+    let (major, minor) = (version.major as u8, version.minor as u8);
     ContextAttributesBuilder::new()
         .with_profile(GlProfile::Core)
-        .with_context_api(ContextApi::OpenGl(Some(Version::new(4, 5))))
+        .with_context_api(ContextApi::OpenGl(Some(Version::new(major, minor))))
         .build(raw_window)
+}
+
+/// Asks for each of [`CORE_VERSIONS`] in turn with `create`; returns the
+/// first context made and the version it was asked for, or every refusal.
+fn first_core_context<C>(
+    raw_window: Option<RawWindowHandle>,
+    mut create: impl FnMut(&ContextAttributes) -> glutin::error::Result<C>,
+) -> Result<(C, GlVersion), ContextError> {
+    let mut refused = Vec::new();
+    for &version in CORE_VERSIONS {
+        match create(&core_attributes(version, raw_window)) {
+            Ok(context) => return Ok((context, version)),
+            Err(e) => refused.push(format!("{version} core: {e}")),
+        }
+    }
+    Err(ContextError::NoCoreContext(refused.join("; ")))
 }
 
 /// A current OpenGL context with no window, for tests, screenshots and
@@ -105,9 +226,23 @@ pub struct Headless {
     pub gl: Arc<glow::Context>,
     /// The driver.
     pub driver: DriverInfo,
+    /// The version the context was asked for: the newest the driver
+    /// accepted (it refused every newer one).
+    pub requested: GlVersion,
+    _egl: HeadlessEgl,
+}
+
+/// What keeps a headless context alive; the context goes before its
+/// display.
+#[cfg(not(target_os = "macos"))]
+struct HeadlessEgl {
     _context: glutin::api::egl::context::PossiblyCurrentContext,
     _display: EglDisplay,
 }
+
+/// No headless context is ever made on macOS.
+#[cfg(target_os = "macos")]
+enum HeadlessEgl {}
 
 /// Which EGL device a headless context prefers.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -119,11 +254,19 @@ pub enum DevicePreference {
     Software,
 }
 
+#[cfg(not(target_os = "macos"))]
 fn is_software_device(device: &Device) -> bool {
     device.extensions().contains("EGL_MESA_device_software")
 }
 
-/// Makes a headless OpenGL 4.5 core context on an EGL device.
+/// Makes a headless OpenGL core context, 4.1 or newer, on an EGL device.
+#[cfg(target_os = "macos")]
+pub fn create_headless(_preference: DevicePreference) -> Result<Headless, ContextError> {
+    Err(ContextError::NoEgl)
+}
+
+/// Makes a headless OpenGL core context, 4.1 or newer, on an EGL device.
+#[cfg(not(target_os = "macos"))]
 pub fn create_headless(preference: DevicePreference) -> Result<Headless, ContextError> {
     let mut devices: Vec<Device> = Device::query_devices()
         .map_err(|e| ContextError::NoDevice(e.to_string()))?
@@ -146,6 +289,7 @@ pub fn create_headless(preference: DevicePreference) -> Result<Headless, Context
     Err(ContextError::AllDevicesFailed(failures.join("; ")))
 }
 
+#[cfg(not(target_os = "macos"))]
 fn headless_on(device: &Device) -> Result<Headless, ContextError> {
     // SAFETY: no native display is passed; the display is kept alive in
     // the returned value for as long as the context that uses it.
@@ -160,20 +304,23 @@ fn headless_on(device: &Device) -> Result<Headless, ContextError> {
         .map_err(glutin_err("EGL configs"))?
         .next()
         .ok_or_else(|| ContextError::AllDevicesFailed("no surfaceless OpenGL config".into()))?;
-    // SAFETY: config comes from this display; no window handle is used.
-    let not_current = unsafe { display.create_context(&config, &core_45(None)) }
-        .map_err(glutin_err("OpenGL 4.5 core context"))?;
+    let (not_current, requested) = first_core_context(None, |attrs| {
+        // SAFETY: config comes from this display; no window handle is used.
+        unsafe { display.create_context(&config, attrs) }
+    })?;
     let context = not_current
         .make_current_surfaceless()
         .map_err(glutin_err("make current"))?;
     let gl = load_gl(|name| display.get_proc_address(name));
-    check_version(&gl)?;
-    let driver = DriverInfo::query(&gl);
+    let driver = check_version(&gl)?;
     Ok(Headless {
         gl: Arc::new(gl),
         driver,
-        _context: context,
-        _display: display,
+        requested,
+        _egl: HeadlessEgl {
+            _context: context,
+            _display: display,
+        },
     })
 }
 
@@ -189,6 +336,9 @@ pub struct WindowContext {
     pub gl: Arc<glow::Context>,
     /// The driver.
     pub driver: DriverInfo,
+    /// The version the context was asked for: the newest the driver
+    /// accepted (it refused every newer one).
+    pub requested: GlVersion,
     /// The context, current on the thread that made it.
     pub context: PossiblyCurrentContext,
     /// The window's surface.
@@ -196,8 +346,8 @@ pub struct WindowContext {
 }
 
 impl WindowContext {
-    /// Makes an OpenGL 4.5 core context on `raw_window`, whose config
-    /// came from `display`, with vsync on or off.
+    /// Makes an OpenGL core context, 4.1 or newer, on `raw_window`, whose
+    /// config came from `display`, with vsync on or off.
     pub fn new(
         display: &Display,
         config: &Config,
@@ -205,9 +355,10 @@ impl WindowContext {
         size: (u32, u32),
         vsync: bool,
     ) -> Result<Self, ContextError> {
-        // SAFETY: config comes from display and raw_window is the live window it was chosen for.
-        let not_current = unsafe { display.create_context(config, &core_45(Some(raw_window))) }
-            .map_err(glutin_err("OpenGL 4.5 core context"))?;
+        let (not_current, requested) = first_core_context(Some(raw_window), |attrs| {
+            // SAFETY: config comes from display and raw_window is the live window it was chosen for.
+            unsafe { display.create_context(config, attrs) }
+        })?;
         let attrs = SurfaceAttributesBuilder::<WindowSurface>::new().build(
             raw_window,
             NonZeroU32::new(size.0.max(1)).unwrap_or(NonZeroU32::MIN),
@@ -228,11 +379,11 @@ impl WindowContext {
             log::warn!("could not set the swap interval: {e}");
         }
         let gl = load_gl(|name| display.get_proc_address(name));
-        check_version(&gl)?;
-        let driver = DriverInfo::query(&gl);
+        let driver = check_version(&gl)?;
         Ok(Self {
             gl: Arc::new(gl),
             driver,
+            requested,
             context,
             surface,
         })
@@ -250,5 +401,18 @@ impl WindowContext {
         self.surface
             .swap_buffers(&self.context)
             .map_err(glutin_err("swap buffers"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn versions_are_asked_newest_first_and_end_at_the_minimum() {
+        assert!(CORE_VERSIONS.windows(2).all(|w| w[0] > w[1]));
+        assert_eq!(CORE_VERSIONS.last(), Some(&MIN_GL));
+        assert_eq!(MIN_GL.to_string(), "4.1");
+        assert!(GlVersion::new(4, 10) > GlVersion::new(4, 9));
     }
 }

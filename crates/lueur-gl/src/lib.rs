@@ -16,7 +16,10 @@ pub mod shader;
 pub mod target;
 pub mod texture;
 
-pub use context::{DevicePreference, DriverInfo, Headless, WindowContext, create_headless};
+pub use context::{
+    ContextProfile, DevicePreference, DriverInfo, GlVersion, Headless, MIN_GL, WindowContext,
+    create_headless,
+};
 pub use renderer::{BlockSizes, Features, Limits, Renderer, TerrainVertex, shader_mode_for_driver};
-pub use shader::{ShaderError, ShaderLibrary};
+pub use shader::{Bindings, GLSL_VERSION, ShaderError, ShaderLibrary};
 pub use target::{Aov, ColorFormat, Offscreen, OffscreenSpec, Target, read_default_rgba8};

@@ -1,9 +1,14 @@
 //! Shader sources and programs. Sources come from `shaders/` on disk (so
 //! `v` and the file watcher can reload them) or from the copies embedded
-//! in the binary. `#include "file"` is expanded with `#line` directives
-//! whose source-string numbers map back to file names, so a driver
-//! message names the file and the line that caused it. Defines are
-//! inserted right after `#version`.
+//! in the binary. The files carry no `#version` line: the builder writes
+//! [`GLSL_VERSION`] first, then the defines, then the stage's file with
+//! each `#include "file"` expanded, with `#line` directives whose
+//! source-string numbers map back to file names, so a driver message
+//! names the file and the line that caused it.
+//!
+//! GLSL 4.10 has no `layout(binding = …)`: a program's uniform blocks and
+//! samplers are bound by name after linking, from its [`Bindings`], and a
+//! block or sampler the table leaves out is a link error.
 //!
 //! A failed compile or link returns an error and leaves every existing
 //! program untouched: the caller keeps drawing with the last good one.
@@ -42,6 +47,11 @@ shader_files!(
     "terrain.frag",
 );
 
+/// The `#version` every stage is compiled with: GLSL 4.10, which every
+/// context lueur accepts (OpenGL 4.1 core or newer) compiles, macOS's
+/// included. Nothing lueur's shaders do needs a newer one.
+pub const GLSL_VERSION: &str = "410 core";
+
 /// A shader problem, with the file and line when known.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum ShaderError {
@@ -68,6 +78,16 @@ pub enum ShaderError {
         line: usize,
         /// Why.
         reason: String,
+    },
+    /// A file has a `#version` line, which the builder writes itself.
+    #[error(
+        "{path}:{line}: remove this `#version` line: lueur writes `#version {GLSL_VERSION}` itself"
+    )]
+    Version {
+        /// The file.
+        path: String,
+        /// The `#version` line.
+        line: usize,
     },
     /// The driver refused to compile a stage.
     #[error("compile error in {stage}:\n{log}")]
@@ -168,26 +188,22 @@ impl ShaderLibrary {
         defines: &[(String, String)],
     ) -> Result<Assembled, ShaderError> {
         let text = self.text_of(stage)?;
-        let mut lines = text.lines();
-        let first = lines.next().unwrap_or_default();
-        if !first.trim_start().starts_with("#version") {
-            return Err(ShaderError::Include {
-                path: self.display_path(stage),
-                line: 1,
-                reason: "the first line must be `#version 450 core`".into(),
-            });
-        }
         let mut out = Assembled {
             text: String::new(),
             files: vec![self.display_path(stage)],
         };
-        out.text.push_str(first);
-        out.text.push('\n');
+        let _ = writeln!(out.text, "#version {GLSL_VERSION}");
         for (name, value) in defines {
             let _ = writeln!(out.text, "#define {name} {value}");
         }
-        let _ = writeln!(out.text, "#line 2 0");
-        self.expand(stage, 0, lines, 2, &mut out, &mut vec![stage.to_string()])?;
+        let _ = writeln!(out.text, "#line 1 0");
+        self.expand(
+            stage,
+            0,
+            text.lines(),
+            &mut out,
+            &mut vec![stage.to_string()],
+        )?;
         Ok(out)
     }
 
@@ -209,13 +225,19 @@ impl ShaderLibrary {
         name: &str,
         index: usize,
         lines: impl Iterator<Item = &'a str>,
-        first_line: usize,
         out: &mut Assembled,
         stack: &mut Vec<String>,
     ) -> Result<(), ShaderError> {
         for (offset, line) in lines.enumerate() {
-            let number = first_line + offset;
-            let Some(rest) = line.trim_start().strip_prefix("#include") else {
+            let number = offset + 1;
+            let directive = line.trim_start();
+            if directive.starts_with('#') && directive[1..].trim_start().starts_with("version") {
+                return Err(ShaderError::Version {
+                    path: self.display_path(name),
+                    line: number,
+                });
+            }
+            let Some(rest) = directive.strip_prefix("#include") else {
                 out.text.push_str(line);
                 out.text.push('\n');
                 continue;
@@ -240,7 +262,7 @@ impl ShaderLibrary {
             out.files.push(self.display_path(target));
             let _ = writeln!(out.text, "#line 1 {child}");
             stack.push(target.to_string());
-            self.expand(target, child, text.lines(), 1, out, stack)?;
+            self.expand(target, child, text.lines(), out, stack)?;
             stack.pop();
             let _ = writeln!(out.text, "#line {} {index}", number + 1);
         }
@@ -311,6 +333,25 @@ pub struct Stage {
     pub file: &'static str,
 }
 
+/// Where a program's uniform blocks and samplers are bound, by their GLSL
+/// names (GLSL 4.10 has no `layout(binding = …)`). Names the program does
+/// not use are skipped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Bindings {
+    /// Uniform block name and its binding point (`glUniformBlockBinding`).
+    pub blocks: &'static [(&'static str, u32)],
+    /// Sampler uniform name and its texture unit (`glUniform1i`).
+    pub samplers: &'static [(&'static str, u32)],
+}
+
+impl Bindings {
+    /// For a program with no uniform block and no sampler.
+    pub const NONE: Self = Self {
+        blocks: &[],
+        samplers: &[],
+    };
+}
+
 /// How to build one program.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct ProgramSpec {
@@ -322,6 +363,8 @@ pub struct ProgramSpec {
     pub defines: Vec<(String, String)>,
     /// Transform-feedback varyings captured interleaved, if any.
     pub feedback: Vec<String>,
+    /// Where its blocks and samplers are bound.
+    pub bindings: Bindings,
 }
 
 /// A linked program and the locations of the uniforms lueur sets;
@@ -419,6 +462,13 @@ pub fn build_program(
         if !log.trim().is_empty() {
             log::warn!("program {}: link warnings:\n{}", spec.name, log.trim());
         }
+        if let Err(log) = bind_by_name(gl, raw, &spec.bindings) {
+            gl.delete_program(raw);
+            return Err(ShaderError::Link {
+                program: spec.name.to_string(),
+                log,
+            });
+        }
         let loc = |name: &str| gl.get_uniform_location(raw, name);
         let extra = EXTRA_UNIFORMS
             .iter()
@@ -434,6 +484,76 @@ pub fn build_program(
             extra,
         })
     }
+}
+
+fn is_sampler(kind: u32) -> bool {
+    [
+        glow::SAMPLER_1D,
+        glow::SAMPLER_2D,
+        glow::SAMPLER_3D,
+        glow::SAMPLER_CUBE,
+        glow::SAMPLER_2D_RECT,
+        glow::SAMPLER_1D_ARRAY,
+        glow::SAMPLER_2D_ARRAY,
+        glow::SAMPLER_BUFFER,
+        glow::SAMPLER_2D_MULTISAMPLE,
+        glow::SAMPLER_1D_SHADOW,
+        glow::SAMPLER_2D_SHADOW,
+        glow::SAMPLER_CUBE_SHADOW,
+        glow::SAMPLER_2D_ARRAY_SHADOW,
+        glow::INT_SAMPLER_2D,
+        glow::INT_SAMPLER_3D,
+        glow::INT_SAMPLER_2D_ARRAY,
+        glow::UNSIGNED_INT_SAMPLER_2D,
+        glow::UNSIGNED_INT_SAMPLER_3D,
+        glow::UNSIGNED_INT_SAMPLER_2D_ARRAY,
+    ]
+    .contains(&kind)
+}
+
+/// Binds every active uniform block and sampler of `program` where
+/// `bindings` says. One the table leaves out is an error: it would share
+/// binding point or unit 0 with another without a word.
+fn bind_by_name(
+    gl: &glow::Context,
+    program: glow::Program,
+    bindings: &Bindings,
+) -> Result<(), String> {
+    let find = |table: &[(&str, u32)], name: &str| {
+        table.iter().find(|(n, _)| *n == name).map(|&(_, at)| at)
+    };
+    // SAFETY: introspection and binding of a linked program of this
+    // context (OpenGL 3.1 calls); the program in use is reset to none.
+    unsafe {
+        let blocks = gl.get_program_parameter_i32(program, glow::ACTIVE_UNIFORM_BLOCKS);
+        for index in 0..blocks.max(0) as u32 {
+            let name = gl.get_active_uniform_block_name(program, index);
+            let point = find(bindings.blocks, &name)
+                .ok_or_else(|| format!("uniform block `{name}` has no binding point"))?;
+            gl.uniform_block_binding(program, index, point);
+        }
+        let uniforms = gl.get_program_parameter_i32(program, glow::ACTIVE_UNIFORMS);
+        let mut samplers = Vec::new();
+        for index in 0..uniforms.max(0) as u32 {
+            let Some(u) = gl.get_active_uniform(program, index) else {
+                continue;
+            };
+            if is_sampler(u.utype) {
+                let unit = find(bindings.samplers, &u.name)
+                    .ok_or_else(|| format!("sampler `{}` has no texture unit", u.name))?;
+                samplers.push((gl.get_uniform_location(program, &u.name), unit));
+            }
+        }
+        if !samplers.is_empty() {
+            // A sampler's unit is a uniform of the program in use.
+            gl.use_program(Some(program));
+            for (location, unit) in &samplers {
+                gl.uniform_1_i32(location.as_ref(), *unit as i32);
+            }
+            gl.use_program(None);
+        }
+    }
+    Ok(())
 }
 
 impl Drop for Program {
@@ -461,7 +581,7 @@ mod tests {
         let l = lib(&[
             (
                 "main.vert",
-                "#version 450 core\n// a\n#include \"lighting.glsl\"\nvoid main() {}\n",
+                "// a\n#include \"lighting.glsl\"\nvoid main() {}\n",
             ),
             ("lighting.glsl", "float x;\nfloat y;\n"),
         ]);
@@ -469,19 +589,19 @@ mod tests {
             .assemble("main.vert", &[("NB_LUMIERES".into(), "2".into())])
             .unwrap();
         assert!(a.text.starts_with(
-            "#version 450 core\n#define NB_LUMIERES 2\n#line 2 0\n// a\n#line 1 1\nfloat x;"
+            "#version 410 core\n#define NB_LUMIERES 2\n#line 1 0\n// a\n#line 1 1\nfloat x;"
         ));
-        assert!(a.text.contains("#line 4 0\nvoid main() {}"));
+        assert!(a.text.contains("#line 3 0\nvoid main() {}"));
         assert_eq!(a.files.len(), 2);
         let mesa = a.rewrite_log("1:2(7): error: `y' redeclared");
         assert_eq!(
             mesa,
             "shaders/lighting.glsl (embedded):2: error: `y' redeclared"
         );
-        let nvidia = a.rewrite_log("0(4) : error C0000: syntax error");
+        let nvidia = a.rewrite_log("0(3) : error C0000: syntax error");
         assert_eq!(
             nvidia,
-            "shaders/main.vert (embedded):4: error C0000: syntax error"
+            "shaders/main.vert (embedded):3: error C0000: syntax error"
         );
         assert_eq!(a.rewrite_log("warning: something"), "warning: something");
     }
@@ -492,14 +612,7 @@ mod tests {
         let e = l.assemble("main.frag", &[]).unwrap_err();
         assert!(matches!(e, ShaderError::Empty { .. }));
         assert!(e.to_string().contains("main.frag"));
-        let l = lib(&[("main.frag", "void main(){}\n")]);
-        assert!(
-            l.assemble("main.frag", &[])
-                .unwrap_err()
-                .to_string()
-                .contains("#version")
-        );
-        let l = lib(&[("main.frag", "#version 450 core\n#include \"nope.glsl\"\n")]);
+        let l = lib(&[("main.frag", "// ok\n#include \"nope.glsl\"\n")]);
         let e = l.assemble("main.frag", &[]).unwrap_err().to_string();
         assert!(
             e.contains("main.frag") && e.contains(":2:") && e.contains("nope.glsl"),
@@ -512,6 +625,48 @@ mod tests {
                 .to_string()
                 .contains("includes itself")
         );
+    }
+
+    #[test]
+    fn a_version_line_in_a_file_is_an_error_naming_its_line() {
+        let l = lib(&[("main.frag", "#version 450 core\nvoid main(){}\n")]);
+        let e = l.assemble("main.frag", &[]).unwrap_err();
+        assert_eq!(
+            e,
+            ShaderError::Version {
+                path: "shaders/main.frag (embedded)".into(),
+                line: 1
+            }
+        );
+        assert!(e.to_string().contains("#version 410 core"), "{e}");
+        let l = lib(&[("texels.glsl", "float a;\n  #  version 410\n")]);
+        let e = l.assemble("main.frag", &[]).unwrap_err();
+        assert!(
+            matches!(&e, ShaderError::Version { path, line: 2 } if path.contains("texels.glsl")),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn shipped_shaders_leave_the_version_and_bindings_to_the_builder() {
+        let l = ShaderLibrary::embedded();
+        for f in SHADER_FILES {
+            let text = l.source(f).unwrap_or_default();
+            for (i, line) in text.lines().enumerate() {
+                let code = line.split("//").next().unwrap_or_default();
+                // Neither is GLSL 4.10; the test run on an OpenGL 4.1
+                // context compiles the rest.
+                assert!(
+                    !code.contains("binding") && !code.contains("std430"),
+                    "shaders/{f}:{}: needs GLSL 4.20 or newer: {line}",
+                    i + 1
+                );
+            }
+            let stage = !f.ends_with(".glsl");
+            if stage {
+                l.assemble(f, &[]).unwrap_or_else(|e| panic!("{e}"));
+            }
+        }
     }
 
     #[test]

@@ -157,7 +157,19 @@ impl Offscreen {
                 for i in 0..AOV_COUNT {
                     let t = gl.create_texture()?;
                     gl.bind_texture(glow::TEXTURE_2D, Some(t));
-                    gl.tex_storage_2d(glow::TEXTURE_2D, 1, glow::RGBA32F, w, h);
+                    // One level, no data (glTexStorage2D is OpenGL 4.2).
+                    gl.tex_image_2d(
+                        glow::TEXTURE_2D,
+                        0,
+                        glow::RGBA32F as i32,
+                        w,
+                        h,
+                        0,
+                        glow::RGBA,
+                        glow::FLOAT,
+                        glow::PixelUnpackData::Slice(None),
+                    );
+                    gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_MAX_LEVEL, 0);
                     gl.framebuffer_texture_2d(
                         glow::FRAMEBUFFER,
                         glow::COLOR_ATTACHMENT1 + i as u32,

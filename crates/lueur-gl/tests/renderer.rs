@@ -27,7 +27,7 @@ const NAMES: u32 = 2048;
 
 fn context() -> Headless {
     create_headless(DevicePreference::Software)
-        .expect("a headless OpenGL 4.5 context (Mesa llvmpipe)")
+        .expect("a headless OpenGL 4.1 (or newer) core context (Mesa llvmpipe)")
 }
 
 /// Live GL objects of each kind glow can ask about.

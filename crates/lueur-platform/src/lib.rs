@@ -10,4 +10,4 @@ pub mod window;
 
 pub use input::InputTranslator;
 pub use lueur_core::InputEvent;
-pub use window::{Flow, WindowApp, WindowOptions, run_window};
+pub use window::{Flow, GlInterface, WindowApp, WindowOptions, run_window};

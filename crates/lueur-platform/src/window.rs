@@ -1,13 +1,15 @@
-//! The windowed front door: a winit event loop with a glutin OpenGL 4.5
-//! core context. It measures frame time, forwards events, presents, and
-//! stops drawing (and spinning) while the window is minimised.
+//! The windowed front door: a winit event loop with a glutin OpenGL core
+//! context, the newest the driver gives down to 4.1, through the
+//! platform's own interface (GLX, CGL, WGL) or EGL. It measures frame
+//! time, forwards events, presents, and stops drawing (and spinning)
+//! while the window is minimised.
 
 use std::sync::Arc;
 use std::time::Instant;
 
 use glutin::config::{ConfigTemplateBuilder, GlConfig};
-use glutin::display::GetGlDisplay;
-use glutin_winit::DisplayBuilder;
+use glutin::display::{GetGlDisplay, GlDisplay};
+use glutin_winit::{ApiPreference, DisplayBuilder};
 use lueur_core::InputEvent;
 use lueur_gl::context::{DriverInfo, WindowContext};
 use raw_window_handle::HasWindowHandle;
@@ -30,6 +32,19 @@ pub struct WindowOptions {
     pub height: u32,
     /// Wait for the display's refresh when presenting.
     pub vsync: bool,
+    /// Which interface opens the OpenGL context.
+    pub interface: GlInterface,
+}
+
+/// The interface between OpenGL and the window system.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum GlInterface {
+    /// The platform's own (GLX on X11, CGL on macOS, WGL on Windows),
+    /// else EGL.
+    #[default]
+    Native,
+    /// EGL, and nothing else.
+    Egl,
 }
 
 /// What the application wants after a frame.
@@ -103,7 +118,12 @@ impl Runner<'_> {
                 self.options.height.max(1),
             ));
         let template = ConfigTemplateBuilder::new().with_depth_size(24);
+        let preference = match self.options.interface {
+            GlInterface::Native => ApiPreference::FallbackEgl,
+            GlInterface::Egl => ApiPreference::PreferEgl,
+        };
         let (window, config) = DisplayBuilder::new()
+            .with_preference(preference)
             .with_window_attributes(Some(attrs))
             .build(event_loop, template, |configs| {
                 configs
@@ -119,6 +139,13 @@ impl Runner<'_> {
             .map_err(|e| PlatformError::Context(e.to_string()))?;
         let window =
             window.ok_or_else(|| PlatformError::Context("no window was created".into()))?;
+        // glutin falls back to the native interface when EGL fails.
+        let interface = config.display().version_string();
+        if self.options.interface == GlInterface::Egl && !interface.starts_with("EGL") {
+            return Err(PlatformError::Context(format!(
+                "EGL was asked for, but only {interface} opened"
+            )));
+        }
         let raw = window
             .window_handle()
             .map_err(|e| PlatformError::Context(e.to_string()))?
@@ -132,6 +159,12 @@ impl Runner<'_> {
             self.options.vsync,
         )
         .map_err(|e| PlatformError::Context(e.to_string()))?;
+        log::info!(
+            "OpenGL {} {} through {interface} (asked for {})",
+            context.driver.gl,
+            context.driver.profile.label(),
+            context.requested
+        );
         let make = self
             .make
             .take()

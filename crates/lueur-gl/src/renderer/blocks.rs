@@ -14,8 +14,9 @@ use super::Renderer;
 use super::program::ProgramKey;
 use crate::shader::ShaderError;
 
-/// Binding points, as `lighting.glsl` declares them.
-mod binding {
+/// Binding points of `lighting.glsl`'s blocks, which the programs bind by
+/// name (see `program`).
+pub(crate) mod binding {
     pub const LIGHT_SOURCE: u32 = 0;
     pub const MATERIAL: u32 = 1;
     pub const LIGHT_MODEL: u32 = 2;

@@ -1,6 +1,7 @@
 //! The renderer's programs: the keys they are cached under (which shader
-//! files, which switches compiled in, which pass), the cache, and the
-//! all-or-nothing rebuild after a shader edit.
+//! files, which switches compiled in, which pass), where their blocks and
+//! samplers are bound, the cache, and the all-or-nothing rebuild after a
+//! shader edit.
 //!
 //! Programs are built lazily per key; a reload builds a complete new cache
 //! and swaps it in only if every program built, so a shader error never
@@ -16,10 +17,39 @@ use lueur_core::gpu::GpuVarsUnif;
 use lueur_core::render_config::ShaderMode;
 
 use super::Renderer;
-use super::blocks::BlockSizes;
+use super::blocks::{BlockSizes, binding};
 use super::capture::{GOURAUD_FEEDBACK, TERRAIN_FEEDBACK};
 use crate::context::DriverInfo;
-use crate::shader::{Program, ProgramSpec, ShaderError, ShaderLibrary, Stage, build_program};
+use crate::shader::{
+    Bindings, Program, ProgramSpec, ShaderError, ShaderLibrary, Stage, build_program,
+};
+
+/// The texture unit of each sampler: `meshes` binds a draw's textures at
+/// `COLOR`, `NORMAL` and `NIGHT` (in this order), `terrain` its heightmap
+/// at `HEIGHT` and its colour at `COLOR`.
+pub(crate) mod unit {
+    pub const COLOR: u32 = 0;
+    pub const NORMAL: u32 = 1;
+    pub const HEIGHT: u32 = 2;
+    pub const NIGHT: u32 = 3;
+}
+
+/// Where every program finds the blocks `blocks` binds and the textures
+/// the passes bind, by the shaders' names.
+const BINDINGS: Bindings = Bindings {
+    blocks: &[
+        ("LightSourceParameters", binding::LIGHT_SOURCE),
+        ("MaterialParameters", binding::MATERIAL),
+        ("LightModelParameters", binding::LIGHT_MODEL),
+        ("varsUnif", binding::VARS),
+    ],
+    samplers: &[
+        ("laTextureCoul", unit::COLOR),
+        ("laTextureNorm", unit::NORMAL),
+        ("laTextureHauteur", unit::HEIGHT),
+        ("laTextureNuit", unit::NIGHT),
+    ],
+};
 
 /// The shader switches fixed at compile time in a specialised program
 /// (the values of `varsUnif` it was built for).
@@ -267,6 +297,7 @@ impl ProgramKey {
                     ],
                     defines,
                     feedback: varyings(feedback, GOURAUD_FEEDBACK),
+                    bindings: BINDINGS,
                 }
             }
             ProgramKey::Terrain {
@@ -288,6 +319,7 @@ impl ProgramKey {
                     ],
                     defines,
                     feedback: varyings(feedback, TERRAIN_FEEDBACK),
+                    bindings: BINDINGS,
                 }
             }
             ProgramKey::Unlit => ProgramSpec {
@@ -298,6 +330,7 @@ impl ProgramKey {
                 ],
                 defines: Vec::new(),
                 feedback: Vec::new(),
+                bindings: Bindings::NONE,
             },
         }
     }

@@ -9,7 +9,7 @@ use lueur_core::extract::{FrameData, normal_matrix};
 
 use super::blocks::BlockLayout;
 use super::capture::Feedback;
-use super::program::ProgramKey;
+use super::program::{ProgramKey, unit};
 use super::{Renderer, set_camera};
 use crate::mesh::{FloatVertices, location};
 
@@ -112,7 +112,7 @@ impl Renderer {
                 frame.eye.y,
                 frame.eye.z,
             );
-            gl.active_texture(glow::TEXTURE2);
+            gl.active_texture(glow::TEXTURE0 + unit::HEIGHT);
             gl.bind_texture(
                 glow::TEXTURE_2D,
                 Some(
@@ -120,7 +120,7 @@ impl Renderer {
                         .texture_or(Some(t.terrain.heightmap), &self.store.white),
                 ),
             );
-            gl.active_texture(glow::TEXTURE0);
+            gl.active_texture(glow::TEXTURE0 + unit::COLOR);
             gl.bind_texture(
                 glow::TEXTURE_2D,
                 Some(self.store.texture_or(t.color_texture, &self.store.white)),

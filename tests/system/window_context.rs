@@ -1,0 +1,180 @@
+//! The viewer's window through both of X11's OpenGL interfaces, GLX and
+//! EGL, on a private Xvfb display: each opens an OpenGL core context of
+//! version 4.1 or newer (exactly `LUEUR_EXPECT_GL` when set, as `.ci/run`
+//! does for its run on Mesa forced down to 4.1), says so in
+//! `--print-state` as the headless viewer does, and its F12 screenshot is
+//! the headless picture.
+//! Xvfb must be installed; LUEUR_SKIP_WINDOW_TEST=1 skips this test.
+
+use std::fs::File;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use crate::support::{TWO_STEPS, compare};
+use crate::viewer_cli::viewer_binary;
+
+const ARGS: &[&str] = &["--size", "200x150", "--dt", "0.016", "--no-hud"];
+
+struct Killed(Child);
+
+impl Drop for Killed {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+/// An Xvfb server on a free display, and that display's name.
+fn xvfb() -> (Killed, String) {
+    let mut child = Command::new("Xvfb")
+        .args(["-displayfd", "1", "-screen", "0", "640x480x24"])
+        // No reset between one viewer leaving and the next arriving.
+        .args(["-noreset", "-nolisten", "tcp"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("Xvfb is installed (apt-get install xvfb), or set LUEUR_SKIP_WINDOW_TEST=1");
+    let stdout = child.stdout.take().expect("Xvfb's stdout");
+    let mut line = String::new();
+    std::io::BufRead::read_line(&mut std::io::BufReader::new(stdout), &mut line)
+        .expect("Xvfb reports its display");
+    assert!(!line.trim().is_empty(), "Xvfb did not start");
+    (Killed(child), format!(":{}", line.trim()))
+}
+
+/// Runs the viewer to completion in `dir`; returns its stdout and stderr.
+fn viewer(dir: &Path, display: Option<&str>, args: &[&str]) -> (String, String) {
+    let (out, err) = (dir.join("stdout"), dir.join("stderr"));
+    let mut command = Command::new(viewer_binary());
+    command
+        .args(ARGS)
+        .args(args)
+        .current_dir(dir)
+        .env("RUST_LOG", "lueur_platform=info")
+        .stdout(File::create(&out).expect("a stdout file"))
+        .stderr(File::create(&err).expect("a stderr file"));
+    if let Some(d) = display {
+        command.env("DISPLAY", d);
+    }
+    let mut child = Killed(command.spawn().expect("the viewer starts"));
+    let start = Instant::now();
+    let status = loop {
+        if let Some(s) = child.0.try_wait().expect("wait") {
+            break s;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(120),
+            "the viewer {args:?} did not finish"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    let read = |p: &PathBuf| std::fs::read_to_string(p).unwrap_or_default();
+    assert!(
+        status.success(),
+        "viewer {args:?}: {status}\n{}",
+        read(&err)
+    );
+    (read(&out), read(&err))
+}
+
+fn version(text: &str) -> (u32, u32) {
+    text.split_once('.')
+        .and_then(|(a, b)| Some((a.parse().ok()?, b.parse().ok()?)))
+        .unwrap_or_else(|| panic!("`{text}` is not MAJOR.MINOR"))
+}
+
+fn rgba(path: &Path) -> (u32, u32, Vec<[f32; 4]>) {
+    let img = image::open(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .to_rgba8();
+    let px = img
+        .pixels()
+        .map(|p| p.0.map(|c| f32::from(c) / 255.0))
+        .collect();
+    (img.width(), img.height(), px)
+}
+
+#[test]
+fn the_window_gets_a_4_1_core_context_through_glx_and_egl_and_draws_the_headless_picture() {
+    if std::env::var_os("LUEUR_SKIP_WINDOW_TEST").is_some() {
+        eprintln!("skipped: LUEUR_SKIP_WINDOW_TEST is set");
+        return;
+    }
+    let expected = std::env::var("LUEUR_EXPECT_GL").ok().map(|v| version(&v));
+    let dir = std::env::temp_dir().join(format!("lueur-window-gl-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("a temporary folder");
+
+    let check_gl = |front: &str, stdout: &str| {
+        let state: serde_json::Value = serde_json::from_str(stdout)
+            .unwrap_or_else(|e| panic!("{front}: --print-state: {e}\n{stdout}"));
+        let gl = &state["gl"];
+        assert_eq!(gl["profile"], "core", "{front}: {gl}");
+        let got = version(gl["version"].as_str().unwrap_or_default());
+        match expected {
+            Some(want) => assert_eq!(got, want, "{front}: {gl}"),
+            None => assert!(got >= (4, 1), "{front}: {gl}"),
+        }
+        // From OpenGL 3.3 on, GLSL's version is the context's, with a 0.
+        assert_eq!(
+            gl["glsl"].as_str(),
+            Some(format!("{}.{}0", got.0, got.1).as_str()),
+            "{front}: {gl}"
+        );
+    };
+
+    let headless = [
+        "--headless",
+        "--software",
+        "--out",
+        "headless.png",
+        "--print-state",
+    ];
+    let (stdout, _) = viewer(&dir, None, &headless);
+    check_gl("headless", &stdout);
+    let (w, h, headless) = rgba(&dir.join("headless.png"));
+    let drawn = headless.iter().filter(|p| **p != headless[0]).count();
+    assert!(
+        drawn > 2000,
+        "the headless picture has only {drawn} drawn pixels"
+    );
+    let reference: Vec<Option<[f32; 4]>> = headless.into_iter().map(Some).collect();
+
+    let (_xvfb, display) = xvfb();
+    for (interface, flag) in [("GLX", None), ("EGL", Some("--egl"))] {
+        let mut args = vec!["--frames", "3", "--keys", "f12", "--print-state"];
+        args.extend(flag);
+        let (stdout, stderr) = viewer(&dir, Some(&display), &args);
+        assert!(
+            stderr.contains(&format!("through {interface}")),
+            "{interface}: the log does not say which interface opened the context:\n{stderr}"
+        );
+        check_gl(interface, &stdout);
+
+        let shot = std::fs::read_dir(&dir)
+            .expect("the temporary folder")
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .find(|p| {
+                p.file_name()
+                    .is_some_and(|n| n.to_string_lossy().starts_with("lueur-"))
+            })
+            .unwrap_or_else(|| panic!("{interface}: no screenshot\n{stderr}"));
+        let (sw, sh, window) = rgba(&shot);
+        std::fs::remove_file(&shot).expect("the screenshot can be removed");
+        assert_eq!((sw, sh), (w, h), "{interface}");
+        // The same llvmpipe draws both; a window's framebuffer may round a
+        // channel one step differently from the headless RGBA8 target.
+        let c = compare(
+            &format!("window-{interface}"),
+            w,
+            h,
+            &window,
+            &reference,
+            TWO_STEPS,
+            0.0,
+        );
+        assert_eq!(c.bad, 0, "{interface}: {c:?}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
