@@ -1,16 +1,18 @@
-// The members of the Attribs block that main.vert passes to main.frag and
-// depth.frag, included between the block's braces so that every stage
-// declares the same members (a mismatch is a link error). Needs
-// NB_LUMIERES (lighting.glsl).
-    vec3 pos;                   // camera space
-    vec3 normale;               // camera space
-    vec3 lumiDir[NB_LUMIERES];  // towards each light, not normalised
-    vec3 obsVec;                // towards the eye
-    vec2 texCoord;
-    vec4 tangente;              // camera space, w = handedness
-    vec4 couleur;               // Gouraud, front face
-    vec4 couleurDos;            // Gouraud, back face (twoSide)
-    // The spots depend on uniforms only: computed once per vertex (as
-    // Appendix D.3 does), not once per fragment.
-    flat vec3 spotDir[NB_LUMIERES];
-    flat vec2 cone;
+// The varyings main.vert passes to main.frag and depth.frag, declared once
+// for every stage: the stage that includes this file first defines ATTRIBS
+// as `out` (the vertex shader) or `in` (the fragment shaders). They are
+// plain variables named Attribs_<member> rather than an interface block,
+// since GLSL ES 3.00 (WebGL2) has no blocks between stages; transform
+// feedback captures them by these names. Needs NB_LUMIERES (lighting.glsl).
+ATTRIBS vec3 Attribs_pos;                   // camera space
+ATTRIBS vec3 Attribs_normale;               // camera space
+ATTRIBS vec3 Attribs_lumiDir[NB_LUMIERES];  // towards each light, not normalised
+ATTRIBS vec3 Attribs_obsVec;                // towards the eye
+ATTRIBS vec2 Attribs_texCoord;
+ATTRIBS vec4 Attribs_tangente;              // camera space, w = handedness
+ATTRIBS vec4 Attribs_couleur;               // Gouraud, front face
+ATTRIBS vec4 Attribs_couleurDos;            // Gouraud, back face (twoSide)
+// The spots depend on uniforms only: computed once per vertex (as
+// Appendix D.3 does), not once per fragment.
+flat ATTRIBS vec3 Attribs_spotDir[NB_LUMIERES];
+flat ATTRIBS vec2 Attribs_cone;

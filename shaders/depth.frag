@@ -7,15 +7,14 @@
 #include "lighting.glsl"
 #include "texels.glsl"
 
-in Attribs {
+#define ATTRIBS in
 #include "attribs.glsl"
-} AttribsIn;
 
 void main()
 {
     if (ITEXCOUL != 0)
     {
-        vec4 texelCoul = texture(laTextureCoul, glisser(AttribsIn.texCoord));
+        vec4 texelCoul = texture(laTextureCoul, glisser(Attribs_texCoord));
         if (JETER_FONCES && estFonce(texelCoul))
             discard;
     }

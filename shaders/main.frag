@@ -12,9 +12,8 @@
 uniform sampler2D laTextureNorm;
 uniform sampler2D laTextureNuit;
 
-in Attribs {
+#define ATTRIBS in
 #include "attribs.glsl"
-} AttribsIn;
 
 layout(location = 0) out vec4 FragColor;
 #ifdef LUEUR_AOV
@@ -31,9 +30,9 @@ vec3 modifierNormale(vec3 N, vec3 texel)
 {
     if (UTILISE_TANGENTES)
     {
-        vec3 T = AttribsIn.tangente.xyz;
+        vec3 T = Attribs_tangente.xyz;
         T = normaliserOu(T - N * dot(N, T), perpendiculaire(N));
-        vec3 B = cross(N, T) * (AttribsIn.tangente.w < 0.0 ? -1.0 : 1.0);
+        vec3 B = cross(N, T) * (Attribs_tangente.w < 0.0 ? -1.0 : 1.0);
         return normaliserOu(mat3(T, B, N) * (texel * 2.0 - 1.0), N);
     }
     vec3 dN = normaliserOu((texel - 0.5) * 2.0, vec3(0.0));
@@ -42,7 +41,7 @@ vec3 modifierNormale(vec3 N, vec3 texel)
 
 void main()
 {
-    vec2 tc = glisser(AttribsIn.texCoord);
+    vec2 tc = glisser(Attribs_texCoord);
 
     vec4 texelCoul = vec4(1.0);
     if (ITEXCOUL != 0)
@@ -53,7 +52,7 @@ void main()
     }
 
     bool dos = LightModel.twoSide && !gl_FrontFacing;
-    vec3 N = normaliserOu(AttribsIn.normale, vec3(0.0, 0.0, 1.0));
+    vec3 N = normaliserOu(Attribs_normale, vec3(0.0, 0.0, 1.0));
     if (dos)
         N = -N;
     vec3 Ngeo = N;
@@ -62,7 +61,7 @@ void main()
     vec4 coul;
     if (TYPE_ILLUMINATION == 0)
     {
-        coul = dos ? AttribsIn.couleurDos : AttribsIn.couleur;
+        coul = dos ? Attribs_couleurDos : Attribs_couleur;
     }
     else
     {
@@ -71,8 +70,8 @@ void main()
             texelNorm = texture(laTextureNorm, tc).rgb;
             N = modifierNormale(N, texelNorm);
         }
-        vec3 O = normaliserOu(AttribsIn.obsVec, vec3(0.0, 0.0, 1.0));
-        coul = eclairage(N, O, AttribsIn.lumiDir, AttribsIn.spotDir, AttribsIn.cone);
+        vec3 O = normaliserOu(Attribs_obsVec, vec3(0.0, 0.0, 1.0));
+        coul = eclairage(N, O, Attribs_lumiDir, Attribs_spotDir, Attribs_cone);
     }
     coul *= texelCoul;
     if (ITEXNUIT != 0)
@@ -81,17 +80,17 @@ void main()
         // over the terminator (the course's supplementary exercise 7).
         float jour = 0.0;
         for (int j = 0; j < NB_LUMIERES; j++)
-            jour = max(jour, dot(N, normaliserOu(AttribsIn.lumiDir[j], vec3(0.0))));
+            jour = max(jour, dot(N, normaliserOu(Attribs_lumiDir[j], vec3(0.0))));
         coul.rgb = mix(texture(laTextureNuit, tc).rgb, coul.rgb, smoothstep(0.0, 0.3, jour));
     }
 
     FragColor = AFFICHE_NORMALES ? couleurNormale(N) : coul;
 
 #ifdef LUEUR_AOV
-    aovPosition = vec4(AttribsIn.pos, 1.0);
+    aovPosition = vec4(Attribs_pos, 1.0);
     aovNormal = vec4(Ngeo, gl_FrontFacing ? 1.0 : -1.0);
     aovTexelNorm = vec4(texelNorm, ITEXNORM != 0 ? 1.0 : 0.0);
     aovTexelCoul = vec4(texelCoul.rgb, ITEXCOUL != 0 ? 1.0 : 0.0);
-    aovTangent = AttribsIn.tangente;
+    aovTangent = Attribs_tangente;
 #endif
 }

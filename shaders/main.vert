@@ -12,9 +12,8 @@ layout(location = 9) in vec4 Tangent; // xyz, w = handedness
 // with discarded texels must put every fragment at the same depth.
 invariant gl_Position;
 
-out Attribs {
+#define ATTRIBS out
 #include "attribs.glsl"
-} AttribsOut;
 
 void main()
 {
@@ -22,29 +21,29 @@ void main()
     gl_Position = matrProj * posVisu;
     vec3 pos = posVisu.xyz;
 
-    AttribsOut.pos = pos;
-    AttribsOut.normale = matrNormale * Normal;
-    AttribsOut.obsVec = -pos;
+    Attribs_pos = pos;
+    Attribs_normale = matrNormale * Normal;
+    Attribs_obsVec = -pos;
     for (int j = 0; j < NB_LUMIERES; j++)
-        AttribsOut.lumiDir[j] = (matrVisu * LightSource.position[j]).xyz - pos;
-    AttribsOut.texCoord = TexCoord.st;
-    AttribsOut.tangente = vec4(mat3(matrVisu * matrModel) * Tangent.xyz, Tangent.w);
+        Attribs_lumiDir[j] = (matrVisu * LightSource.position[j]).xyz - pos;
+    Attribs_texCoord = TexCoord.st;
+    Attribs_tangente = vec4(mat3(matrVisu * matrModel) * Tangent.xyz, Tangent.w);
     for (int j = 0; j < NB_LUMIERES; j++)
-        AttribsOut.spotDir[j] = UTILISE_SPOT ? directionSpot(j) : vec3(0.0);
-    AttribsOut.cone = UTILISE_SPOT ? cosinusCone() : vec2(0.0);
+        Attribs_spotDir[j] = UTILISE_SPOT ? directionSpot(j) : vec3(0.0);
+    Attribs_cone = UTILISE_SPOT ? cosinusCone() : vec2(0.0);
 
     if (TYPE_ILLUMINATION == 0)
     {
-        vec3 N = normaliserOu(AttribsOut.normale, vec3(0.0, 0.0, 1.0));
+        vec3 N = normaliserOu(Attribs_normale, vec3(0.0, 0.0, 1.0));
         vec3 O = normaliserOu(-pos, vec3(0.0, 0.0, 1.0));
-        AttribsOut.couleur = eclairage(N, O, AttribsOut.lumiDir, AttribsOut.spotDir, AttribsOut.cone);
-        AttribsOut.couleurDos = LightModel.twoSide
-            ? eclairage(-N, O, AttribsOut.lumiDir, AttribsOut.spotDir, AttribsOut.cone)
-            : AttribsOut.couleur;
+        Attribs_couleur = eclairage(N, O, Attribs_lumiDir, Attribs_spotDir, Attribs_cone);
+        Attribs_couleurDos = LightModel.twoSide
+            ? eclairage(-N, O, Attribs_lumiDir, Attribs_spotDir, Attribs_cone)
+            : Attribs_couleur;
     }
     else
     {
-        AttribsOut.couleur = vec4(1.0);
-        AttribsOut.couleurDos = vec4(1.0);
+        Attribs_couleur = vec4(1.0);
+        Attribs_couleurDos = vec4(1.0);
     }
 }

@@ -6,12 +6,8 @@
 #include "lighting.glsl"
 #include "texels.glsl"
 
-in Attribs {
-    vec3 pos;
-    vec3 normale;
-    vec2 texCoord;
-    float hauteur;
-} AttribsIn;
+#define ATTRIBS in
+#include "terrain_attribs.glsl"
 
 layout(location = 0) out vec4 FragColor;
 
@@ -19,24 +15,24 @@ void main()
 {
     if (!ECLAIRE_TERRAIN)
     {
-        FragColor = vec4(vec3(AttribsIn.hauteur), 1.0);
+        FragColor = vec4(vec3(Attribs_hauteur), 1.0);
         return;
     }
-    vec3 N = normaliserOu(AttribsIn.normale, vec3(0.0, 0.0, 1.0));
+    vec3 N = normaliserOu(Attribs_normale, vec3(0.0, 0.0, 1.0));
     if (LightModel.twoSide && !gl_FrontFacing)
         N = -N;
-    vec3 O = normaliserOu(-AttribsIn.pos, vec3(0.0, 0.0, 1.0));
+    vec3 O = normaliserOu(-Attribs_pos, vec3(0.0, 0.0, 1.0));
     vec3 lumiDir[NB_LUMIERES];
     vec3 spotDir[NB_LUMIERES];
     for (int j = 0; j < NB_LUMIERES; j++)
     {
-        lumiDir[j] = (matrVisu * LightSource.position[j]).xyz - AttribsIn.pos;
+        lumiDir[j] = (matrVisu * LightSource.position[j]).xyz - Attribs_pos;
         spotDir[j] = UTILISE_SPOT ? directionSpot(j) : vec3(0.0);
     }
     vec4 coul = eclairage(N, O, lumiDir, spotDir, UTILISE_SPOT ? cosinusCone() : vec2(0.0));
     if (ITEXCOUL != 0)
     {
-        vec4 texel = texture(laTextureCoul, glisser(AttribsIn.texCoord));
+        vec4 texel = texture(laTextureCoul, glisser(Attribs_texCoord));
         if (JETER_FONCES && estFonce(texel))
             discard;
         coul *= texel;

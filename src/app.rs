@@ -1,7 +1,7 @@
 //! The application: the world, its resources and the renderer, and the
 //! frame loop that ties them — input, systems in their fixed order,
-//! extraction, upload and draw. Both front doors (window and headless)
-//! and the tests drive this one type.
+//! extraction, upload and draw. Every front door (window, headless, the
+//! browser's page) and the tests drive this one type.
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -14,6 +14,7 @@ use lueur_core::extract::{FrameData, extract_frame};
 use lueur_core::render_config::ShaderMode;
 use lueur_core::scene::spawn_tp_scene;
 use lueur_core::scene_file::{LightDesc, MeshDesc, ObjectDesc, ScaleDesc, SceneDesc, parse_scene};
+use lueur_core::settings::TerrainMesh;
 use lueur_core::systems::{Requests, split_command, toggle_mode};
 
 use crate::scene_load::{SceneEntities, load_scene};
@@ -22,6 +23,8 @@ use lueur_core::systems::{Resources, update};
 use lueur_gl::{Renderer, ShaderLibrary, Target};
 
 use crate::assets::{MeshDetail, load_catalog};
+use crate::files::Files;
+use crate::key_notes::KeyNotes;
 
 /// Where the application finds its files.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -40,6 +43,13 @@ pub struct AppOptions {
     /// Force the shaders' mode (default: the renderer's choice for the
     /// driver for the TP, specialised programs for a scene).
     pub shader_mode: Option<ShaderMode>,
+    /// What the terrain is drawn from at start, instead of the scene's
+    /// choice (a context without tessellation shaders has only the grid).
+    pub terrain_mesh: Option<TerrainMesh>,
+    /// Where the assets and the scene are read: the disk, or in a browser
+    /// the files the page fetched. With files in memory the shaders are
+    /// not read by the app either: `v` is left to the front door.
+    pub files: Files,
 }
 
 impl Default for AppOptions {
@@ -52,6 +62,8 @@ impl Default for AppOptions {
             scene: None,
             split: None,
             shader_mode: None,
+            terrain_mesh: None,
+            files: Files::disk(),
         }
     }
 }
@@ -135,6 +147,9 @@ pub struct App {
     /// frame's config: the driver's choice for the TP, specialised for a
     /// scene, unless `--shader-mode` says otherwise.
     pub shader_mode: ShaderMode,
+    /// What commands do differently here, shown beside their keys.
+    pub key_notes: KeyNotes,
+    reloads_shaders: bool,
     viewport: UVec2,
     shader_reloads: u32,
     split: Option<Command>,
@@ -143,7 +158,7 @@ pub struct App {
 impl App {
     /// Loads the assets and builds the TP scene on a current context.
     pub fn new(gl: Arc<glow::Context>, options: &AppOptions) -> Result<Self, AppError> {
-        if !options.assets_dir.is_dir() {
+        if !options.files.is_dir(&options.assets_dir) {
             return Err(AppError::NoAssets(options.assets_dir.clone()));
         }
         let shaders = match &options.shader_dir {
@@ -157,11 +172,13 @@ impl App {
         let mut res = Resources::default();
         res.settings.max_tess_level = renderer.limits().max_tess_gen_level;
         res.settings.clamp_tess_levels();
+        let key_notes = KeyNotes::for_limits(renderer.limits());
         let mut split = None;
         let scene = match &options.scene {
             None => {
                 let catalog = load_catalog(
                     &mut renderer,
+                    &options.files,
                     &options.assets_dir,
                     options.detail,
                     &mut messages,
@@ -178,7 +195,7 @@ impl App {
             Some(source) => {
                 let (desc, path) = match source {
                     SceneSource::File(path) => {
-                        let text = std::fs::read_to_string(path)
+                        let text = read_text(&options.files, path)
                             .map_err(|e| AppError::Scene(format!("{}: {e}", path.display())))?;
                         let desc = parse_scene(&text, &path.display().to_string())
                             .map_err(|e| AppError::Scene(e.to_string()))?;
@@ -199,6 +216,7 @@ impl App {
                     &mut res,
                     &mut renderer,
                     &desc,
+                    &options.files,
                     vec![scene_dir, options.assets_dir.clone()],
                     &mut messages,
                 )
@@ -207,6 +225,9 @@ impl App {
         };
         if let Some(mode) = options.shader_mode {
             shader_mode = mode;
+        }
+        if let Some(mesh) = options.terrain_mesh {
+            res.settings.terrain_mesh = mesh;
         }
         let split = match options.split.clone().or(split) {
             Some(k) => Some(split_command(&k).map_err(AppError::Scene)?),
@@ -220,6 +241,8 @@ impl App {
             frame: FrameData::default(),
             messages,
             shader_mode,
+            key_notes,
+            reloads_shaders: !options.files.is_memory(),
             viewport: UVec2::new(1, 1),
             shader_reloads: 0,
             split,
@@ -233,9 +256,13 @@ impl App {
         Ok(app)
     }
 
-    /// Queues input for the next step.
+    /// Queues input for the next step; a command unavailable here is
+    /// refused with a message instead (see [`KeyNotes`]).
     pub fn push_input(&mut self, event: InputEvent) {
-        self.res.input.events.push(event);
+        match self.key_notes.refusal(&event) {
+            Some(m) => self.messages.push(m),
+            None => self.res.input.events.push(event),
+        }
     }
 
     /// Sets the size the mouse, the projection and the next frame use.
@@ -249,12 +276,20 @@ impl App {
     }
 
     /// Runs the systems for `delta_secs`, then a shader reload if `v` asked,
-    /// and returns what the input asked: the app has reloaded the shaders;
-    /// quitting and screenshots are the front door's.
+    /// and returns what the input asked: the app has reloaded the shaders
+    /// (unless its files are in memory: a browser's page fetches them and
+    /// calls [`Self::reload_shaders_from`]); quitting and screenshots are
+    /// the front door's.
     pub fn step(&mut self, delta_secs: f64) -> Requests {
         self.res.input.viewport = self.viewport;
         let requests = update(&mut self.world, &mut self.res, delta_secs);
-        if requests.reload_shaders {
+        if !self.renderer.limits().tessellation
+            && self.res.settings.terrain_mesh == TerrainMesh::Tessellation
+        {
+            // A scene file may ask for it; the context cannot.
+            self.res.settings.terrain_mesh = TerrainMesh::Grid;
+        }
+        if requests.reload_shaders && self.reloads_shaders {
             self.reload_shaders();
         }
         requests
@@ -263,7 +298,27 @@ impl App {
     /// Reloads the shaders; on error the last good programs stay and the
     /// message is kept for the HUD.
     pub fn reload_shaders(&mut self) -> bool {
-        match self.renderer.reload_shaders() {
+        let result = self.renderer.reload_shaders();
+        self.reloaded(result)
+    }
+
+    /// Rebuilds the programs from shader files read by the front door
+    /// (`(file name, text)`, or why they could not be read), with the
+    /// messages of [`Self::reload_shaders`].
+    pub fn reload_shaders_from(&mut self, sources: Result<Vec<(String, String)>, String>) -> bool {
+        let result = sources
+            .map_err(lueur_gl::ShaderError::Gl)
+            .and_then(|files| {
+                for (name, text) in &files {
+                    self.renderer.shaders_mut().set_source(name, text);
+                }
+                self.renderer.rebuild_programs()
+            });
+        self.reloaded(result)
+    }
+
+    fn reloaded(&mut self, result: Result<(), lueur_gl::ShaderError>) -> bool {
+        match result {
             Ok(()) => {
                 self.shader_reloads += 1;
                 log::info!("shaders reloaded");
@@ -342,6 +397,17 @@ impl App {
             gl: GlState::of(&self.renderer.limits().driver),
         }
     }
+}
+
+/// A text file's contents through `files`, with `std::fs::read_to_string`'s
+/// errors.
+fn read_text(files: &Files, path: &std::path::Path) -> std::io::Result<String> {
+    String::from_utf8(files.read(path)?).map_err(|_| {
+        std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            "stream did not contain valid UTF-8",
+        )
+    })
 }
 
 /// The context's side of the state report.

@@ -1,6 +1,7 @@
 //! Finding and loading the TP's assets: the meshes are generated, the
-//! textures are read from the asset folder. A texture that cannot be read
-//! is replaced by a visible fallback and reported, never a panic.
+//! textures are read from the asset folder (through [`Files`]: the disk,
+//! or a browser's files in memory). A texture that cannot be read is
+//! replaced by a visible fallback and reported, never a panic.
 
 use std::path::{Path, PathBuf};
 
@@ -8,6 +9,8 @@ use lueur_core::scene::TpCatalog;
 use lueur_core::settings::{ColorTexture, ModelKind, NormalTexture};
 use lueur_gl::Renderer;
 use lueur_mesh::{CubeUv, MeshData, TextureData};
+
+use crate::files::Files;
 
 /// The asset folder of the source tree, used when none is given.
 pub fn default_assets_dir() -> PathBuf {
@@ -78,9 +81,26 @@ pub fn normal_texture_file(t: NormalTexture) -> Option<&'static str> {
 /// The heightmap's file.
 pub const HEIGHTMAP_FILE: &str = "textures/heightmap.png";
 
+/// Every file of the TP scene, relative to the asset folder: its colour
+/// and normal textures and the heightmap (a browser fetches them first).
+pub fn tp_files() -> Vec<&'static str> {
+    let colors = ColorTexture::ALL
+        .iter()
+        .filter_map(|t| color_texture_file(*t));
+    let normals = NormalTexture::ALL
+        .iter()
+        .filter_map(|t| normal_texture_file(*t));
+    colors.chain(normals).chain([HEIGHTMAP_FILE]).collect()
+}
+
 /// Reads a texture, or returns the fallback and a message saying why.
-pub fn load_or_fallback(dir: &Path, file: &str, messages: &mut Vec<String>) -> TextureData {
-    match lueur_mesh::load_texture(&dir.join(file)) {
+pub fn load_or_fallback(
+    files: &Files,
+    dir: &Path,
+    file: &str,
+    messages: &mut Vec<String>,
+) -> TextureData {
+    match files.texture(&dir.join(file)) {
         Ok(t) => t,
         Err(e) => {
             let m = format!("{e}; showing the fallback texture");
@@ -94,6 +114,7 @@ pub fn load_or_fallback(dir: &Path, file: &str, messages: &mut Vec<String>) -> T
 /// Uploads every TP mesh and texture and returns their handles.
 pub fn load_catalog(
     renderer: &mut Renderer,
+    files: &Files,
     dir: &Path,
     detail: MeshDetail,
     messages: &mut Vec<String>,
@@ -109,18 +130,19 @@ pub fn load_catalog(
     let mut colors = [None; 6];
     for t in ColorTexture::ALL {
         if let Some(file) = color_texture_file(*t) {
-            colors[t.index()] = Some(renderer.add_texture(&load_or_fallback(dir, file, messages))?);
+            let data = load_or_fallback(files, dir, file, messages);
+            colors[t.index()] = Some(renderer.add_texture(&data)?);
         }
     }
     let mut normals = [None; 6];
     for t in NormalTexture::ALL {
         if let Some(file) = normal_texture_file(*t) {
             normals[t.index()] =
-                Some(renderer.add_texture(&load_or_fallback(dir, file, messages))?);
+                Some(renderer.add_texture(&load_or_fallback(files, dir, file, messages))?);
         }
     }
     let heightmap =
-        Some(renderer.add_heightmap(&load_or_fallback(dir, HEIGHTMAP_FILE, messages))?);
+        Some(renderer.add_heightmap(&load_or_fallback(files, dir, HEIGHTMAP_FILE, messages))?);
     Ok(TpCatalog {
         meshes,
         cube_world_map,

@@ -1,6 +1,10 @@
 //! The window's panel (egui over the GL scene): what state the viewer is
 //! in, editable through the same commands as the keys, the frame time,
 //! shader errors, and the key help (F1) drawn from the one key table.
+//! What a key does differently where the viewer runs (the app's
+//! [`KeyNotes`](crate::key_notes::KeyNotes): a browser has no tessellation
+//! shaders, no polygon mode, no tab to close) is said beside it in both,
+//! and a control whose command is unavailable is greyed out.
 
 use std::sync::Arc;
 
@@ -8,13 +12,14 @@ use egui::{Color32, ComboBox, RichText, Slider};
 use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE, key_of};
 use lueur_core::settings::{
     BumpMode, ColorTexture, Illumination, ModelKind, NormalTexture, Projection, Specular,
-    SpotStyle, TextureFilter,
+    SpotStyle, TerrainMesh, TextureFilter,
 };
 use lueur_core::{Command, InputEvent, Material, SetValue, Spot, TextureSet};
 use winit::event::WindowEvent;
 use winit::window::Window;
 
 use crate::app::App;
+use crate::key_notes::KeyNotes;
 
 /// Weight of the newest frame in the smoothed frame time.
 const SMOOTHING: f64 = 0.05;
@@ -90,7 +95,7 @@ impl Hud {
         let output = self.ctx.run_pass(input, |ctx| {
             panel(ctx, app, frame_ms, &mut events);
             if app.res.settings.show_help {
-                help(ctx, &mut events);
+                help(ctx, &app.key_notes, &mut events);
             }
         });
         self.state
@@ -118,6 +123,20 @@ impl Hud {
     /// Frees the painter's GL objects.
     pub fn destroy(&mut self) {
         self.painter.destroy();
+    }
+}
+
+/// Adds the controls of `command` greyed out when it is unavailable here,
+/// and with its note on hover when it has one.
+fn noted(ui: &mut egui::Ui, notes: &KeyNotes, command: Command, add: impl FnOnce(&mut egui::Ui)) {
+    match notes.get(command) {
+        None => add(ui),
+        Some(note) => {
+            ui.add_enabled_ui(!note.unavailable, add)
+                .response
+                .on_hover_text(&note.text)
+                .on_disabled_hover_text(&note.text);
+        }
     }
 }
 
@@ -315,13 +334,28 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
                 ui.label(format!("slide {slide:.3}"));
             });
             ui.separator();
-            toggle(
-                ui,
-                s.show_terrain,
-                "terrain",
-                Command::ToggleTessellation,
-                events,
-            );
+            let notes = &app.key_notes;
+            noted(ui, notes, Command::ToggleTessellation, |ui| {
+                toggle(
+                    ui,
+                    s.show_terrain,
+                    "terrain",
+                    Command::ToggleTessellation,
+                    events,
+                );
+            });
+            noted(ui, notes, Command::ToggleTerrainMesh, |ui| {
+                choice(
+                    ui,
+                    s.terrain_mesh,
+                    &[
+                        (TerrainMesh::Tessellation, "tessellation shaders"),
+                        (TerrainMesh::Grid, "CPU grid"),
+                    ],
+                    Command::ToggleTerrainMesh,
+                    events,
+                );
+            });
             let max = s.max_tess_level.max(1);
             let mut inner = s.tess_inner;
             if ui
@@ -369,13 +403,15 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
                 events,
             );
             ui.horizontal(|ui| {
-                toggle(
-                    ui,
-                    s.wireframe,
-                    "wireframe",
-                    Command::ToggleWireframe,
-                    events,
-                );
+                noted(ui, notes, Command::ToggleWireframe, |ui| {
+                    toggle(
+                        ui,
+                        s.wireframe,
+                        "wireframe",
+                        Command::ToggleWireframe,
+                        events,
+                    );
+                });
                 toggle(
                     ui,
                     s.show_normals,
@@ -398,13 +434,28 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
                 }
             });
             ui.horizontal(|ui| {
-                if ui.button("reload shaders (v)").clicked() {
-                    events.push(InputEvent::Command(Command::ReloadShaders));
-                }
-                if ui.button("screenshot (F12)").clicked() {
-                    events.push(InputEvent::Command(Command::Screenshot));
-                }
+                noted(ui, notes, Command::ReloadShaders, |ui| {
+                    if ui.button("reload shaders (v)").clicked() {
+                        events.push(InputEvent::Command(Command::ReloadShaders));
+                    }
+                });
+                noted(ui, notes, Command::Screenshot, |ui| {
+                    if ui.button("screenshot (F12)").clicked() {
+                        events.push(InputEvent::Command(Command::Screenshot));
+                    }
+                });
             });
+            let here: Vec<String> = KEY_TABLE
+                .iter()
+                .filter_map(|b| notes.get(b.command).map(|n| (b.key, n)))
+                .map(|(key, n)| format!("{}: {}", shown_key(key), n.text))
+                .collect();
+            if !here.is_empty() {
+                ui.separator();
+                for line in here.iter().collect::<std::collections::BTreeSet<_>>() {
+                    ui.label(RichText::new(line).small().weak());
+                }
+            }
             if let Some(err) = app.renderer.last_error() {
                 ui.separator();
                 ui.label(
@@ -428,7 +479,15 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
         });
 }
 
-fn help(ctx: &egui::Context, events: &mut Vec<InputEvent>) {
+/// A key as the help shows it.
+fn shown_key(key: &str) -> &str {
+    match key {
+        "slash" => "/",
+        k => k,
+    }
+}
+
+fn help(ctx: &egui::Context, notes: &KeyNotes, events: &mut Vec<InputEvent>) {
     let mut open = true;
     egui::Window::new("keys")
         .open(&mut open)
@@ -439,17 +498,29 @@ fn help(ctx: &egui::Context, events: &mut Vec<InputEvent>) {
                 .show(ui, |ui| {
                     egui::Grid::new("keys").striped(true).show(ui, |ui| {
                         for b in KEY_TABLE {
-                            let key = match b.key {
-                                "slash" => "/",
-                                k => k,
-                            };
-                            ui.monospace(key);
-                            ui.label(b.description);
+                            ui.monospace(shown_key(b.key));
+                            match notes.get(b.command) {
+                                Some(n) if n.unavailable => {
+                                    ui.label(RichText::new(b.description).strikethrough());
+                                    ui.label(
+                                        RichText::new(format!("unavailable: {}", n.text)).weak(),
+                                    );
+                                }
+                                Some(n) => {
+                                    ui.label(b.description);
+                                    ui.label(RichText::new(&n.text).weak());
+                                }
+                                None => {
+                                    ui.label(b.description);
+                                    ui.label("");
+                                }
+                            }
                             ui.end_row();
                         }
                         for m in MOUSE_TABLE {
                             ui.monospace(m.syntax);
                             ui.label(m.description);
+                            ui.label("");
                             ui.end_row();
                         }
                     });

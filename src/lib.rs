@@ -4,18 +4,27 @@
 //! OpenGL and Direct3D spots, and a terrain tessellated from a heightmap.
 //!
 //! This crate glues the parts: [`app::App`] owns the ECS world, its
-//! resources and the renderer, [`cli`] is the viewer's command line
-//! with its window and headless front doors, [`stats`] the frame-time
-//! statistics the viewer prints and the bench reads back, and [`picture`]
-//! the picture comparison the tests and the bench measure pictures with.
+//! resources and the renderer, `cli` is the viewer's command line with
+//! its window and headless front doors (the browser's is the lueur-web
+//! crate, which builds on the rest of this one: everything here but
+//! `cli` and the shader watcher builds for `wasm32`), [`script`] the key
+//! scripts every front door plays, [`files`] where the files are read,
+//! [`stats`] the frame-time statistics the viewer prints and the bench
+//! reads back, and [`picture`] the picture comparison the tests and the
+//! bench measure pictures with.
 
 pub mod app;
 pub mod assets;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
+pub mod files;
 pub mod hud;
+pub mod key_notes;
 pub mod picture;
 pub mod scene_load;
+pub mod script;
 pub mod stats;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod watch;
 
 pub use app::{App, AppError, AppOptions};

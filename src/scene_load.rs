@@ -1,12 +1,12 @@
 //! From a scene description to entities: meshes are generated or read
 //! (OBJ), textures read, each once however many objects share it; every
-//! file is looked for beside the scene file, then in the asset folder. A
-//! file that cannot be read is reported and replaced (a fallback texture,
-//! a default material) or skipped (a broken OBJ), never a panic.
+//! file is looked for beside the scene file, then in the asset folder,
+//! through [`Files`] (the disk, or a browser's files in memory). A file
+//! that cannot be read is reported and replaced (a fallback texture, a
+//! default material) or skipped (a broken OBJ), never a panic.
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
-use std::time::Instant;
 
 use glam::{EulerRot, Quat, Vec3, Vec4};
 use hecs::{Entity, World};
@@ -18,6 +18,9 @@ use lueur_core::{
 };
 use lueur_gl::Renderer;
 use lueur_mesh::{CubeUv, MeshData, ObjMaterial};
+use web_time::Instant;
+
+use crate::files::Files;
 
 /// The entities of a loaded scene that the viewer drives.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -36,6 +39,7 @@ const BIG_MODEL_TRIANGLES: usize = 1_000_000;
 
 struct Loader<'a> {
     renderer: &'a mut Renderer,
+    files: &'a Files,
     dirs: Vec<PathBuf>,
     messages: &'a mut Vec<String>,
     meshes: HashMap<String, Vec<(Mesh, Option<ObjMaterial>)>>,
@@ -78,7 +82,7 @@ fn hue(h: f32) -> [f32; 3] {
 impl Loader<'_> {
     fn find(&self, file: &str) -> Result<PathBuf, String> {
         let p = Path::new(file);
-        if p.is_absolute() && p.exists() {
+        if p.is_absolute() && self.files.exists(p) {
             return Ok(p.to_path_buf());
         }
         let tried: Vec<PathBuf> = if p.is_absolute() {
@@ -88,10 +92,14 @@ impl Loader<'_> {
         } else {
             self.dirs.iter().map(|d| d.join(p)).collect()
         };
-        tried.iter().find(|t| t.is_file()).cloned().ok_or_else(|| {
-            let places: Vec<String> = tried.iter().map(|t| t.display().to_string()).collect();
-            format!("{file}: not found (looked for {})", places.join(", "))
-        })
+        tried
+            .iter()
+            .find(|t| self.files.is_file(t))
+            .cloned()
+            .ok_or_else(|| {
+                let places: Vec<String> = tried.iter().map(|t| t.display().to_string()).collect();
+                format!("{file}: not found (looked for {})", places.join(", "))
+            })
     }
 
     fn texture(&mut self, file: &str, heightmap: bool) -> Result<TextureId, String> {
@@ -106,7 +114,7 @@ impl Loader<'_> {
         if let Some(id) = self.textures.get(&path) {
             return Ok(*id);
         }
-        let data = match lueur_mesh::load_texture(&path) {
+        let data = match self.files.texture(&path) {
             Ok(d) => d,
             Err(e) => {
                 self.messages
@@ -216,14 +224,14 @@ impl Loader<'_> {
                 return Ok(Vec::new());
             }
         };
-        let size_mb = std::fs::metadata(&path).map_or(0.0, |m| m.len() as f64 / 1e6);
+        let size_mb = self.files.len(&path).map_or(0.0, |n| n as f64 / 1e6);
         let start = Instant::now();
         if size_mb > 20.0 {
             let m = format!("loading {} ({size_mb:.0} MB)…", path.display());
             eprintln!("viewer: {m}");
             self.messages.push(m);
         }
-        let model = match lueur_mesh::load_obj(&path) {
+        let model = match self.files.obj(&path) {
             Ok(m) => m,
             Err(e) => {
                 self.messages.push(format!("{e}; the object is left out"));
@@ -284,17 +292,19 @@ fn transform(position: [f32; 3], rotation_deg: [f32; 3], scale: [f32; 3]) -> Tra
 }
 
 /// Spawns `desc` into `world`, sets the camera and the modes, and uploads
-/// what it needs. Files are looked for in `dirs`, in order.
+/// what it needs. Files are looked for in `dirs`, in order, in `files`.
 pub fn load_scene(
     world: &mut World,
     res: &mut Resources,
     renderer: &mut Renderer,
     desc: &SceneDesc,
+    files: &Files,
     dirs: Vec<PathBuf>,
     messages: &mut Vec<String>,
 ) -> Result<SceneEntities, String> {
     let mut l = Loader {
         renderer,
+        files,
         dirs,
         messages,
         meshes: HashMap::new(),

@@ -8,6 +8,7 @@ use clap::builder::PossibleValuesParser;
 use clap::{Parser, ValueEnum};
 use lueur_core::ShaderMode;
 use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE};
+use lueur_core::settings::TerrainMesh;
 use lueur_core::systems::is_mode_command;
 
 use crate::app::{AppOptions, SceneSource};
@@ -74,6 +75,11 @@ pub struct Cli {
     /// software rasteriser, where branches cost, and for scene files.
     #[arg(long, value_enum)]
     pub shader_mode: Option<ShaderModeArg>,
+    /// What the terrain is drawn from at start (F6 switches): the
+    /// tessellation shaders, or the grid subdivided on the CPU that a
+    /// browser draws.
+    #[arg(long, value_enum)]
+    pub terrain_mesh: Option<TerrainMeshArg>,
     /// Hide the panel (for measuring, or for clean screenshots).
     #[arg(long)]
     pub no_hud: bool,
@@ -103,6 +109,24 @@ impl From<ShaderModeArg> for ShaderMode {
         match mode {
             ShaderModeArg::Uniform => Self::Uniform,
             ShaderModeArg::Specialized => Self::Specialized,
+        }
+    }
+}
+
+/// The values of `--terrain-mesh`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum TerrainMeshArg {
+    /// The tessellation control and evaluation shaders.
+    Tessellation,
+    /// A grid subdivided on the CPU at the same levels.
+    Grid,
+}
+
+impl From<TerrainMeshArg> for TerrainMesh {
+    fn from(mesh: TerrainMeshArg) -> Self {
+        match mesh {
+            TerrainMeshArg::Tessellation => Self::Tessellation,
+            TerrainMeshArg::Grid => Self::Grid,
         }
     }
 }
@@ -181,6 +205,7 @@ pub(crate) fn app_options(cli: &Cli) -> anyhow::Result<AppOptions> {
     }
     o.split = cli.split.clone();
     o.shader_mode = cli.shader_mode.map(ShaderMode::from);
+    o.terrain_mesh = cli.terrain_mesh.map(TerrainMesh::from);
     Ok(o)
 }
 

@@ -12,8 +12,8 @@ use lueur_gl::{Offscreen, OffscreenSpec, Target};
 use super::args::Cli;
 use super::print_messages;
 use super::screenshot::{save_screenshot, write_png};
-use super::script::{ScriptStep, play_script};
 use crate::app::{App, AppOptions};
+use crate::script::{ScriptStep, play_script};
 use crate::stats::FrameStats;
 
 pub(crate) fn run_headless(

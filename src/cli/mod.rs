@@ -3,21 +3,20 @@
 //! `--frames` frames of `--dt` seconds, writes `--out` and prints
 //! `--print-state`. Every user mistake is a one-line error, not a panic.
 //!
-//! `args` holds the flags and what they turn into, `script` the key
-//! scripts, `screenshot` the PNG files, `headless` and `windowed` the two
-//! runs.
+//! `args` holds the flags and what they turn into, `screenshot` the PNG
+//! files, `headless` and `windowed` the two runs; the key scripts are
+//! `crate::script`, shared with the browser's front door.
 
 mod args;
 mod headless;
 mod screenshot;
-mod script;
 mod windowed;
 
 use anyhow::bail;
 use clap::Parser;
 
-pub use args::{Cli, ShaderModeArg, key_table_markdown};
-use script::parse_script;
+use crate::script::parse_script;
+pub use args::{Cli, ShaderModeArg, TerrainMeshArg, key_table_markdown};
 
 use crate::app::App;
 

@@ -10,9 +10,9 @@ use lueur_platform::{Flow, GlInterface, WindowApp, WindowOptions, run_window};
 use super::args::Cli;
 use super::print_messages;
 use super::screenshot::save_screenshot;
-use super::script::{ScriptStep, play_script};
 use crate::app::{App, AppOptions};
 use crate::hud::Hud;
+use crate::script::{ScriptStep, play_script};
 use crate::stats::FrameStats;
 use crate::watch::ShaderWatcher;
 

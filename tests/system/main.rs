@@ -19,6 +19,7 @@ mod reload;
 mod scenes;
 mod support;
 mod terrain;
+mod terrain_grid;
 mod textures;
 mod viewer_cli;
 mod window;

@@ -3,12 +3,14 @@
 //! evaluation shader emits sits at 5 × the heightmap on the plane, the
 //! levels never leave [1, GL_MAX_TESS_GEN_LEVEL], the distance-driven grid
 //! has no cracks, and pictures match stored references and, seen from
-//! above, the heightmap itself.
+//! above, the heightmap itself. The counts, heights, levels and cracks are
+//! checked on both meshes: the tessellation shaders' and the grid
+//! subdivided on the CPU (F6, and a browser's only one).
 
 use glam::Vec3;
 use lueur::picture::{Limits, Picture, STEP};
 use lueur_core::Terrain;
-use lueur_core::settings::Projection;
+use lueur_core::settings::{Projection, TerrainMesh};
 use lueur_gl::{Offscreen, OffscreenSpec, Target};
 use lueur_mesh::TextureData;
 
@@ -36,6 +38,9 @@ fn terrain_app(ctx: &lueur_gl::Headless) -> lueur::App {
     app
 }
 
+/// Both ways of drawing the terrain.
+const MESHES: [TerrainMesh; 2] = [TerrainMesh::Tessellation, TerrainMesh::Grid];
+
 /// Triangles of one quad patch with equal spacing (OpenGL 4.5, 11.2.2.2):
 /// all levels 1 is one quad; otherwise an inner level of 1 counts as 2,
 /// the inner (i0−2)×(i1−2) quads give two triangles each, and the strip
@@ -54,19 +59,23 @@ fn triangle_counts_follow_the_equal_spacing_rules() {
     let ctx = context();
     let mut app = terrain_app(&ctx);
     let max = app.renderer.limits().max_tess_gen_level;
-    for (inner, outer) in [
-        (1, 1),
-        (1, 4),
-        (4, 1),
-        (2, 2),
-        (2, 5),
-        (3, 7),
-        (8, 8),
-        (25, 25),
-        (60, 60),
-        (max, max),
-        (7, 3),
-    ] {
+    for (mesh, (inner, outer)) in MESHES.into_iter().flat_map(|m| {
+        [
+            (1, 1),
+            (1, 4),
+            (4, 1),
+            (2, 2),
+            (2, 5),
+            (3, 7),
+            (8, 8),
+            (25, 25),
+            (60, 60),
+            (max, max),
+            (7, 3),
+        ]
+        .map(|levels| (m, levels))
+    }) {
+        app.res.settings.terrain_mesh = mesh;
         app.res.settings.tess_inner = inner.min(max);
         app.res.settings.tess_outer = outer.min(max);
         app.step(0.0);
@@ -75,7 +84,7 @@ fn triangle_counts_follow_the_equal_spacing_rules() {
         assert_eq!(
             primitives,
             quad_triangles(inner.min(max), outer.min(max)),
-            "inner {inner}, outer {outer}"
+            "{mesh:?}: inner {inner}, outer {outer}"
         );
         assert_eq!(vertices.len() as u32, primitives * 3);
     }
@@ -86,7 +95,11 @@ fn every_vertex_is_five_times_the_heightmap_on_the_plane() {
     let ctx = context();
     let mut app = terrain_app(&ctx);
     let h = heightmap();
-    for level in [1, 8, 25, 64] {
+    for (mesh, level) in MESHES
+        .into_iter()
+        .flat_map(|m| [1, 8, 25, 64].map(|l| (m, l)))
+    {
+        app.res.settings.terrain_mesh = mesh;
         app.res.settings.tess_inner = level;
         app.res.settings.tess_outer = level;
         app.step(0.0);
@@ -107,7 +120,10 @@ fn every_vertex_is_five_times_the_heightmap_on_the_plane() {
             assert!((p.z - (10.0 - 20.0 * t)).abs() < 1e-4, "z {} at t {t}", p.z);
             assert!((v.height * 5.0 - p.y).abs() < 1e-4);
         }
-        assert!(worst < 1e-4, "level {level}: worst height error {worst}");
+        assert!(
+            worst < 1e-4,
+            "{mesh:?} level {level}: worst height error {worst}"
+        );
     }
 }
 
@@ -152,9 +168,12 @@ fn levels_stay_between_one_and_the_driver_maximum() {
     // level of 0 would discard the patch.
     app.res.settings.tess_inner = 0;
     app.res.settings.tess_outer = 1000;
-    app.extract();
-    let (primitives, _) = app.renderer.capture_terrain(&app.frame).expect("capture");
-    assert_eq!(primitives, quad_triangles(2, max));
+    for mesh in MESHES {
+        app.res.settings.terrain_mesh = mesh;
+        app.extract();
+        let (primitives, _) = app.renderer.capture_terrain(&app.frame).expect("capture");
+        assert_eq!(primitives, quad_triangles(2, max), "{mesh:?}");
+    }
 }
 
 #[test]
@@ -168,16 +187,30 @@ fn distance_lod_has_no_cracks_between_patches() {
         .unwrap();
     assert!(t.distance_lod && t.patches == lueur_core::systems::LOD_PATCHES);
     app.res.settings.tess_outer = 16;
-    app.step(0.0);
-    app.extract();
-    let (_, vertices) = app.renderer.capture_terrain(&app.frame).expect("capture");
-    let n = t.patches as f32;
+    for mesh in MESHES {
+        app.res.settings.terrain_mesh = mesh;
+        app.step(0.0);
+        app.extract();
+        let (_, vertices) = app.renderer.capture_terrain(&app.frame).expect("capture");
+        assert_no_cracks(&vertices, &app, t.patches, mesh);
+    }
+}
+
+/// Every edge shared by two patches has the same vertices on both sides,
+/// and the levels differ from edge to edge.
+fn assert_no_cracks(
+    vertices: &[lueur_gl::TerrainVertex],
+    app: &lueur::App,
+    patches: u32,
+    mesh: TerrainMesh,
+) {
+    let n = patches as f32;
     let world_from_camera = app.frame.view.inverse();
     let mut edge_counts = std::collections::BTreeSet::new();
-    for k in 1..t.patches {
+    for k in 1..patches {
         let line = k as f32 / n;
         for axis in 0..2 {
-            for row in 0..t.patches {
+            for row in 0..patches {
                 let (lo, hi) = (row as f32 / n, (row + 1) as f32 / n);
                 let mut sides: [Vec<(f32, Vec3)>; 2] = [Vec::new(), Vec::new()];
                 for tri in vertices.chunks_exact(3) {
@@ -204,14 +237,14 @@ fn distance_lod_has_no_cracks_between_patches() {
                 assert_eq!(
                     sides[0].len(),
                     sides[1].len(),
-                    "edge {axis}/{k}/{row}: {} vs {} vertices",
+                    "{mesh:?} edge {axis}/{k}/{row}: {} vs {} vertices",
                     sides[0].len(),
                     sides[1].len()
                 );
                 for (a, b) in sides[0].iter().zip(&sides[1]) {
                     assert!(
                         (a.1 - b.1).length() < 1e-4,
-                        "edge {axis}/{k}/{row}: crack between {} and {}",
+                        "{mesh:?} edge {axis}/{k}/{row}: crack between {} and {}",
                         a.1,
                         b.1
                     );
@@ -222,7 +255,7 @@ fn distance_lod_has_no_cracks_between_patches() {
     }
     assert!(
         edge_counts.len() > 2,
-        "distance LOD should give edges different levels: {edge_counts:?}"
+        "{mesh:?}: distance LOD should give edges different levels: {edge_counts:?}"
     );
 }
 

@@ -81,6 +81,9 @@ pub enum Command {
     /// Terrain as one patch with the uniform levels, or a grid of patches
     /// with distance-driven levels (beyond the spec).
     ToggleTerrainLod,
+    /// Terrain from the tessellation shaders, or from a grid subdivided
+    /// on the CPU (beyond the spec; a browser has only the grid).
+    ToggleTerrainMesh,
     /// Save a screenshot (beyond the spec).
     Screenshot,
 }
@@ -377,6 +380,11 @@ pub const KEY_TABLE: &[KeyBinding] = &[
         "f5",
         Command::CycleTextureFilter,
         "Texture filtering: nearest, linear (the default), trilinear",
+    ),
+    extra(
+        "f6",
+        Command::ToggleTerrainMesh,
+        "Terrain: from the tessellation shaders / from a grid subdivided on the CPU (as in a browser)",
     ),
     extra(
         "f12",

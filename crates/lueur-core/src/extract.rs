@@ -15,7 +15,7 @@ use crate::components::{
 };
 use crate::gpu::{GpuLightModel, GpuLightSource, GpuMaterial, GpuVarsUnif, MAX_LIGHTS};
 use crate::render_config::RenderConfig;
-use crate::settings::{BumpMode, Illumination, Settings, Specular, SpotStyle};
+use crate::settings::{BumpMode, Illumination, Settings, Specular, SpotStyle, TerrainMesh};
 
 /// The global lighting terms (the spec's `LightModel`).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
@@ -56,7 +56,7 @@ pub struct DrawItem {
     pub night_texture: Option<TextureId>,
 }
 
-/// The terrain to draw with the tessellation shaders.
+/// The terrain to draw.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TerrainDraw {
     /// Local → world.
@@ -69,6 +69,8 @@ pub struct TerrainDraw {
     pub color_texture: Option<TextureId>,
     /// Lit (and textured) instead of coloured by height.
     pub lit: bool,
+    /// Drawn by the tessellation shaders or from a grid built on the CPU.
+    pub mesh: TerrainMesh,
 }
 
 /// A vertex of the unlit overlay (axes, spot directions).
@@ -268,6 +270,7 @@ pub fn extract_frame(
                 slot,
                 color_texture: textures.and_then(|t| t.color.map(|s| s.id)),
                 lit: settings.terrain_lit,
+                mesh: settings.terrain_mesh,
             });
         }
     }

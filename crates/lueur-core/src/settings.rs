@@ -191,6 +191,18 @@ cycling_enum! {
     }
 }
 
+cycling_enum! {
+    /// What the terrain is drawn from (F6): the tessellation shaders, or,
+    /// where there are none (WebGL2), the same patches subdivided on the
+    /// CPU at the same levels and lifted in the vertex shader.
+    TerrainMesh {
+        /// The tessellation control and evaluation shaders (the spec).
+        Tessellation => "tessellation",
+        /// A grid built on the CPU, rebuilt when the levels change.
+        Grid => "grid",
+    }
+}
+
 // The cycling enums share one derive list, so the default is written out.
 #[allow(clippy::derivable_impls)]
 impl Default for TextureFilter {
@@ -260,11 +272,14 @@ pub struct Settings {
     /// Terrain lit and textured like the model, instead of coloured by
     /// its height as the spec asks (F3).
     pub terrain_lit: bool,
+    /// What the terrain is drawn from (F6).
+    pub terrain_mesh: TerrainMesh,
     /// Inner tessellation level (`i`/`k`, `u`/`j`).
     pub tess_inner: u32,
     /// Outer tessellation level (`o`/`l`, `u`/`j`).
     pub tess_outer: u32,
-    /// The driver's `GL_MAX_TESS_GEN_LEVEL`; levels are clamped to it.
+    /// The driver's `GL_MAX_TESS_GEN_LEVEL` (without tessellation shaders,
+    /// the grid's limit); levels are clamped to it.
     pub max_tess_level: u32,
     /// What has a `Spin` turns and the lights orbit (SPACE).
     pub auto_rotate: bool,
@@ -292,6 +307,7 @@ impl Default for Settings {
             texture_filter: TextureFilter::Linear,
             show_terrain: false,
             terrain_lit: false,
+            terrain_mesh: TerrainMesh::Tessellation,
             tess_inner: 8,
             tess_outer: 8,
             max_tess_level: 64,

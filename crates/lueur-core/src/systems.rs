@@ -152,6 +152,7 @@ pub fn toggle_mode(s: &mut Settings, command: Command) -> bool {
         Command::ToggleBumpMode => s.bump_mode = s.bump_mode.next(),
         Command::ToggleProjection => s.projection = s.projection.next(),
         Command::ToggleTerrainLighting => s.terrain_lit = !s.terrain_lit,
+        Command::ToggleTerrainMesh => s.terrain_mesh = s.terrain_mesh.next(),
         _ => return false,
     }
     true

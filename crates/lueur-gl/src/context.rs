@@ -1,29 +1,38 @@
-//! OpenGL core contexts, made only here: headless with [`create_headless`]
+//! OpenGL core contexts, made only here: headless with `create_headless`
 //! (an EGL device, no surface, no X server), and on a window with
-//! [`WindowContext::new`] (any glutin display; lueur-platform opens the
-//! window and calls it). Both ask for the newest core profile the driver
+//! `WindowContext::new` (any glutin display; lueur-platform opens the
+//! window and calls it); in a browser, a WebGL2 context on a canvas
+//! (`webgl`), and there the glutin half of this file is left out. Both ask for the newest core profile the driver
 //! gives, down to OpenGL 4.1 (the newest macOS offers), and refuse an
 //! older one with an error that says so. macOS has no EGL, so no headless
 //! context there: [`create_headless`] says so. Context creation needs
 //! `unsafe`, which only this crate may use.
 
+#[cfg(not(target_arch = "wasm32"))]
 use std::ffi::CStr;
 use std::fmt;
+#[cfg(not(target_arch = "wasm32"))]
 use std::num::NonZeroU32;
+#[cfg(not(target_arch = "wasm32"))]
 use std::sync::Arc;
 
 use glow::HasContext;
-#[cfg(not(target_os = "macos"))]
+#[cfg(not(any(target_os = "macos", target_arch = "wasm32")))]
 use glutin::api::egl::{device::Device, display::Display as EglDisplay};
+#[cfg(not(target_arch = "wasm32"))]
 use glutin::config::Config;
-#[cfg(not(target_os = "macos"))]
+#[cfg(not(any(target_os = "macos", target_arch = "wasm32")))]
 use glutin::config::{Api, ConfigSurfaceTypes, ConfigTemplateBuilder};
+#[cfg(not(target_arch = "wasm32"))]
 use glutin::context::{
     ContextApi, ContextAttributes, ContextAttributesBuilder, GlProfile, NotCurrentGlContext,
     PossiblyCurrentContext, Version,
 };
+#[cfg(not(target_arch = "wasm32"))]
 use glutin::display::{Display, GlDisplay};
+#[cfg(not(target_arch = "wasm32"))]
 use glutin::surface::{GlSurface, Surface, SurfaceAttributesBuilder, SwapInterval, WindowSurface};
+#[cfg(not(target_arch = "wasm32"))]
 use raw_window_handle::RawWindowHandle;
 
 /// An OpenGL version, `major.minor`.
@@ -54,7 +63,7 @@ pub const MIN_GL: GlVersion = GlVersion::new(4, 1);
 /// The core versions asked for, newest first; the first the driver
 /// accepts is used. A driver gives at least the version asked for, often
 /// its newest.
-#[cfg(not(target_os = "macos"))]
+#[cfg(not(any(target_os = "macos", target_arch = "wasm32")))]
 const CORE_VERSIONS: &[GlVersion] = &[
     GlVersion::new(4, 6),
     GlVersion::new(4, 5),
@@ -77,6 +86,8 @@ pub enum ContextProfile {
     Core,
     /// The compatibility profile.
     Compatibility,
+    /// WebGL, whose version is WebGL's own: WebGL 2.0 is OpenGL ES 3.0.
+    WebGl,
 }
 
 impl ContextProfile {
@@ -85,10 +96,12 @@ impl ContextProfile {
         match self {
             Self::Core => "core",
             Self::Compatibility => "compatibility",
+            Self::WebGl => "webgl",
         }
     }
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 /// Why no context could be made.
 #[derive(Debug, thiserror::Error)]
 pub enum ContextError {
@@ -124,6 +137,7 @@ pub enum ContextError {
     NoEgl,
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 fn glutin_err(what: &'static str) -> impl FnOnce(glutin::error::Error) -> ContextError {
     move |source| ContextError::Glutin { what, source }
 }
@@ -150,6 +164,9 @@ impl DriverInfo {
     /// Reads the driver's strings and the context's version from a
     /// current context.
     pub fn query(gl: &glow::Context) -> Self {
+        if gl.version().is_embedded {
+            return Self::query_webgl(gl);
+        }
         // SAFETY: GetString and GetIntegerv with enums of OpenGL 3.2 on a
         // current context.
         unsafe {
@@ -175,16 +192,62 @@ impl DriverInfo {
         }
     }
 
-    /// A software rasteriser (llvmpipe, softpipe, swrast), on which GPU
-    /// timer queries are meaningless.
+    /// The same for a WebGL context, whose version is parsed from
+    /// `GL_VERSION` (WebGL has no `GL_MAJOR_VERSION`) and whose renderer is
+    /// the unmasked one (`WEBGL_debug_renderer_info`) where the browser
+    /// gives it, `GL_RENDERER` (often just `WebKit WebGL`) otherwise.
+    fn query_webgl(gl: &glow::Context) -> Self {
+        const UNMASKED_VENDOR: u32 = 0x9245;
+        const UNMASKED_RENDERER: u32 = 0x9246;
+        let unmasked = gl
+            .supported_extensions()
+            .contains("WEBGL_debug_renderer_info");
+        let v = gl.version();
+        // SAFETY: GetString with enums this context accepts (the unmasked
+        // ones only with their extension, which glow enables).
+        unsafe {
+            let string = |plain, unmasked_enum| {
+                let s = if unmasked {
+                    gl.get_parameter_string(unmasked_enum)
+                } else {
+                    String::new()
+                };
+                if s.is_empty() {
+                    gl.get_parameter_string(plain)
+                } else {
+                    s
+                }
+            };
+            let glsl = gl.get_parameter_string(glow::SHADING_LANGUAGE_VERSION);
+            Self {
+                vendor: string(glow::VENDOR, UNMASKED_VENDOR),
+                renderer: string(glow::RENDERER, UNMASKED_RENDERER),
+                version: gl.get_parameter_string(glow::VERSION),
+                gl: GlVersion::new(v.major, v.minor),
+                profile: ContextProfile::WebGl,
+                glsl: first_number(&glsl).to_string(),
+            }
+        }
+    }
+
+    /// A software rasteriser (llvmpipe, softpipe, swrast, SwiftShader),
+    /// on which GPU timer queries are meaningless.
     pub fn is_software(&self) -> bool {
         let r = self.renderer.to_ascii_lowercase();
-        ["llvmpipe", "softpipe", "swrast", "software"]
+        ["llvmpipe", "softpipe", "swrast", "swiftshader", "software"]
             .iter()
             .any(|s| r.contains(s))
     }
 }
 
+/// The first word that starts with a digit: `3.00` in `WebGL GLSL ES 3.00 (…)`.
+fn first_number(text: &str) -> &str {
+    text.split_whitespace()
+        .find(|w| w.starts_with(|c: char| c.is_ascii_digit()))
+        .unwrap_or_default()
+}
+
+#[cfg(not(target_arch = "wasm32"))]
 fn check_version(gl: &glow::Context) -> Result<DriverInfo, ContextError> {
     let driver = DriverInfo::query(gl);
     if driver.gl < MIN_GL {
@@ -193,6 +256,7 @@ fn check_version(gl: &glow::Context) -> Result<DriverInfo, ContextError> {
     Ok(driver)
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 fn core_attributes(version: GlVersion, raw_window: Option<RawWindowHandle>) -> ContextAttributes {
     // Both fit a u8: they come from CORE_VERSIONS.
     let (major, minor) = (version.major as u8, version.minor as u8);
@@ -202,6 +266,7 @@ fn core_attributes(version: GlVersion, raw_window: Option<RawWindowHandle>) -> C
         .build(raw_window)
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 /// Asks for each of [`CORE_VERSIONS`] in turn with `create`; returns the
 /// first context made and the version it was asked for, or every refusal.
 fn first_core_context<C>(
@@ -218,6 +283,7 @@ fn first_core_context<C>(
     Err(ContextError::NoCoreContext(refused.join("; ")))
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 /// A current OpenGL context with no window, for tests, screenshots and
 /// benchmarks. It is current on the thread that made it (GL contexts are
 /// not `Send`).
@@ -234,7 +300,7 @@ pub struct Headless {
 
 /// What keeps a headless context alive; the context goes before its
 /// display.
-#[cfg(not(target_os = "macos"))]
+#[cfg(not(any(target_os = "macos", target_arch = "wasm32")))]
 struct HeadlessEgl {
     _context: glutin::api::egl::context::PossiblyCurrentContext,
     _display: EglDisplay,
@@ -254,7 +320,7 @@ pub enum DevicePreference {
     Software,
 }
 
-#[cfg(not(target_os = "macos"))]
+#[cfg(not(any(target_os = "macos", target_arch = "wasm32")))]
 fn is_software_device(device: &Device) -> bool {
     device.extensions().contains("EGL_MESA_device_software")
 }
@@ -266,7 +332,7 @@ pub fn create_headless(_preference: DevicePreference) -> Result<Headless, Contex
 }
 
 /// Makes a headless OpenGL core context, 4.1 or newer, on an EGL device.
-#[cfg(not(target_os = "macos"))]
+#[cfg(not(any(target_os = "macos", target_arch = "wasm32")))]
 pub fn create_headless(preference: DevicePreference) -> Result<Headless, ContextError> {
     let mut devices: Vec<Device> = Device::query_devices()
         .map_err(|e| ContextError::NoDevice(e.to_string()))?
@@ -289,7 +355,7 @@ pub fn create_headless(preference: DevicePreference) -> Result<Headless, Context
     Err(ContextError::AllDevicesFailed(failures.join("; ")))
 }
 
-#[cfg(not(target_os = "macos"))]
+#[cfg(not(any(target_os = "macos", target_arch = "wasm32")))]
 fn headless_on(device: &Device) -> Result<Headless, ContextError> {
     // SAFETY: no native display is passed; the display is kept alive in
     // the returned value for as long as the context that uses it.
@@ -324,12 +390,14 @@ fn headless_on(device: &Device) -> Result<Headless, ContextError> {
     })
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 fn load_gl(mut loader: impl FnMut(&CStr) -> *const std::ffi::c_void) -> glow::Context {
     // SAFETY: the loader returns entry points of the context that is
     // current on this thread, which outlives the returned function table.
     unsafe { glow::Context::from_loader_function_cstr(|name| loader(name)) }
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 /// A context drawing into a window.
 pub struct WindowContext {
     /// The GL function table.
@@ -345,6 +413,7 @@ pub struct WindowContext {
     pub surface: Surface<WindowSurface>,
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 impl WindowContext {
     /// Makes an OpenGL core context, 4.1 or newer, on `raw_window`, whose
     /// config came from `display`, with vsync on or off.
@@ -408,11 +477,33 @@ impl WindowContext {
 mod tests {
     use super::*;
 
+    #[cfg(not(target_arch = "wasm32"))]
     #[test]
     fn versions_are_asked_newest_first_and_end_at_the_minimum() {
         assert!(CORE_VERSIONS.windows(2).all(|w| w[0] > w[1]));
         assert_eq!(CORE_VERSIONS.last(), Some(&MIN_GL));
         assert_eq!(MIN_GL.to_string(), "4.1");
         assert!(GlVersion::new(4, 10) > GlVersion::new(4, 9));
+    }
+
+    #[test]
+    fn webgl_strings_give_their_numbers_and_swiftshader_is_software() {
+        assert_eq!(
+            first_number("WebGL GLSL ES 3.00 (OpenGL ES GLSL ES 3.0 Chromium)"),
+            "3.00"
+        );
+        assert_eq!(first_number("no number"), "");
+        let d = DriverInfo {
+            vendor: "Google Inc. (Google)".into(),
+            renderer:
+                "ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero)), SwiftShader driver)"
+                    .into(),
+            version: "WebGL 2.0 (OpenGL ES 3.0 Chromium)".into(),
+            gl: GlVersion::new(2, 0),
+            profile: ContextProfile::WebGl,
+            glsl: "3.00".into(),
+        };
+        assert!(d.is_software());
+        assert_eq!(d.profile.label(), "webgl");
     }
 }

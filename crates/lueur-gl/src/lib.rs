@@ -4,22 +4,26 @@
 //!
 //! This is the only crate that owns GL objects and the only one with
 //! `unsafe` (each block says why it is sound), so it is also where every
-//! context is made: [`create_headless`] without a window, and
-//! [`WindowContext::new`] on a window that lueur-platform opens. It reads
+//! context is made: `create_headless` without a window,
+//! `WindowContext::new` on a window that lueur-platform opens, and in a
+//! browser `webgl::create_webgl2` on a page's canvas. It reads
 //! lueur-core's frame data and lueur-mesh's CPU data, and never touches
 //! the ECS world.
 
 pub mod context;
+pub mod dialect;
 pub mod mesh;
 pub mod renderer;
 pub mod shader;
 pub mod target;
 pub mod texture;
+#[cfg(target_arch = "wasm32")]
+pub mod webgl;
 
-pub use context::{
-    ContextProfile, DevicePreference, DriverInfo, GlVersion, Headless, MIN_GL, WindowContext,
-    create_headless,
-};
+pub use context::{ContextProfile, DevicePreference, DriverInfo, GlVersion, MIN_GL};
+#[cfg(not(target_arch = "wasm32"))]
+pub use context::{Headless, WindowContext, create_headless};
+pub use dialect::Dialect;
 pub use renderer::{BlockSizes, Features, Limits, Renderer, TerrainVertex, shader_mode_for_driver};
 pub use shader::{Bindings, GLSL_VERSION, ShaderError, ShaderLibrary};
 pub use target::{Aov, ColorFormat, Offscreen, OffscreenSpec, Target, read_default_rgba8};

@@ -1,8 +1,9 @@
 //! Meshes on the GPU: one interleaved vertex buffer, one index buffer and
 //! a VAO whose attribute locations follow the course (0 position,
-//! 2 normal, 8 texture coordinates, 9 tangent); and unindexed float
-//! vertices for the overlay's lines and the terrain's patches. Both free
-//! their GL objects when dropped.
+//! 2 normal, 8 texture coordinates, 9 tangent), and, where the context has
+//! no `glPolygonMode` (WebGL2), the triangles' edges as lines for the
+//! wireframe; and unindexed float vertices for the overlay's lines and the
+//! terrain's patches. Both free their GL objects when dropped.
 
 use std::sync::Arc;
 
@@ -51,6 +52,57 @@ pub struct GpuMesh {
     pub index_count: u32,
     /// Vertices stored.
     pub vertex_count: u32,
+    edges: Option<Edges>,
+}
+
+/// The edges of a mesh's triangles as `GL_LINES`, read through a second
+/// VAO over the same vertices.
+#[derive(Debug)]
+struct Edges {
+    vao: glow::VertexArray,
+    ebo: glow::Buffer,
+    index_count: u32,
+}
+
+/// A vertex array reading `Vertex`es from `vbo` and the `indices`, which
+/// it uploads into a new element buffer; returns both.
+///
+/// # Safety
+/// `vbo` holds `Vertex`es, a buffer of this context.
+unsafe fn vertex_array(
+    gl: &glow::Context,
+    vbo: glow::Buffer,
+    indices: &[u32],
+) -> Result<(glow::VertexArray, glow::Buffer), String> {
+    let stride = std::mem::size_of::<Vertex>() as i32;
+    // SAFETY: the element buffer is filled from the slice passed while its
+    // VAO is bound; the attribute offsets lie inside `Vertex` (the caller's
+    // buffer); the VAO is unbound before returning.
+    unsafe {
+        let vao = gl.create_vertex_array()?;
+        let ebo = gl.create_buffer()?;
+        gl.bind_vertex_array(Some(vao));
+        gl.bind_buffer(glow::ARRAY_BUFFER, Some(vbo));
+        gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(ebo));
+        gl.buffer_data_u8_slice(
+            glow::ELEMENT_ARRAY_BUFFER,
+            bytemuck::cast_slice(indices),
+            glow::STATIC_DRAW,
+        );
+        let attribs = [
+            (location::POSITION, 3, 0),
+            (location::NORMAL, 3, 12),
+            (location::TEXCOORD, 2, 24),
+            (location::TANGENT, 4, 32),
+        ];
+        for (loc, size, offset) in attribs {
+            gl.enable_vertex_attrib_array(loc);
+            gl.vertex_attrib_pointer_f32(loc, size, glow::FLOAT, false, stride, offset);
+        }
+        gl.bind_vertex_array(None);
+        gl.bind_buffer(glow::ARRAY_BUFFER, None);
+        Ok((vao, ebo))
+    }
 }
 
 /// Interleaves a mesh's attributes; missing tangents become (1,0,0,1).
@@ -72,39 +124,40 @@ pub fn interleave(mesh: &MeshData) -> Vec<Vertex> {
 impl GpuMesh {
     /// Uploads a mesh.
     pub fn upload(gl: &Arc<glow::Context>, mesh: &MeshData) -> Result<Self, String> {
+        Self::upload_with_edges(gl, mesh, false)
+    }
+
+    /// Uploads a mesh, and its triangles' edges as lines when `edges`
+    /// (for the wireframe of a context without `glPolygonMode`).
+    pub fn upload_with_edges(
+        gl: &Arc<glow::Context>,
+        mesh: &MeshData,
+        edges: bool,
+    ) -> Result<Self, String> {
         let vertices = interleave(mesh);
-        let stride = std::mem::size_of::<Vertex>() as i32;
-        // SAFETY: buffers are sized from the slices passed; the attribute
-        // offsets lie inside `Vertex`; the VAO is unbound before returning.
+        // SAFETY: the vertex buffer is sized from the slice passed and
+        // holds `Vertex`es.
         unsafe {
-            let vao = gl.create_vertex_array()?;
             let vbo = gl.create_buffer()?;
-            let ebo = gl.create_buffer()?;
-            gl.bind_vertex_array(Some(vao));
             gl.bind_buffer(glow::ARRAY_BUFFER, Some(vbo));
             gl.buffer_data_u8_slice(
                 glow::ARRAY_BUFFER,
                 bytemuck::cast_slice(&vertices),
                 glow::STATIC_DRAW,
             );
-            gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(ebo));
-            gl.buffer_data_u8_slice(
-                glow::ELEMENT_ARRAY_BUFFER,
-                bytemuck::cast_slice(&mesh.indices),
-                glow::STATIC_DRAW,
-            );
-            let attribs = [
-                (location::POSITION, 3, 0),
-                (location::NORMAL, 3, 12),
-                (location::TEXCOORD, 2, 24),
-                (location::TANGENT, 4, 32),
-            ];
-            for (loc, size, offset) in attribs {
-                gl.enable_vertex_attrib_array(loc);
-                gl.vertex_attrib_pointer_f32(loc, size, glow::FLOAT, false, stride, offset);
-            }
-            gl.bind_vertex_array(None);
             gl.bind_buffer(glow::ARRAY_BUFFER, None);
+            let (vao, ebo) = vertex_array(gl, vbo, &mesh.indices)?;
+            let edges = if edges {
+                let lines = lueur_mesh::edge_lines(&mesh.indices);
+                let (vao, ebo) = vertex_array(gl, vbo, &lines)?;
+                Some(Edges {
+                    vao,
+                    ebo,
+                    index_count: lines.len() as u32,
+                })
+            } else {
+                None
+            };
             Ok(Self {
                 gl: Arc::clone(gl),
                 vao,
@@ -112,6 +165,7 @@ impl GpuMesh {
                 ebo,
                 index_count: mesh.indices.len() as u32,
                 vertex_count: vertices.len() as u32,
+                edges,
             })
         }
     }
@@ -129,6 +183,19 @@ impl GpuMesh {
             );
         }
     }
+
+    /// Draws the triangles' edges as lines, if they were uploaded; the
+    /// triangles otherwise.
+    pub fn draw_edges(&self, gl: &glow::Context) {
+        let Some(e) = &self.edges else {
+            return self.draw(gl);
+        };
+        // SAFETY: the edge VAO's element buffer holds `index_count` u32 indices.
+        unsafe {
+            gl.bind_vertex_array(Some(e.vao));
+            gl.draw_elements(glow::LINES, e.index_count as i32, glow::UNSIGNED_INT, 0);
+        }
+    }
 }
 
 impl Drop for GpuMesh {
@@ -139,6 +206,10 @@ impl Drop for GpuMesh {
             self.gl.delete_vertex_array(self.vao);
             self.gl.delete_buffer(self.vbo);
             self.gl.delete_buffer(self.ebo);
+            if let Some(e) = &self.edges {
+                self.gl.delete_vertex_array(e.vao);
+                self.gl.delete_buffer(e.ebo);
+            }
         }
     }
 }

@@ -1,10 +1,12 @@
 //! Shader sources and programs. Sources come from `shaders/` on disk (so
-//! `v` and the file watcher can reload them) or from the copies embedded
-//! in the binary. The files carry no `#version` line: the builder writes
-//! [`GLSL_VERSION`] first, then the defines, then the stage's file with
-//! each `#include "file"` expanded, with `#line` directives whose
-//! source-string numbers map back to file names, so a driver message
-//! names the file and the line that caused it.
+//! `v` and the file watcher can reload them), from the copies embedded
+//! in the binary, or from wherever a front door read them (a browser
+//! fetches them from its server). The files carry no `#version` line: the
+//! builder writes the context's [`Dialect`] first (`#version 410 core`,
+//! or `#version 300 es` and precision qualifiers), then the defines, then
+//! the stage's file with each `#include "file"` expanded, with `#line`
+//! directives whose source-string numbers map back to file names, so a
+//! driver message names the file and the line that caused it.
 //!
 //! GLSL 4.10 has no `layout(binding = …)`: a program's uniform blocks and
 //! samplers are bound by name after linking, from its [`Bindings`], and a
@@ -19,6 +21,8 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use glow::HasContext;
+
+use crate::dialect::Dialect;
 
 /// Declares the shader files once: their names, and their text embedded
 /// in the binary.
@@ -36,20 +40,24 @@ shader_files!(
     "lighting.glsl",
     "attribs.glsl",
     "texels.glsl",
+    "terrain.glsl",
+    "terrain_attribs.glsl",
     "main.vert",
     "main.frag",
     "depth.frag",
     "unlit.vert",
     "unlit.frag",
     "terrain.vert",
+    "terrain_grid.vert",
     "terrain.tesc",
     "terrain.tese",
     "terrain.frag",
 );
 
-/// The `#version` every stage is compiled with: GLSL 4.10, which every
-/// context lueur accepts (OpenGL 4.1 core or newer) compiles, macOS's
-/// included. Nothing lueur's shaders do needs a newer one.
+/// The `#version` every stage is compiled with on a desktop context: GLSL
+/// 4.10, which every desktop context lueur accepts (OpenGL 4.1 core or
+/// newer) compiles, macOS's included. Nothing lueur's shaders do needs a
+/// newer one. WebGL2 gets `300 es` ([`Dialect`]).
 pub const GLSL_VERSION: &str = "410 core";
 
 /// A shader problem, with the file and line when known.
@@ -81,7 +89,7 @@ pub enum ShaderError {
     },
     /// A file has a `#version` line, which the builder writes itself.
     #[error(
-        "{path}:{line}: remove this `#version` line: lueur writes `#version {GLSL_VERSION}` itself"
+        "{path}:{line}: remove this `#version` line: lueur writes `#version {GLSL_VERSION}` (`#version 300 es` on WebGL2) itself"
     )]
     Version {
         /// The file.
@@ -179,11 +187,12 @@ impl ShaderLibrary {
         }
     }
 
-    /// The full text of a stage: `#version`, the defines, then the file
-    /// with its includes expanded. `files[i]` is the file behind GLSL
-    /// source-string number `i`.
+    /// The full text of a stage in `dialect`: `#version` and the
+    /// dialect's preamble, the defines, then the file with its includes
+    /// expanded. `files[i]` is the file behind GLSL source-string number `i`.
     pub fn assemble(
         &self,
+        dialect: Dialect,
         stage: &str,
         defines: &[(String, String)],
     ) -> Result<Assembled, ShaderError> {
@@ -192,7 +201,8 @@ impl ShaderLibrary {
             text: String::new(),
             files: vec![self.display_path(stage)],
         };
-        let _ = writeln!(out.text, "#version {GLSL_VERSION}");
+        let _ = writeln!(out.text, "#version {}", dialect.version());
+        out.text.push_str(dialect.preamble());
         for (name, value) in defines {
             let _ = writeln!(out.text, "#define {name} {value}");
         }
@@ -281,8 +291,9 @@ pub struct Assembled {
 
 impl Assembled {
     /// Rewrites a driver log so each message starts with `file:line:`.
-    /// Understands Mesa's `0:12(5): error: …` and NVIDIA's
-    /// `0(12) : error C0000: …`; other lines pass through.
+    /// Understands Mesa's `0:12(5): error: …`, NVIDIA's
+    /// `0(12) : error C0000: …` and ANGLE's (browsers') `ERROR: 0:12: …`;
+    /// other lines pass through.
     pub fn rewrite_log(&self, log: &str) -> String {
         log.lines()
             .filter(|l| !l.trim().is_empty())
@@ -292,23 +303,30 @@ impl Assembled {
     }
 
     fn rewrite_line(&self, line: &str) -> String {
+        // ANGLE puts the kind first; the other drivers put it in the message.
+        let (kind, rest) = [("ERROR: ", "error: "), ("WARNING: ", "warning: ")]
+            .iter()
+            .find_map(|(prefix, kind)| line.strip_prefix(prefix).map(|r| (*kind, r)))
+            .unwrap_or(("", line));
+        match self.locate(rest) {
+            Some((file, line_no, message)) => format!("{file}:{line_no}: {kind}{message}"),
+            None => line.to_string(),
+        }
+    }
+
+    /// The file, line and message of a driver message that starts with
+    /// `source:line` or `source(line)`.
+    fn locate<'a>(&'a self, line: &'a str) -> Option<(&'a str, usize, &'a str)> {
         let digits = |s: &str| s.chars().take_while(char::is_ascii_digit).count();
         let n = digits(line);
-        if n == 0 {
-            return line.to_string();
-        }
-        let Ok(source) = line[..n].parse::<usize>() else {
-            return line.to_string();
-        };
+        let source = line[..n].parse::<usize>().ok()?;
         let rest = &line[n..];
         let (sep, after) = match rest.chars().next() {
             Some(c @ (':' | '(')) => (c, &rest[1..]),
-            _ => return line.to_string(),
+            _ => return None,
         };
         let m = digits(after);
-        let Ok(line_no) = after[..m].parse::<usize>() else {
-            return line.to_string();
-        };
+        let line_no = after[..m].parse::<usize>().ok()?;
         let mut tail = &after[m..];
         tail = match sep {
             ':' => tail
@@ -317,10 +335,8 @@ impl Assembled {
             _ => tail.strip_prefix(')').unwrap_or(tail),
         };
         let message = tail.trim_start_matches([' ', ':']).trim();
-        match self.files.get(source) {
-            Some(file) => format!("{file}:{line_no}: {message}"),
-            None => line.to_string(),
-        }
+        let file = self.files.get(source)?;
+        Some((file, line_no, message))
     }
 }
 
@@ -387,7 +403,12 @@ pub struct Program {
 }
 
 /// Names of the extra uniforms looked up after linking.
-pub const EXTRA_UNIFORMS: &[&str] = &["hauteurEchelle", "lodDistance", "positionOeil"];
+pub const EXTRA_UNIFORMS: &[&str] = &[
+    "hauteurEchelle",
+    "etendueTerrain",
+    "lodDistance",
+    "positionOeil",
+];
 
 fn compile_stage(
     gl: &glow::Context,
@@ -395,7 +416,7 @@ fn compile_stage(
     stage: Stage,
     defines: &[(String, String)],
 ) -> Result<glow::Shader, ShaderError> {
-    let assembled = lib.assemble(stage.file, defines)?;
+    let assembled = lib.assemble(Dialect::of(gl), stage.file, defines)?;
     // SAFETY: plain shader object calls on the current context; the
     // shader is deleted on every error path.
     unsafe {
@@ -586,7 +607,11 @@ mod tests {
             ("lighting.glsl", "float x;\nfloat y;\n"),
         ]);
         let a = l
-            .assemble("main.vert", &[("NB_LUMIERES".into(), "2".into())])
+            .assemble(
+                Dialect::Glsl410,
+                "main.vert",
+                &[("NB_LUMIERES".into(), "2".into())],
+            )
             .unwrap();
         assert!(a.text.starts_with(
             "#version 410 core\n#define NB_LUMIERES 2\n#line 1 0\n// a\n#line 1 1\nfloat x;"
@@ -604,23 +629,35 @@ mod tests {
             "shaders/main.vert (embedded):3: error C0000: syntax error"
         );
         assert_eq!(a.rewrite_log("warning: something"), "warning: something");
+        let angle = a.rewrite_log("ERROR: 1:2: 'y' : redefinition");
+        assert_eq!(
+            angle,
+            "shaders/lighting.glsl (embedded):2: error: 'y' : redefinition"
+        );
+        assert_eq!(
+            a.rewrite_log("ERROR: 2 compilation errors."),
+            "ERROR: 2 compilation errors."
+        );
     }
 
     #[test]
     fn empty_and_bad_files_are_errors_naming_the_file() {
         let l = lib(&[("main.frag", "   \n")]);
-        let e = l.assemble("main.frag", &[]).unwrap_err();
+        let e = l.assemble(Dialect::Glsl410, "main.frag", &[]).unwrap_err();
         assert!(matches!(e, ShaderError::Empty { .. }));
         assert!(e.to_string().contains("main.frag"));
         let l = lib(&[("main.frag", "// ok\n#include \"nope.glsl\"\n")]);
-        let e = l.assemble("main.frag", &[]).unwrap_err().to_string();
+        let e = l
+            .assemble(Dialect::Glsl410, "main.frag", &[])
+            .unwrap_err()
+            .to_string();
         assert!(
             e.contains("main.frag") && e.contains(":2:") && e.contains("nope.glsl"),
             "{e}"
         );
         let l = lib(&[("lighting.glsl", "#include \"lighting.glsl\"\n")]);
         assert!(
-            l.assemble("main.frag", &[])
+            l.assemble(Dialect::Glsl410, "main.frag", &[])
                 .unwrap_err()
                 .to_string()
                 .contains("includes itself")
@@ -630,7 +667,7 @@ mod tests {
     #[test]
     fn a_version_line_in_a_file_is_an_error_naming_its_line() {
         let l = lib(&[("main.frag", "#version 450 core\nvoid main(){}\n")]);
-        let e = l.assemble("main.frag", &[]).unwrap_err();
+        let e = l.assemble(Dialect::Glsl410, "main.frag", &[]).unwrap_err();
         assert_eq!(
             e,
             ShaderError::Version {
@@ -640,7 +677,7 @@ mod tests {
         );
         assert!(e.to_string().contains("#version 410 core"), "{e}");
         let l = lib(&[("texels.glsl", "float a;\n  #  version 410\n")]);
-        let e = l.assemble("main.frag", &[]).unwrap_err();
+        let e = l.assemble(Dialect::Glsl410, "main.frag", &[]).unwrap_err();
         assert!(
             matches!(&e, ShaderError::Version { path, line: 2 } if path.contains("texels.glsl")),
             "{e}"
@@ -664,7 +701,46 @@ mod tests {
             }
             let stage = !f.ends_with(".glsl");
             if stage {
-                l.assemble(f, &[]).unwrap_or_else(|e| panic!("{e}"));
+                for dialect in [Dialect::Glsl410, Dialect::Essl300] {
+                    l.assemble(dialect, f, &[])
+                        .unwrap_or_else(|e| panic!("{e}"));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn es_stages_get_the_es_preamble_and_declare_no_blocks_between_stages() {
+        let l = ShaderLibrary::embedded();
+        let a = l
+            .assemble(
+                Dialect::Essl300,
+                "main.frag",
+                &[("NB_LUMIERES".into(), "3".into())],
+            )
+            .unwrap();
+        assert!(a.text.starts_with(
+            "#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler2D;\n#define NB_LUMIERES 3\n#line 1 0\n"
+        ));
+        // Every stage but the tessellation pipeline's is built on WebGL2,
+        // where blocks between stages (`out Attribs { … }`) do not exist.
+        let tessellation = ["terrain.vert", "terrain.tesc", "terrain.tese"];
+        for f in SHADER_FILES
+            .iter()
+            .filter(|f| !f.ends_with(".glsl") && !tessellation.contains(f))
+        {
+            let text = l.assemble(Dialect::Essl300, f, &[]).unwrap().text;
+            let words: Vec<&str> = text
+                .lines()
+                .map(|line| line.split("//").next().unwrap_or_default())
+                .flat_map(str::split_whitespace)
+                .collect();
+            for w in words.windows(3) {
+                assert!(
+                    !(matches!(w[0], "in" | "out") && (w[2] == "{" || w[1].ends_with('{'))),
+                    "{f}: a block between stages: {}",
+                    w.join(" ")
+                );
             }
         }
     }

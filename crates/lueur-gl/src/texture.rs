@@ -1,8 +1,8 @@
 //! Textures on the GPU. Colour textures and normal maps are stored RGBA8
 //! and sampled as they are (no sRGB decode): lueur, like the course,
 //! lights the stored values directly, and normal maps must stay linear.
-//! Heightmaps are single-channel floats. A texture frees itself when
-//! dropped.
+//! Heightmaps are single-channel floats (half floats on a WebGL2 that
+//! cannot filter full ones). A texture frees itself when dropped.
 
 use std::sync::Arc;
 
@@ -91,6 +91,18 @@ impl GpuTexture {
             .chunks_exact(4)
             .map(|p| p[0] as f32 / 255.0)
             .collect();
+        // WebGL2 filters 32-bit floats only with OES_texture_float_linear;
+        // without it, half floats (always filterable) hold the 8-bit heights
+        // to within 1/2048.
+        let internal = if !gl.version().is_embedded
+            || gl
+                .supported_extensions()
+                .contains("OES_texture_float_linear")
+        {
+            glow::R32F
+        } else {
+            glow::R16F
+        };
         // SAFETY: `heights` holds width × height floats, checked above.
         unsafe {
             let raw = gl.create_texture()?;
@@ -99,7 +111,7 @@ impl GpuTexture {
             gl.tex_image_2d(
                 glow::TEXTURE_2D,
                 0,
-                glow::R32F as i32,
+                internal as i32,
                 data.width as i32,
                 data.height as i32,
                 0,

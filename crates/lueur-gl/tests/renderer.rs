@@ -135,6 +135,7 @@ fn frame(
             slot: meshes.len() as u32,
             color_texture: texture,
             lit: true,
+            mesh: lueur_core::settings::TerrainMesh::Tessellation,
         });
     }
     let color = [1.0, 0.0, 0.0, 1.0];

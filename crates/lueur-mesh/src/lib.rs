@@ -1,6 +1,8 @@
 //! lueur's geometry and image data: procedural shapes (cube, sphere, torus,
 //! cylinder, cone, plane), Newell's teapot from its Bézier patches, Wavefront
-//! OBJ/MTL loading and PNG/JPEG texture decoding, all as plain CPU-side data
+//! OBJ/MTL loading and PNG/JPEG texture decoding, and for contexts without
+//! tessellation shaders or polygon mode, quad patches subdivided as the
+//! tessellator does and triangle edges as lines, all as plain CPU-side data
 //! ready to be uploaded.
 //!
 //! This crate is pure: it must not depend on OpenGL, a window or any other
@@ -10,15 +12,19 @@
 #![forbid(unsafe_code)]
 
 mod error;
+pub mod lines;
 mod mesh;
 pub mod obj;
+pub mod patch_grid;
 pub mod shapes;
 pub mod teapot;
 pub mod texture;
 
 pub use error::MeshError;
+pub use lines::edge_lines;
 pub use mesh::{MeshData, ORTHOGONALITY_TOLERANCE, UNIT_TOLERANCE, WELD_TOLERANCE};
 pub use obj::*;
+pub use patch_grid::{PatchGrid, equal_spacing_level, subdivide_quad};
 pub use shapes::*;
 pub use teapot::*;
 pub use texture::*;

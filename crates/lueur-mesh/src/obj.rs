@@ -73,13 +73,22 @@ pub struct ObjMaterial {
 /// texture paths against its folder. A `map_Kd` absolute path that does not
 /// exist is replaced, with a warning, by its file name next to the OBJ.
 pub fn load_obj(path: &Path) -> Result<LoadedModel, MeshError> {
-    let bytes = std::fs::read(path).map_err(|source| MeshError::ObjRead {
+    load_obj_with(path, |p| std::fs::read(p))
+}
+
+/// [`load_obj`] with the OBJ and its MTL libraries read by `read` (a
+/// browser's fetched files, the disk), with the same errors.
+pub fn load_obj_with(
+    path: &Path,
+    read: impl Fn(&Path) -> std::io::Result<Vec<u8>>,
+) -> Result<LoadedModel, MeshError> {
+    let bytes = read(path).map_err(|source| MeshError::ObjRead {
         path: path.to_owned(),
         source,
     })?;
     let folder = path.parent().unwrap_or(Path::new(""));
     load(&bytes, path, Some(folder), |mtl| {
-        std::fs::read(mtl).map_err(|e| e.to_string())
+        read(mtl).map_err(|e| e.to_string())
     })
 }
 

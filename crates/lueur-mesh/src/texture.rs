@@ -3,7 +3,8 @@
 //! GL_REPEAT, used as the reference in GPU tests.
 //!
 //! Decoding goes through the `image` crate (PNG and JPEG only). This module
-//! must not depend on GL; it reads files only in [`load_texture`]. Every
+//! must not depend on GL; it reads files only in [`load_texture`] (and
+//! through the reader given to [`load_texture_with`]). Every
 //! failure is a [`TextureError`] naming the file and the reason, and the
 //! renderer shows [`fallback_texture`] instead.
 
@@ -99,8 +100,17 @@ pub enum TextureError {
 
 /// Reads and decodes a PNG or JPEG file.
 pub fn load_texture(path: &Path) -> Result<TextureData, TextureError> {
+    load_texture_with(path, |p| std::fs::read(p))
+}
+
+/// Reads a PNG or JPEG file with `read` (a browser's fetched files, the
+/// disk) and decodes it, with the errors of [`load_texture`].
+pub fn load_texture_with(
+    path: &Path,
+    read: impl FnOnce(&Path) -> std::io::Result<Vec<u8>>,
+) -> Result<TextureData, TextureError> {
     let name = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|source| {
+    let bytes = read(path).map_err(|source| {
         if source.kind() == std::io::ErrorKind::NotFound {
             TextureError::Missing { name: name.clone() }
         } else {

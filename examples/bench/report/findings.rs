@@ -277,6 +277,58 @@ fn tessellation(rows: &[Row], s: &mut String) {
     if !beats.is_empty() {
         let _ = write!(s, "Distance LOD on 8×8 patches: {}. ", beats.join("; "));
     }
+    grid(rows, &uniform, s);
+}
+
+/// The CPU grid against the tessellation shaders, level by level.
+fn grid(rows: &[Row], tessellated: &[&Row], s: &mut String) {
+    let pairs: Vec<(&Row, &Row)> = of(rows, Section::Tessellation)
+        .filter(|r| r.variant == crate::sections::GRID_VARIANT)
+        .filter_map(|g| Some((*tessellated.iter().find(|u| u.param == g.param)?, g)))
+        .collect();
+    if pairs.is_empty() {
+        return;
+    }
+    let ratio: Vec<f64> = pairs.iter().map(|(t, g)| g.ms() / t.ms()).collect();
+    let same_triangles = pairs.iter().all(|(t, g)| t.triangles == g.triangles);
+    let worst_gap = pairs
+        .iter()
+        .map(|(t, g)| (g.rmse() - t.rmse()).abs())
+        .fold(0.0, f64::max);
+    let at = |level: f64| pairs.iter().find(|(t, _)| t.param == level);
+    let example = at(32.0)
+        .or(pairs.last())
+        .map(|(t, g)| {
+            format!(
+                "at level {} {:.2} ms against {:.2}",
+                t.param,
+                g.ms(),
+                t.ms()
+            )
+        })
+        .unwrap_or_default();
+    let (lo, hi) = (
+        ratio.iter().copied().fold(f64::INFINITY, f64::min),
+        ratio.iter().copied().fold(0.0, f64::max),
+    );
+    let verdict = if hi < 0.95 {
+        "the grid, rebuilt on the CPU only when the levels change, is the cheaper of the two on this driver"
+    } else if lo > 1.05 {
+        "the tessellator is the cheaper of the two on this driver"
+    } else {
+        "neither is clearly cheaper on this driver"
+    };
+    let _ = write!(
+        s,
+        "Without tessellation shaders (the grid a browser draws, F6 here), the same levels give {} triangles and \
+         a height error within {worst_gap:.4} world units RMSE of the tessellated one, for {lo:.2}× to {hi:.2}× the frame time \
+         ({example}): {verdict}. ",
+        if same_triangles {
+            "the same"
+        } else {
+            "different"
+        },
+    );
 }
 
 fn filtering(rows: &[Row], s: &mut String) {

@@ -12,6 +12,8 @@ mod window;
 
 use clap::ValueEnum;
 
+pub use tessellation::GRID_VARIANT;
+
 use crate::context::Bench;
 
 /// A section of the bench, as `--only` names it; they run in this order.

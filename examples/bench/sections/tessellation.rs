@@ -1,10 +1,14 @@
-//! Terrain tessellation: uniform levels and distance LOD.
+//! Terrain tessellation: uniform levels and distance LOD with the
+//! tessellation shaders, and the uniform levels again on the grid
+//! subdivided on the CPU (F6, and a browser's only terrain), with the cost
+//! of rebuilding that grid when the levels change.
 
 use anyhow::Context as _;
 use lueur::app::App;
 use lueur::assets::HEIGHTMAP_FILE;
 use lueur::picture::Comparison;
 use lueur_core::Terrain;
+use lueur_core::settings::TerrainMesh;
 
 use crate::context::{Bench, set_state};
 use crate::measure::{Runs, measure, target};
@@ -43,9 +47,13 @@ fn set_terrain(app: &mut App, distance_lod: bool, patches: u32) -> anyhow::Resul
     Ok(*t)
 }
 
+/// The variant name of the CPU grid's rows.
+pub const GRID_VARIANT: &str = "CPU grid, 1 patch";
+
 /// Tessellation levels 1 to 64 on the course's single patch, then distance
-/// LOD on 8×8 patches: frame cost, triangles generated (transform
-/// feedback) and the height error against the heightmap.
+/// LOD on 8×8 patches, then levels 1 to 64 on the CPU grid: frame cost,
+/// triangles generated (transform feedback) and the height error against
+/// the heightmap.
 pub fn tessellation(b: &mut Bench) -> anyhow::Result<()> {
     let (w, h) = SIZE;
     let t = target(&b.app, w, h, 0)?;
@@ -54,18 +62,25 @@ pub fn tessellation(b: &mut Bench) -> anyhow::Result<()> {
         .with_context(|| format!("cannot read {}", path.display()))?;
     let lod_patches = lueur_core::systems::LOD_PATCHES;
     let sweeps = [
-        (false, 1, b.plan.levels.clone()),
-        (true, lod_patches, b.plan.lod_levels.clone()),
+        (false, 1, b.plan.levels.clone(), TerrainMesh::Tessellation),
+        (
+            true,
+            lod_patches,
+            b.plan.lod_levels.clone(),
+            TerrainMesh::Tessellation,
+        ),
+        (false, 1, b.plan.levels.clone(), TerrainMesh::Grid),
     ];
-    for (lod, patches, levels) in sweeps {
+    for (lod, patches, levels, mesh) in sweeps {
         let terrain = set_terrain(&mut b.app, lod, patches)?;
-        let variant = if lod {
-            format!("distance LOD, {patches}×{patches} patches")
-        } else {
-            "uniform level, 1 patch".to_string()
+        let variant = match (lod, mesh) {
+            (_, TerrainMesh::Grid) => GRID_VARIANT.to_string(),
+            (true, _) => format!("distance LOD, {patches}×{patches} patches"),
+            (false, _) => "uniform level, 1 patch".to_string(),
         };
         for level in levels {
             set_state(&mut b.app, "9 x")?;
+            b.app.res.settings.terrain_mesh = mesh;
             b.app.res.settings.tess_inner = level;
             b.app.res.settings.tess_outer = level;
             let cost = measure(&mut b.app, &t, b.plan.runs);
@@ -78,9 +93,13 @@ pub fn tessellation(b: &mut Bench) -> anyhow::Result<()> {
                     b.plan.terrain_grid * b.plan.terrain_grid
                 ));
             }
+            let keys = match mesh {
+                TerrainMesh::Grid => "9 x f6",
+                TerrainMesh::Tessellation => "9 x",
+            };
             b.rows.push(Row {
                 param: f64::from(level),
-                keys: "9 x".into(),
+                keys: keys.into(),
                 size: SIZE,
                 cost: Some(cost),
                 error: Some(Comparison {
@@ -127,7 +146,37 @@ pub fn tessellation(b: &mut Bench) -> anyhow::Result<()> {
             100.0 * (grid - e.uncovered) as f64 / grid as f64
         ));
     }
+    if b.plan.levels.contains(&64) {
+        let ms = grid_rebuild_ms(b, &t)?;
+        b.notes.push(format!(
+            "CPU grid: the frame whose levels change rebuilds the grid; going from level 63 to 64 (8192 triangles) took {ms:.2} ms, median of 9."
+        ));
+    }
     set_terrain(&mut b.app, false, 1)?;
     t.delete(&b.gl());
     Ok(())
+}
+
+/// The median time of one frame that rebuilds the CPU grid (the level
+/// going from 63 to 64), up to `glFinish`.
+fn grid_rebuild_ms(b: &mut Bench, t: &lueur_gl::Offscreen) -> anyhow::Result<f64> {
+    set_terrain(&mut b.app, false, 1)?;
+    set_state(&mut b.app, "9 x")?;
+    b.app.res.settings.terrain_mesh = TerrainMesh::Grid;
+    let mut times = Vec::new();
+    for _ in 0..9 {
+        for level in [63, 64] {
+            b.app.res.settings.tess_inner = level;
+            b.app.res.settings.tess_outer = level;
+            b.app.step(0.0);
+            let start = std::time::Instant::now();
+            b.app.render(lueur_gl::Target::Offscreen(t));
+            lueur_gl::renderer::finish(&b.gl());
+            if level == 64 {
+                times.push(start.elapsed().as_secs_f64() * 1e3);
+            }
+        }
+    }
+    times.sort_by(f64::total_cmp);
+    Ok(times[times.len() / 2])
 }

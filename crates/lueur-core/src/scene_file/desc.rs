@@ -7,7 +7,9 @@ use std::collections::BTreeMap;
 use serde::Deserialize;
 
 use crate::scene;
-use crate::settings::{BumpMode, Illumination, Projection, Settings, Specular, SpotStyle};
+use crate::settings::{
+    BumpMode, Illumination, Projection, Settings, Specular, SpotStyle, TerrainMesh,
+};
 
 /// The camera (defaults: the course's).
 #[derive(Clone, Debug, Deserialize, PartialEq)]
@@ -394,6 +396,8 @@ pub struct ModesDesc {
     pub show_terrain: Option<bool>,
     /// Terrain lit.
     pub terrain_lit: Option<bool>,
+    /// `"tessellation"` or `"grid"`.
+    pub terrain_mesh: Option<TerrainMesh>,
     /// Tessellation levels (inner, outer).
     pub tess_levels: Option<[u32; 2]>,
     /// Textures slide from the start.
@@ -416,6 +420,7 @@ impl ModesDesc {
         set(self.spot_style, &mut s.spot_style);
         set(self.bump_mode, &mut s.bump_mode);
         set(self.projection, &mut s.projection);
+        set(self.terrain_mesh, &mut s.terrain_mesh);
         for (value, flag) in [
             (self.spots, &mut s.spots),
             (self.show_axes, &mut s.show_axes),

@@ -251,7 +251,7 @@ impl Drop for UniformBuffers {
 impl Renderer {
     /// Writes the frame's uniform buffers and records what it cost.
     pub(crate) fn upload_blocks(&mut self, frame: &FrameData, sizes: BlockSizes) -> BlockLayout {
-        let start = std::time::Instant::now();
+        let start = web_time::Instant::now();
         let align = self.limits.ubo_offset_alignment as usize;
         let upload = self.blocks.upload(frame, sizes, align);
         self.stats.upload_secs = start.elapsed().as_secs_f64();

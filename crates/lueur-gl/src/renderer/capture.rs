@@ -1,6 +1,6 @@
 //! What the shaders computed, read back with transform feedback: each
 //! vertex's Gouraud colour, and every vertex the terrain's evaluation
-//! shader emits. The tests compare them with the CPU reference.
+//! shader (or the CPU grid's vertex shader) emits. The tests compare them with the CPU reference.
 
 use std::sync::Arc;
 
@@ -15,10 +15,10 @@ use crate::shader::ShaderError;
 use crate::target::{Offscreen, OffscreenSpec};
 
 /// Varyings captured from the main vertex shader (Gouraud colours).
-pub const GOURAUD_FEEDBACK: &[&str] = &["Attribs.couleur"];
+pub const GOURAUD_FEEDBACK: &[&str] = &["Attribs_couleur"];
 
 /// Varyings captured from the terrain evaluation shader.
-pub const TERRAIN_FEEDBACK: &[&str] = &["Attribs.pos", "Attribs.texCoord", "Attribs.hauteur"];
+pub const TERRAIN_FEEDBACK: &[&str] = &["Attribs_pos", "Attribs_texCoord", "Attribs_hauteur"];
 
 /// Bytes of one captured Gouraud colour (a `vec4`).
 const GOURAUD_STRIDE: usize = 16;
@@ -162,7 +162,7 @@ fn f32_at(bytes: &[u8], i: usize) -> f32 {
 }
 
 impl Renderer {
-    /// Captures each vertex's Gouraud colour (`AttribsOut.couleur`) for
+    /// Captures each vertex's Gouraud colour (`Attribs_couleur`) for
     /// draw `index` of the frame, with transform feedback.
     pub fn capture_gouraud(
         &mut self,
@@ -213,7 +213,8 @@ impl Renderer {
 
     /// Runs the terrain pass with transform feedback and returns the
     /// number of triangles generated and every vertex the evaluation
-    /// shader produced (three per triangle).
+    /// shader (or, on the CPU grid, the vertex shader) produced (three per
+    /// triangle).
     pub fn capture_terrain(
         &mut self,
         frame: &FrameData,
@@ -221,12 +222,21 @@ impl Renderer {
         let t = frame
             .terrain
             .ok_or_else(|| ShaderError::Gl("the frame has no terrain".into()))?;
-        let key = ProgramKey::terrain(frame, &frame.vars[t.slot as usize], true);
+        let key = ProgramKey::terrain(
+            frame,
+            &frame.vars[t.slot as usize],
+            true,
+            self.limits.tessellation,
+        );
         let sizes = self.ensure_program(key)?.blocks;
         let layout = self.upload_blocks(frame, sizes);
-        let level = self.limits.max_tess_gen_level as usize + 2;
-        let patches = TerrainPatches::grid(t.terrain.patches) as usize;
-        let max_vertices = 3 * 2 * level * level * patches * patches;
+        let max_vertices = if self.terrain_on_grid(&t) {
+            3 * self.ensure_terrain_grid(frame, &t).map_err(gl_err)? as usize
+        } else {
+            let level = self.limits.max_tess_gen_level as usize + 2;
+            let patches = TerrainPatches::grid(t.terrain.patches) as usize;
+            3 * 2 * level * level * patches * patches
+        };
         let gl = Arc::clone(&self.gl);
         let f = Feedback::new(&gl, max_vertices * TERRAIN_STRIDE)?;
         let _target = CaptureTarget::bind(&gl)?;

@@ -91,7 +91,11 @@ impl Renderer {
                         }
                     }
                 }
-                mesh.draw(gl);
+                if frame.wireframe && !self.limits.polygon_mode {
+                    mesh.draw_edges(gl);
+                } else {
+                    mesh.draw(gl);
+                }
                 counts.draws += 1;
                 if pass == MeshPass::Shade {
                     // SAFETY: plain state, back to the single pass's.

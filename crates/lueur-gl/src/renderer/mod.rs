@@ -6,10 +6,15 @@
 //!
 //! One concern per file: `program` (keys, cache, reload), `blocks`
 //! (uniform block sizes, layout and upload), `store` (meshes and
-//! textures), `meshes`, `terrain` and `overlay` (the passes), `capture`
-//! (transform feedback) and `timer` (GPU time). Every GL object is freed
-//! when the renderer is dropped, which must happen while its context is
-//! still current.
+//! textures), `meshes`, `terrain` and `overlay` (the passes),
+//! `terrain_grid` (the terrain subdivided on the CPU, where there are no
+//! tessellation shaders), `capture` (transform feedback) and `timer` (GPU
+//! time). Every GL object is freed when the renderer is dropped, which
+//! must happen while its context is still current.
+//!
+//! On WebGL2 the renderer does without what it lacks, visibly: the
+//! terrain is always the CPU grid, and the wireframe is drawn from line
+//! primitives (each mesh keeps its edges) instead of `glPolygonMode`.
 
 mod blocks;
 mod capture;
@@ -18,6 +23,7 @@ mod overlay;
 mod program;
 mod store;
 mod terrain;
+mod terrain_grid;
 mod timer;
 
 use std::sync::Arc;
@@ -30,6 +36,7 @@ pub use capture::TerrainVertex;
 pub use program::{Features, shader_mode_for_driver};
 
 use crate::context::DriverInfo;
+use crate::dialect::Dialect;
 use crate::shader::{Program, ShaderError, ShaderLibrary};
 use crate::target::{AOV_COUNT, Target};
 use blocks::UniformBuffers;
@@ -37,13 +44,27 @@ use overlay::Overlay;
 use program::{ProgramCache, ProgramKey};
 use store::Store;
 use terrain::TerrainPatches;
+use terrain_grid::TerrainGrid;
 use timer::GpuTimer;
+
+/// The highest level of the terrain's CPU grid where there are no
+/// tessellation shaders: 64, the `GL_MAX_TESS_GEN_LEVEL` every OpenGL 4
+/// driver must allow at least, so the levels reach as far as on the desktop.
+pub const GRID_MAX_LEVEL: u32 = 64;
 
 /// What the driver allows.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Limits {
-    /// `GL_MAX_TESS_GEN_LEVEL`.
+    /// `GL_MAX_TESS_GEN_LEVEL`, or [`GRID_MAX_LEVEL`] without
+    /// tessellation shaders.
     pub max_tess_gen_level: u32,
+    /// The shaders' dialect.
+    pub dialect: Dialect,
+    /// Tessellation shaders exist (not on WebGL2).
+    pub tessellation: bool,
+    /// `glPolygonMode` exists (not on WebGL2); without it the wireframe
+    /// is drawn from line primitives.
+    pub polygon_mode: bool,
     /// `GL_MAX_SAMPLES`.
     pub max_samples: u32,
     /// `GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT`.
@@ -55,10 +76,19 @@ pub struct Limits {
 impl Limits {
     /// Reads the limits from the current context.
     pub fn query(gl: &glow::Context) -> Self {
-        // SAFETY: GetIntegerv with valid enums on a current context.
+        let dialect = Dialect::of(gl);
+        let desktop = dialect == Dialect::Glsl410;
+        // SAFETY: GetIntegerv with enums valid on this kind of context.
         unsafe {
             Self {
-                max_tess_gen_level: gl.get_parameter_i32(glow::MAX_TESS_GEN_LEVEL).max(1) as u32,
+                max_tess_gen_level: if desktop {
+                    gl.get_parameter_i32(glow::MAX_TESS_GEN_LEVEL).max(1) as u32
+                } else {
+                    GRID_MAX_LEVEL
+                },
+                dialect,
+                tessellation: dialect.has_tessellation(),
+                polygon_mode: desktop,
                 max_samples: gl.get_parameter_i32(glow::MAX_SAMPLES).max(0) as u32,
                 ubo_offset_alignment: gl
                     .get_parameter_i32(glow::UNIFORM_BUFFER_OFFSET_ALIGNMENT)
@@ -94,10 +124,11 @@ pub struct Renderer {
     blocks: UniformBuffers,
     overlay: Overlay,
     patches: TerrainPatches,
+    grid: TerrainGrid,
     timer: GpuTimer,
     limits: Limits,
     stats: RenderStats,
-    last_mesh_program: Option<u32>,
+    last_mesh_program: Option<glow::Program>,
 }
 
 fn gl_err(e: String) -> ShaderError {
@@ -130,6 +161,7 @@ impl Renderer {
             blocks: UniformBuffers::new(&gl).map_err(gl_err)?,
             overlay: Overlay::new(&gl).map_err(gl_err)?,
             patches: TerrainPatches::new(&gl).map_err(gl_err)?,
+            grid: TerrainGrid::default(),
             timer: GpuTimer::new(&gl),
             limits: Limits::query(&gl),
             stats: RenderStats::default(),
@@ -172,7 +204,7 @@ impl Renderer {
 
     /// The GL name of the program that drew the last frame's first mesh
     /// (tests use it to see whether a reload replaced it).
-    pub fn main_program_id(&self) -> Option<u32> {
+    pub fn main_program_id(&self) -> Option<glow::Program> {
         self.last_mesh_program
     }
 
@@ -193,7 +225,11 @@ impl Renderer {
         }
         let sizes = self
             .programs
-            .get(&ProgramKey::for_block_sizes(frame, aov))
+            .get(&ProgramKey::for_block_sizes(
+                frame,
+                aov,
+                self.limits.tessellation,
+            ))
             .map(|p| p.blocks)
             .unwrap_or_default();
         let gl = Arc::clone(&self.gl);
@@ -204,8 +240,10 @@ impl Renderer {
         } else {
             glow::FILL
         };
-        // SAFETY: polygon mode is plain state.
-        unsafe { gl.polygon_mode(glow::FRONT_AND_BACK, polygons) };
+        if self.limits.polygon_mode {
+            // SAFETY: polygon mode is plain state.
+            unsafe { gl.polygon_mode(glow::FRONT_AND_BACK, polygons) };
+        }
         let timing = self.timer.begin();
         if let Some(t) = &frame.terrain {
             self.draw_terrain(frame, t, &layout, None);
@@ -217,13 +255,15 @@ impl Renderer {
                 let key = ProgramKey::main(frame, &frame.vars[d.slot as usize], aov);
                 self.programs.get(&key)
             })
-            .map(|p| p.program.raw.0.get());
+            .map(|p| p.program.raw);
         let counts = self.draw_meshes(frame, &layout, aov);
         self.stats.draw_calls = counts.draws + u32::from(frame.terrain.is_some());
         self.stats.texture_binds = counts.texture_binds;
         // SAFETY: plain state; the overlay writes the colour buffer only.
         unsafe {
-            gl.polygon_mode(glow::FRONT_AND_BACK, glow::FILL);
+            if self.limits.polygon_mode {
+                gl.polygon_mode(glow::FRONT_AND_BACK, glow::FILL);
+            }
             if aov {
                 gl.draw_buffers(&[glow::COLOR_ATTACHMENT0]);
             }

@@ -15,6 +15,7 @@ use std::sync::Arc;
 use lueur_core::extract::FrameData;
 use lueur_core::gpu::GpuVarsUnif;
 use lueur_core::render_config::ShaderMode;
+use lueur_core::settings::TerrainMesh;
 
 use super::Renderer;
 use super::blocks::{BlockSizes, binding};
@@ -170,11 +171,12 @@ pub(crate) enum ProgramKey {
         feedback: bool,
         pass: MeshPass,
     },
-    /// The tessellated terrain.
+    /// The terrain: tessellated, or a grid built on the CPU (`grid`).
     Terrain {
         lights: usize,
         features: Option<Features>,
         feedback: bool,
+        grid: bool,
         // Mesa 22's llvmpipe keeps a tessellation program's polygon mode
         // from its first draws: after filled frames, a wireframe draw with
         // the same program emits garbage lines. A program per mode avoids it.
@@ -222,12 +224,19 @@ impl ProgramKey {
         }
     }
 
-    /// The terrain's program for this frame.
-    pub(crate) fn terrain(frame: &FrameData, vars: &GpuVarsUnif, feedback: bool) -> Self {
+    /// The terrain's program for this frame: the grid's where the frame
+    /// asks for it or the context has no tessellation shaders.
+    pub(crate) fn terrain(
+        frame: &FrameData,
+        vars: &GpuVarsUnif,
+        feedback: bool,
+        tessellation: bool,
+    ) -> Self {
         ProgramKey::Terrain {
             lights: frame.light_count.max(1),
             features: features_for(frame, vars),
             feedback,
+            grid: !tessellation || frame.terrain.is_some_and(|t| t.mesh == TerrainMesh::Grid),
             wireframe: frame.wireframe,
             lit: frame.terrain.is_some_and(|t| t.lit),
         }
@@ -236,10 +245,12 @@ impl ProgramKey {
     /// The program whose block sizes the frame's uploads follow: the
     /// first mesh's (every lit program declares the same blocks), or the
     /// terrain's, or the uniform-driven one for an empty frame.
-    pub(crate) fn for_block_sizes(frame: &FrameData, aov: bool) -> Self {
+    pub(crate) fn for_block_sizes(frame: &FrameData, aov: bool, tessellation: bool) -> Self {
         match (frame.draws.first(), &frame.terrain) {
             (Some(d), _) => Self::main(frame, &frame.vars[d.slot as usize], aov),
-            (None, Some(t)) => Self::terrain(frame, &frame.vars[t.slot as usize], false),
+            (None, Some(t)) => {
+                Self::terrain(frame, &frame.vars[t.slot as usize], false, tessellation)
+            }
             (None, None) => Self::main(frame, &GpuVarsUnif::default(), aov),
         }
     }
@@ -304,19 +315,28 @@ impl ProgramKey {
                 lights,
                 features,
                 feedback,
+                grid,
                 wireframe: _,
                 lit,
             } => {
                 let mut defines = common(lights, features);
                 defines.push(("ECLAIRE_TERRAIN".into(), lit.to_string()));
-                ProgramSpec {
-                    name: "terrain",
-                    stages: vec![
+                let stages = if grid {
+                    vec![
+                        stage(glow::VERTEX_SHADER, "terrain_grid.vert"),
+                        stage(glow::FRAGMENT_SHADER, "terrain.frag"),
+                    ]
+                } else {
+                    vec![
                         stage(glow::VERTEX_SHADER, "terrain.vert"),
                         stage(glow::TESS_CONTROL_SHADER, "terrain.tesc"),
                         stage(glow::TESS_EVALUATION_SHADER, "terrain.tese"),
                         stage(glow::FRAGMENT_SHADER, "terrain.frag"),
-                    ],
+                    ]
+                };
+                ProgramSpec {
+                    name: "terrain",
+                    stages,
                     defines,
                     feedback: varyings(feedback, TERRAIN_FEEDBACK),
                     bindings: BINDINGS,
@@ -437,14 +457,16 @@ impl Renderer {
                 add(ProgramKey::mesh(frame, vars, aov, pass));
             }
         }
+        let tessellation = self.limits.tessellation;
         if let Some(t) = &frame.terrain {
             add(ProgramKey::terrain(
                 frame,
                 &frame.vars[t.slot as usize],
                 false,
+                tessellation,
             ));
         }
-        add(ProgramKey::for_block_sizes(frame, aov));
+        add(ProgramKey::for_block_sizes(frame, aov, tessellation));
         let mut first_error = None;
         for key in keys {
             if let Err(e) = self.ensure_program(key) {

@@ -86,9 +86,11 @@ impl Store {
 }
 
 impl Renderer {
-    /// Uploads a mesh and returns its handle.
+    /// Uploads a mesh (with its edges as lines, for the wireframe, on a
+    /// context without `glPolygonMode`) and returns its handle.
     pub fn add_mesh(&mut self, data: &MeshData) -> Result<Mesh, String> {
-        let m = GpuMesh::upload(&self.store.gl, data)?;
+        let edges = !self.limits.polygon_mode;
+        let m = GpuMesh::upload_with_edges(&self.store.gl, data, edges)?;
         self.store.meshes.push(Some(m));
         Ok(Mesh(self.store.meshes.len() as u32 - 1))
     }

@@ -1,15 +1,18 @@
 //! The terrain pass: a grid of four-corner patches in the xz plane, which
-//! the tessellation shaders subdivide and lift by the heightmap.
+//! the tessellation shaders subdivide and lift by the heightmap, or, from
+//! `terrain_grid`, the same patches subdivided on the CPU.
 
 use std::sync::Arc;
 
 use glow::HasContext;
 use lueur_core::TerrainDraw;
 use lueur_core::extract::{FrameData, normal_matrix};
+use lueur_core::settings::TerrainMesh;
 
 use super::blocks::BlockLayout;
 use super::capture::Feedback;
 use super::program::{ProgramKey, unit};
+use super::terrain_grid::patch_levels;
 use super::{Renderer, set_camera};
 use crate::mesh::{FloatVertices, location};
 
@@ -79,8 +82,30 @@ impl TerrainPatches {
 }
 
 impl Renderer {
-    /// Draws the terrain, capturing what the evaluation shader emits
-    /// into `feedback` when given.
+    /// Whether `t` is drawn from the CPU grid: when the frame asks for it,
+    /// and always where there are no tessellation shaders.
+    pub(crate) fn terrain_on_grid(&self, t: &TerrainDraw) -> bool {
+        !self.limits.tessellation || t.mesh == TerrainMesh::Grid
+    }
+
+    /// Builds the CPU grid for this frame's levels if it is not built;
+    /// returns its triangle count, or the error of its upload.
+    pub(crate) fn ensure_terrain_grid(
+        &mut self,
+        frame: &FrameData,
+        t: &TerrainDraw,
+    ) -> Result<u32, String> {
+        let vars = &frame.vars[t.slot as usize];
+        let levels = patch_levels(t, vars, frame.eye, self.limits.max_tess_gen_level);
+        let edges = !self.limits.polygon_mode;
+        let mesh = self
+            .grid
+            .ensure(&self.gl, t.terrain.half_size, levels, edges)?;
+        Ok(mesh.index_count / 3)
+    }
+
+    /// Draws the terrain, capturing what the evaluation shader (or the
+    /// grid's vertex shader) emits into `feedback` when given.
     pub(crate) fn draw_terrain(
         &mut self,
         frame: &FrameData,
@@ -88,8 +113,23 @@ impl Renderer {
         layout: &BlockLayout,
         feedback: Option<&Feedback>,
     ) {
-        let count = self.patches.ensure(t.terrain.half_size, t.terrain.patches);
-        let key = ProgramKey::terrain(frame, &frame.vars[t.slot as usize], feedback.is_some());
+        let grid = self.terrain_on_grid(t);
+        let count = if grid {
+            if let Err(e) = self.ensure_terrain_grid(frame, t) {
+                log::error!("terrain grid: {e}");
+                self.last_error = Some(format!("terrain grid: {e}"));
+                return;
+            }
+            0
+        } else {
+            self.patches.ensure(t.terrain.half_size, t.terrain.patches)
+        };
+        let key = ProgramKey::terrain(
+            frame,
+            &frame.vars[t.slot as usize],
+            feedback.is_some(),
+            self.limits.tessellation,
+        );
         let Some(linked) = self.programs.get(&key) else {
             return;
         };
@@ -99,12 +139,14 @@ impl Renderer {
         self.blocks.bind_slot(t.slot, layout);
         let nm = normal_matrix(frame.view * t.model);
         let uniform = |n: &str| p.extra.get(n);
+        let extent = 2.0 * t.terrain.half_size;
         // SAFETY: uniforms of the program in use; the patch VAO holds
-        // `count` corners.
+        // `count` corners, the grid's its own indices.
         unsafe {
             gl.uniform_matrix_4_f32_slice(p.matr_model.as_ref(), false, &t.model.to_cols_array());
             gl.uniform_matrix_3_f32_slice(p.matr_normale.as_ref(), false, &nm.to_cols_array());
             gl.uniform_1_f32(uniform("hauteurEchelle"), t.terrain.height_scale);
+            gl.uniform_2_f32(uniform("etendueTerrain"), extent, extent);
             gl.uniform_1_i32(uniform("lodDistance"), t.terrain.distance_lod as i32);
             gl.uniform_3_f32(
                 uniform("positionOeil"),
@@ -125,6 +167,14 @@ impl Renderer {
                 glow::TEXTURE_2D,
                 Some(self.store.texture_or(t.color_texture, &self.store.white)),
             );
+            if let (true, Some(mesh)) = (grid, self.grid.mesh()) {
+                match feedback {
+                    Some(f) => f.capture(gl, glow::TRIANGLES, || mesh.draw(gl)),
+                    None if frame.wireframe && !self.limits.polygon_mode => mesh.draw_edges(gl),
+                    None => mesh.draw(gl),
+                }
+                return;
+            }
             gl.bind_vertex_array(Some(self.patches.corners.vao));
             gl.patch_parameter_i32(glow::PATCH_VERTICES, 4);
             match feedback {

@@ -1,5 +1,6 @@
-//! Key scripts: the `--keys` words, applied at start as if typed, with
-//! `wait:SECS` letting time pass between them.
+//! Key scripts: the `--keys` words (in a browser, the page's `?keys=`),
+//! applied at start as if typed, with `wait:SECS` letting time pass
+//! between them. Every front door plays them with this module.
 
 use lueur_core::commands::parse_input_word;
 use lueur_core::{InputEvent, Requests};
@@ -8,7 +9,7 @@ use crate::app::App;
 
 /// One step of a `--keys` script.
 #[derive(Clone, Debug, PartialEq)]
-pub(crate) enum ScriptStep {
+pub enum ScriptStep {
     /// Input, as if typed.
     Input(InputEvent),
     /// Let this many seconds pass.
@@ -16,7 +17,7 @@ pub(crate) enum ScriptStep {
 }
 
 /// Parses `--keys`: input words and `wait:SECS`.
-pub(crate) fn parse_script(text: &str) -> anyhow::Result<Vec<ScriptStep>> {
+pub fn parse_script(text: &str) -> anyhow::Result<Vec<ScriptStep>> {
     text.split_whitespace()
         .map(|word| match word.strip_prefix("wait:") {
             Some(secs) => match secs.parse::<f64>() {
@@ -29,7 +30,7 @@ pub(crate) fn parse_script(text: &str) -> anyhow::Result<Vec<ScriptStep>> {
 }
 
 /// Applies a script: input is queued, waits step the app by `dt`.
-pub(crate) fn play_script(app: &mut App, script: Vec<ScriptStep>, dt: f64) -> Requests {
+pub fn play_script(app: &mut App, script: Vec<ScriptStep>, dt: f64) -> Requests {
     let mut requests = Requests::default();
     for step in script {
         match step {
