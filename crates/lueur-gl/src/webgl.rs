@@ -39,8 +39,9 @@ pub fn create_webgl2(canvas: &HtmlCanvasElement) -> Result<WebContext, String> {
         .map_err(|_| "the canvas gave something other than a WebGL2 context".to_string())?;
     let gl = glow::Context::from_webgl2_context(context);
     let driver = DriverInfo::query(&gl);
-    Ok(WebContext {
-        gl: Arc::new(gl),
-        driver,
-    })
+    // The renderer and egui_glow share the context as an `Arc` on every
+    // platform; a page has one thread, so nothing crosses to another.
+    #[allow(clippy::arc_with_non_send_sync)]
+    let gl = Arc::new(gl);
+    Ok(WebContext { gl, driver })
 }

@@ -1,0 +1,228 @@
+//! The web viewer in a real browser: headless Chromium loads the page
+//! built by `web/build.sh` from a loopback server, with a key script in
+//! its address, and the 3-D view it draws after the script is compared
+//! with the native headless render of the same keys (llvmpipe through
+//! EGL). The page's picture is read back from its canvas before the panel
+//! is drawn, so the two pictures hold the same pixels of the same state.
+//!
+//! These tests need the built folder and Chromium, so they are ignored by
+//! `cargo test`; `.ci/run` builds the folder and runs them:
+//! `cargo test -p lueur-web --test browser -- --ignored`. `LUEUR_WEB_DIR`
+//! names another built folder, `CHROMIUM` another browser. A failing
+//! comparison writes `NAME-actual.png` (the browser's), `-expected.png`
+//! (the native render's) and `-diff.png` under `target/browser-tests/`.
+
+mod chromium;
+mod serve;
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use lueur::app::{App, AppOptions};
+use lueur::picture::{Expected, Limits, Picture, STEP, write_pngs};
+use lueur::script::{parse_script, play_script};
+use lueur_gl::{DevicePreference, Offscreen, OffscreenSpec, Target};
+
+use crate::chromium::Report;
+use crate::serve::Server;
+
+/// The canvas and the native target, in pixels.
+const SIZE: (u32, u32) = (320, 240);
+
+/// Seconds per frame on both sides, as `--dt` and `dt=`.
+const DT: f64 = 0.016;
+
+/// Virtual time the page gets to start, fetch the TP's files, run the key
+/// script and say it is ready. With `frames=` the page then stops
+/// drawing, and an idle page's virtual time runs out at once: a generous
+/// budget costs nothing once the page is done.
+const BUDGET_MS: u32 = 30_000;
+
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn web_dir() -> PathBuf {
+    std::env::var_os("LUEUR_WEB_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| workspace().join("target/web"))
+}
+
+fn output_dir() -> PathBuf {
+    workspace().join("target/browser-tests")
+}
+
+/// The page's folder served, or why there is none.
+fn serve() -> Server {
+    let dir = web_dir();
+    assert!(
+        dir.join("index.html").is_file() && dir.join("lueur_web_bg.wasm").is_file(),
+        "{} holds no web build: run web/build.sh first",
+        dir.display()
+    );
+    Server::start(dir).expect("a loopback port to serve the page on")
+}
+
+/// The page at `size`, without the panel, stepping `DT` per frame, with
+/// `keys` (in the query string, spaces as `+`), drawing the frames it
+/// needs to say it is ready and no more.
+fn page_query(keys: &str) -> String {
+    let (w, h) = SIZE;
+    format!(
+        "index.html?size={w}x{h}&hud=0&dt={DT}&frames=3&keys={}",
+        keys.replace(' ', "+")
+    )
+}
+
+/// Loads the page; a page that does not get ready fails the test with
+/// what it and the browser said.
+fn load_ready(server: &Server, name: &str, query: &str) -> Picture {
+    let (w, h) = SIZE;
+    let url = server.url(query);
+    let report = chromium::load(&url, w + 40, h + 40, BUDGET_MS).unwrap_or_else(|e| panic!("{e}"));
+    let Report {
+        status,
+        error,
+        messages,
+        picture,
+        console,
+    } = report;
+    let Some(png) = picture.filter(|_| status == "ready") else {
+        panic!(
+            "{name}: {url} is not ready (status `{status}`)\nerror: {error}\nmessages: {messages}\nconsole:\n{console}"
+        );
+    };
+    let picture = image::load_from_memory(&png)
+        .unwrap_or_else(|e| panic!("{name}: the page's picture is no PNG: {e}"))
+        .to_rgba8();
+    Picture::from_rgba8(picture.width(), picture.height(), picture.as_raw())
+        .unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// What the native headless viewer draws after `keys`, as
+/// `lueur --headless --size 320x240 --dt 0.016 --keys KEYS` does.
+fn native(gl: &Arc<glow::Context>, keys: &str) -> Picture {
+    let mut app = App::new(Arc::clone(gl), &AppOptions::default()).expect("the TP app starts");
+    let (w, h) = SIZE;
+    app.set_viewport(w, h);
+    let script = parse_script(keys).expect("the key script");
+    play_script(&mut app, script, DT);
+    app.step(DT);
+    let target = Offscreen::new(gl, OffscreenSpec::rgba8(w, h)).expect("an offscreen target");
+    app.render(Target::Offscreen(&target));
+    let pixels = target.read_rgba8(gl);
+    target.delete(gl);
+    Picture::from_rgba8(w, h, &pixels).expect("a whole frame")
+}
+
+/// The bounds of a page against the native render. Both run the same
+/// shaders on the same state; what differs is the rasteriser (SwiftShader
+/// against llvmpipe): the float rounding of the lighting (a step here and
+/// there), texture filtering's weights (a step or two inside textured and
+/// bumped areas) and which pixels an edge's or a line's sub-pixel
+/// rounding covers (a few dozen pixels along silhouettes and the axes,
+/// where the error is up to the whole contrast). Measured: at most 0.7 %
+/// of the pixels beyond 4 steps (bump), a mean of 0.14 steps and a p99 of
+/// 2 steps (Earth, bump).
+const LIMITS: Limits = Limits {
+    tolerance: 4.0 * STEP,
+    // The pixels an edge gives to the other side: a 320×240 frame's
+    // silhouettes and lines cover about 1.5 % of it.
+    max_beyond_fraction: 0.015,
+    // Rounding and filtering over every pixel, plus the swapped edge
+    // pixels: a third of a step on average.
+    max_mean: 0.33 / 255.0,
+    // Rounding and filtering alone, as the edge pixels are under 1 %.
+    max_p99: 3.0 / 255.0,
+    max_error: f64::INFINITY,
+    // Every pixel of the frame is compared.
+    min_pixels: (SIZE.0 * SIZE.1 - 1) as usize,
+};
+
+/// The states of the issue, by the keys that reach them from the TP's
+/// start: the default cube, Gouraud, Blinn, the Earth slid (time runs
+/// half a second, then stops so that the frames after the script do
+/// not slide it further), bump mapping, both spot styles, and the
+/// terrain at levels 8 (its start) and 32.
+fn cases() -> Vec<(&'static str, String)> {
+    let up_to_32 = vec!["u"; 24].join(" ");
+    vec![
+        ("cube", String::new()),
+        ("gouraud", "p".into()),
+        ("blinn", "r".into()),
+        ("earth-slid", "t a wait:0.5 a".into()),
+        ("bump", "e".into()),
+        ("spots-opengl", "y".into()),
+        ("spots-direct3d", "y d".into()),
+        ("terrain-8", "9".into()),
+        ("terrain-32", format!("9 {up_to_32}")),
+    ]
+}
+
+#[test]
+#[ignore = "needs the web build (web/build.sh) and Chromium; .ci/run runs it"]
+fn the_page_draws_what_the_native_viewer_draws() {
+    let server = serve();
+    let limits = LIMITS;
+    let ctx = lueur_gl::create_headless(DevicePreference::Software)
+        .expect("a headless OpenGL context (Mesa llvmpipe)");
+    let start = Expected::all(&native(&ctx.gl, ""));
+    let mut failures = Vec::new();
+    for (name, keys) in cases() {
+        let native = native(&ctx.gl, &keys);
+        let expected = Expected::all(&native);
+        let actual = load_ready(&server, name, &page_query(&keys));
+        let c = limits
+            .compare(&actual, &expected)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        // A page that ignored its keys would draw the start: it must be
+        // several times nearer the state its keys reach than the start.
+        let from_start = limits.compare(&actual, &start).expect("same size");
+        println!(
+            "{name} (`{keys}`): {c}; from the start: mean {:.2} steps",
+            from_start.error.mean * 255.0
+        );
+        if !keys.is_empty() && from_start.error.mean < 4.0 * c.error.mean {
+            failures.push(format!(
+                "{name}: the page is about as near the start as the state of `{keys}`: {from_start}"
+            ));
+        }
+        let broken = limits.violations(&c);
+        if !broken.is_empty() {
+            let written = write_pngs(&output_dir(), name, &actual, &expected)
+                .map(|w| format!("{}", w.diff.display()))
+                .unwrap_or_else(|e| format!("cannot write the PNGs: {e}"));
+            failures.push(format!("{name}: {} ({written})", broken.join("; ")));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+#[ignore = "needs the web build (web/build.sh) and Chromium; .ci/run runs it"]
+fn a_page_that_cannot_start_says_why() {
+    let server = serve();
+    let (w, h) = SIZE;
+    let url = server.url(&page_query("m zz"));
+    let report = chromium::load(&url, w + 40, h + 40, BUDGET_MS).unwrap_or_else(|e| panic!("{e}"));
+    println!("{url}: {report:?}");
+    assert_eq!(report.status, "error", "{report:?}");
+    assert!(report.error.contains("zz"), "{report:?}");
+    assert!(report.picture.is_none());
+}
+
+#[test]
+#[ignore = "needs the web build (web/build.sh) and Chromium; .ci/run runs it"]
+fn a_missing_scene_is_named_and_the_tp_scene_shown() {
+    let server = serve();
+    let query = "index.html?size=160x120&hud=0&frames=3&scene=assets/scenes/no-such-scene.ron";
+    let url = server.url(query);
+    let report = chromium::load(&url, 200, 160, BUDGET_MS).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(report.status, "ready", "{report:?}");
+    assert!(
+        report.messages.contains("no-such-scene.ron"),
+        "{:?}",
+        report.messages
+    );
+    assert!(report.picture.is_some());
+}
