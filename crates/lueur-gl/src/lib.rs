@@ -11,12 +11,15 @@
 
 pub mod context;
 pub mod mesh;
+pub mod probe;
 pub mod renderer;
 pub mod shader;
 pub mod target;
 pub mod texture;
 
 pub use context::{DevicePreference, DriverInfo, Headless, WindowContext, create_headless};
+pub use probe::{Faces, Probe, ProbePixel};
+pub use renderer::course::{CourseProgram, CourseReport, CourseShaders};
 pub use renderer::{BlockSizes, Features, Limits, Renderer, TerrainVertex, shader_mode_for_driver};
 pub use shader::{ShaderError, ShaderLibrary};
 pub use target::{Aov, ColorFormat, Offscreen, OffscreenSpec, Target, read_default_rgba8};

@@ -7,12 +7,14 @@
 //! One concern per file: `program` (keys, cache, reload), `blocks`
 //! (uniform block sizes, layout and upload), `store` (meshes and
 //! textures), `meshes`, `terrain` and `overlay` (the passes), `capture`
-//! (transform feedback) and `timer` (GPU time). Every GL object is freed
-//! when the renderer is dropped, which must happen while its context is
-//! still current.
+//! (transform feedback), `timer` (GPU time) and `course` (a course
+//! shader folder, drawn in place of the lit programs). Every GL object is
+//! freed when the renderer is dropped, which must happen while its context
+//! is still current.
 
 mod blocks;
 mod capture;
+pub mod course;
 mod meshes;
 mod overlay;
 mod program;
@@ -98,6 +100,7 @@ pub struct Renderer {
     limits: Limits,
     stats: RenderStats,
     last_mesh_program: Option<u32>,
+    course: Option<course::CourseHost>,
 }
 
 fn gl_err(e: String) -> ShaderError {
@@ -134,6 +137,7 @@ impl Renderer {
             limits: Limits::query(&gl),
             stats: RenderStats::default(),
             last_mesh_program: None,
+            course: None,
             gl,
         };
         r.ensure_program(ProgramKey::Unlit)?;
@@ -184,8 +188,12 @@ impl Renderer {
         if w == 0 || h == 0 {
             return;
         }
-        let aov = target.has_aov();
         self.store.set_filter(frame.config.texture_filter);
+        if self.course.is_some() {
+            self.render_course(frame, target, w, h);
+            return;
+        }
+        let aov = target.has_aov();
         // Build what this frame needs before touching the pipeline state.
         if let Err(e) = self.prepare(frame, aov) {
             log::error!("{e}");

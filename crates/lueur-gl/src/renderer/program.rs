@@ -365,10 +365,14 @@ impl Renderer {
         self.programs.ensure(&self.gl, &self.shaders, key)
     }
 
-    /// Re-reads the shader files and rebuilds every program in use. On
-    /// any error the previous programs stay and the error is returned
-    /// (and kept in [`Self::last_error`]).
+    /// Re-reads the shader files (the course's, when they are in use)
+    /// and rebuilds every program in use. On any error the previous
+    /// programs stay and the error is returned (and kept in
+    /// [`Self::last_error`]).
     pub fn reload_shaders(&mut self) -> Result<(), ShaderError> {
+        if self.course.is_some() {
+            return self.rebuild_course(true);
+        }
         let mut lib = self.shaders.clone();
         let result = lib.reload().and_then(|()| {
             self.shaders = lib;
@@ -383,6 +387,9 @@ impl Renderer {
     /// Rebuilds every cached program from the current sources; all or
     /// nothing.
     pub fn rebuild_programs(&mut self) -> Result<(), ShaderError> {
+        if self.course.is_some() {
+            return self.rebuild_course(false);
+        }
         let result = self.programs.rebuild(&self.gl, &self.shaders);
         self.last_error = result.as_ref().err().map(ToString::to_string);
         result
@@ -391,6 +398,9 @@ impl Renderer {
     /// Builds every program `frame` needs (into a target with AOVs or
     /// not); the first error is returned, the programs that built are kept.
     pub fn prepare(&mut self, frame: &FrameData, aov: bool) -> Result<(), ShaderError> {
+        if self.course.is_some() {
+            return self.prepare_course(frame);
+        }
         // A handful of distinct programs, however many draws.
         let mut keys: Vec<ProgramKey> = Vec::new();
         let mut add = |k: ProgramKey| {
