@@ -40,6 +40,9 @@ pub struct AppOptions {
     /// Force the shaders' mode (default: the renderer's choice for the
     /// driver for the TP, specialised programs for a scene).
     pub shader_mode: Option<ShaderMode>,
+    /// A course shader folder to draw the lit models and the terrain with
+    /// (see [`crate::course`]).
+    pub course_shaders: Option<PathBuf>,
 }
 
 impl Default for AppOptions {
@@ -52,6 +55,7 @@ impl Default for AppOptions {
             scene: None,
             split: None,
             shader_mode: None,
+            course_shaders: None,
         }
     }
 }
@@ -224,12 +228,22 @@ impl App {
             shader_reloads: 0,
             split,
         };
+        if let Some(dir) = &options.course_shaders {
+            app.set_course_shaders(Some(lueur_gl::CourseShaders::from_dir(dir)?))?;
+        }
         // Apply the selection and animation systems once so the first
-        // frame shows the scene's state, and build its programs now: a
-        // shader that does not compile is a start-up error.
+        // frame shows the scene's state, and build its programs now: one
+        // of lueur's shaders that does not compile is a start-up error; a
+        // course shader is the user's work in progress, reported while the
+        // viewer runs.
         app.step(0.0);
         app.extract();
-        app.renderer.prepare(&app.frame, false)?;
+        if let Err(e) = app.renderer.prepare(&app.frame, false) {
+            if app.renderer.course_shaders().is_none() {
+                return Err(e.into());
+            }
+            app.messages.push(format!("course shaders: {e}"));
+        }
         Ok(app)
     }
 
@@ -337,6 +351,12 @@ impl App {
                 reloads: self.shader_reloads,
                 last_error: self.renderer.last_error().map(str::to_string),
                 mode: self.shader_mode.label(),
+                set: if self.renderer.course_shaders().is_some() {
+                    "course"
+                } else {
+                    "lueur"
+                },
+                course: crate::course::CourseState::of(self),
             },
             driver: self.renderer.limits().driver.renderer.clone(),
         }
@@ -354,6 +374,11 @@ pub struct ShaderState {
     pub last_error: Option<String>,
     /// How the programs read their switches.
     pub mode: &'static str,
+    /// Which shaders draw the lit models and the terrain: `lueur` (its
+    /// own) or `course` (a course folder, `--course-shaders`).
+    pub set: &'static str,
+    /// The course folder and its programs, when `set` is `course`.
+    pub course: Option<crate::course::CourseState>,
 }
 
 /// Everything `--print-state` prints.

@@ -6,12 +6,16 @@
 //! This crate glues the parts: [`app::App`] owns the ECS world, its
 //! resources and the renderer, [`cli`] is the viewer's command line
 //! with its window and headless front doors, [`stats`] the frame-time
-//! statistics the viewer prints and the bench reads back, and [`picture`]
-//! the picture comparison the tests and the bench measure pictures with.
+//! statistics the viewer prints and the bench reads back, [`picture`]
+//! the picture comparison the tests and the bench measure pictures with,
+//! [`course`] the viewer on a course shader folder and [`grade`] the
+//! grader of such a folder against the reference.
 
 pub mod app;
 pub mod assets;
 pub mod cli;
+pub mod course;
+pub mod grade;
 pub mod hud;
 pub mod picture;
 pub mod scene_load;

@@ -52,6 +52,10 @@ pub struct Cli {
     /// shaders built into the binary).
     #[arg(long)]
     pub shaders: Option<PathBuf>,
+    /// A course shader folder (the eight `*.glsl` files of the TP's C++
+    /// skeleton) to draw the lit models and the terrain with, unchanged.
+    #[arg(long, value_name = "DIR")]
+    pub course_shaders: Option<PathBuf>,
     /// Present without waiting for vsync (to measure).
     #[arg(long)]
     pub no_vsync: bool,
@@ -162,6 +166,16 @@ pub(crate) fn app_options(cli: &Cli) -> anyhow::Result<AppOptions> {
             bail!("--shaders {}: no such folder", s.display());
         }
         o.shader_dir = Some(s.clone());
+    }
+    if let Some(dir) = &cli.course_shaders {
+        if !lueur_gl::renderer::course::is_course_folder(dir) {
+            bail!(
+                "--course-shaders {}: no course shader there (expected {})",
+                dir.display(),
+                lueur_gl::renderer::course::COURSE_FILES.join(", ")
+            );
+        }
+        o.course_shaders = Some(dir.clone());
     }
     if let Some(scene) = &cli.scene {
         if !scene.is_file() {

@@ -61,5 +61,10 @@ pub(crate) fn run_headless(
     if let Some(s) = FrameStats::of(&times) {
         eprintln!("{s}");
     }
+    // A course folder that does not build fails the run, once the picture
+    // and the state are out.
+    if let (Some(_), Some(e)) = (app.renderer.course_shaders(), app.renderer.last_error()) {
+        anyhow::bail!("the course shaders did not all build:\n{e}");
+    }
     Ok(())
 }

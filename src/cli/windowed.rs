@@ -131,7 +131,12 @@ pub(crate) fn run_windowed(
             } else {
                 Some(Hud::new(window, gl)?)
             };
-            let watcher = match &options.shader_dir {
+            // The folder whose files draw the models: the course's, if any.
+            let watched = options
+                .course_shaders
+                .as_ref()
+                .or(options.shader_dir.as_ref());
+            let watcher = match watched {
                 Some(dir) => match ShaderWatcher::new(dir) {
                     Ok(w) => Some(w),
                     Err(e) => {

@@ -5,8 +5,10 @@
 //! the driver's answers, captured vertex data against the CPU.
 
 mod bump_spots;
+mod course;
 mod docs;
 mod extremes;
+mod grader;
 mod illumination;
 mod layout;
 mod reload;
