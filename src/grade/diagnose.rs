@@ -6,7 +6,8 @@
 //! the picture closest, if it is clearly closer (a tenth less mean
 //! error); it stops once the picture is explained, so a picture that
 //! matches the reference is not searched at all, and two mistakes in
-//! different parts take two rounds.
+//! different parts take two rounds. A last pass drops each choice the
+//! picture does not clearly need.
 
 use super::faults::{Kind, Knob, Variant};
 use super::plan::{Requirement, StateSpec};
@@ -34,6 +35,19 @@ const ROUNDS: usize = 4;
 
 /// How much less mean error a knob's choice must give to be kept.
 const GAIN: f64 = 0.9;
+
+/// Choices within this factor of the best one's mean error are as good.
+const TIE: f64 = 1.05;
+
+/// How bad a choice is to be told, least first.
+fn severity(kind: Kind) -> u8 {
+    match kind {
+        Kind::Reference => 0,
+        Kind::Accepted => 1,
+        Kind::Mistake => 2,
+        Kind::Missing => 3,
+    }
+}
 
 /// The picture a variant draws, and the pixels its subject covers.
 pub(crate) type Drawn = (Vec<[f32; 3]>, Vec<bool>);
@@ -96,20 +110,42 @@ pub(crate) fn diagnose(
         if limits.violations(&best.1).is_empty() {
             break;
         }
-        let mut round: Option<(Variant, Comparison, Picture)> = None;
+        let mut tried = Vec::new();
         for &k in &knobs {
             let current = best.0.get(k);
             for value in (0..k.kinds().len() as u8).filter(|v| *v != current) {
                 let candidate = best.0.with(k, value);
                 let (c, e) = measure(actual, draw, &candidate)?;
-                if round.as_ref().is_none_or(|r| c.error.mean < r.1.error.mean) {
-                    round = Some((candidate, c, e));
-                }
+                tried.push((k.kinds()[usize::from(value)], candidate, c, e));
             }
         }
-        match round {
-            Some(r) if r.1.error.mean < best.1.error.mean * GAIN => best = r,
+        let Some(lowest) = tried.iter().map(|t| t.2.error.mean).min_by(f64::total_cmp) else {
+            break;
+        };
+        // Among choices as good as the best, the least severe: a picture
+        // that an accepted choice explains is not blamed on a mistake, nor
+        // one a mistake explains on a missing feature.
+        let pick = tried
+            .into_iter()
+            .filter(|t| t.2.error.mean <= lowest * TIE + f64::from(STEP) * 0.01)
+            .min_by(|a, b| {
+                severity(a.0)
+                    .cmp(&severity(b.0))
+                    .then(a.2.error.mean.total_cmp(&b.2.error.mean))
+            });
+        match pick {
+            Some((_, v, c, e)) if c.error.mean < best.1.error.mean * GAIN => best = (v, c, e),
             _ => break,
+        }
+    }
+    // An early step may have been a stand-in for a later one (a cone as
+    // wide as the model looks like no spot at all): drop every choice the
+    // picture does not clearly need.
+    for (k, _, _) in best.0.departures() {
+        let simpler = best.0.with(k, 0);
+        let (c, e) = measure(actual, draw, &simpler)?;
+        if c.error.mean * GAIN <= best.1.error.mean {
+            best = (simpler, c, e);
         }
     }
     Ok(Diagnosis {
@@ -215,5 +251,88 @@ pub(crate) fn judge(spec: &StateSpec, requirement: Requirement, d: &Diagnosis) -
         verdict,
         sentences,
         faults,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grade::plan::STATES;
+
+    const SIDE: u32 = 8;
+
+    fn flat(v: f32) -> Drawn {
+        (
+            vec![[v; 3]; (SIDE * SIDE) as usize],
+            vec![true; (SIDE * SIDE) as usize],
+        )
+    }
+
+    fn spots() -> &'static StateSpec {
+        STATES
+            .iter()
+            .find(|s| s.name == "spots-direct3d-cube")
+            .unwrap()
+    }
+
+    #[test]
+    fn a_picture_that_matches_the_reference_is_not_searched() {
+        let actual = Picture::new(SIDE, SIDE, flat(0.5).0).unwrap();
+        let mut calls = 0;
+        let d = diagnose(spots(), &actual, &mut |_| {
+            calls += 1;
+            Ok(flat(0.5))
+        })
+        .unwrap();
+        assert_eq!(calls, 1);
+        assert!(d.closest.departures().is_empty());
+        let f = judge(spots(), Requirement::E13, &d);
+        assert_eq!(f.verdict, Verdict::Pass);
+    }
+
+    #[test]
+    fn of_two_equal_explanations_the_least_severe_is_told() {
+        // The angle read as radians and no spot at all draw the same
+        // picture: the mistake is told, not the missing feature.
+        let actual = Picture::new(SIDE, SIDE, flat(0.8).0).unwrap();
+        let d = diagnose(spots(), &actual, &mut |v| {
+            let wide = v.is(Knob::SpotAngle, 1) || v.is(Knob::SpotStyle, 2);
+            Ok(flat(if wide { 0.8 } else { 0.3 }))
+        })
+        .unwrap();
+        assert_eq!(
+            d.closest.departures(),
+            [(Knob::SpotAngle, 1, Kind::Mistake)]
+        );
+        let f = judge(spots(), Requirement::E13, &d);
+        assert_eq!(f.verdict, Verdict::Fail);
+        assert_eq!(f.faults, [(Knob::SpotAngle, 1)]);
+        assert!(f.sentences[0].contains("radians"), "{:?}", f.sentences);
+        // The mistake is E13's: the lighting of the same state passes.
+        assert_eq!(judge(spots(), Requirement::E1, &d).verdict, Verdict::Pass);
+    }
+
+    #[test]
+    fn a_choice_the_picture_does_not_need_is_dropped() {
+        // The spot's axis looks like half of two other mistakes together,
+        // so the search takes it first, then both; then it is dropped.
+        let actual = Picture::new(SIDE, SIDE, flat(1.0).0).unwrap();
+        let d = diagnose(spots(), &actual, &mut |v| {
+            let angle = v.is(Knob::SpotAngle, 1);
+            let axis = !v.is(Knob::SpotAxis, 0);
+            let edges = v.is(Knob::SpotEdges, 1);
+            let value = match (angle, axis, edges) {
+                (true, _, true) => 1.0,
+                (true, true, false) | (false, true, true) => 0.8,
+                (false, true, false) => 0.5,
+                (true, false, false) | (false, false, true) => 0.4,
+                (false, false, false) => 0.0,
+            };
+            Ok(flat(value))
+        })
+        .unwrap();
+        let knobs: Vec<Knob> = d.closest.departures().iter().map(|d| d.0).collect();
+        assert_eq!(knobs, [Knob::SpotEdges, Knob::SpotAngle]);
+        assert!(match_limits().violations(&d.closest_comparison).is_empty());
     }
 }

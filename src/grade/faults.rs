@@ -130,7 +130,8 @@ impl Knob {
             Knob::Slide => &[Reference, Mistake, Mistake, Mistake, Missing],
             Knob::Discard => &[Reference, Missing, Mistake],
             Knob::Bump => &[Reference, Mistake, Mistake, Mistake, Missing],
-            Knob::Combine | Knob::SpotAxis => &[Reference, Mistake, Mistake],
+            Knob::Combine => &[Reference, Mistake, Mistake, Mistake],
+            Knob::SpotAxis => &[Reference, Mistake, Mistake],
             Knob::SpotStyle => &[Reference, Mistake, Missing],
             Knob::TerrainHeight => &[Reference, Mistake, Mistake, Missing, Mistake],
             Knob::TerrainLookup => &[
@@ -261,6 +262,9 @@ impl Knob {
             (Knob::Bump, 3) => "the normal texel is not decoded from [0, 1] to [−1, 1]",
             (Knob::Bump, _) => "the normal texture has no effect",
             (Knob::Combine, 1) => "the normal-map texel is multiplied into the colour",
+            (Knob::Combine, 3) => {
+                "the normal-map texel is multiplied into the colour texel, before the dark-texel test"
+            }
             (Knob::Combine, _) => {
                 "the normal texture has no effect when a colour texture is applied"
             }

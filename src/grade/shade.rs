@@ -341,7 +341,14 @@ impl<'a> ModelReference<'a> {
     /// The colour of a fragment, or `None` where it is discarded.
     fn fragment(&self, v: &Variant, f: &Fragment, vertices: Option<&[[Lit; 2]]>) -> Option<Vec4> {
         let uv = self.slid(v, f.uv);
-        let texel = self.textures.color.map(|t| t.sample_bilinear(uv.x, uv.y));
+        let normal_texel = self
+            .textures
+            .normal
+            .map(|t| rgb(t.sample_bilinear(uv.x, uv.y)));
+        let mut texel = self.textures.color.map(|t| t.sample_bilinear(uv.x, uv.y));
+        if let (Some(t), Some(n), true) = (&mut texel, normal_texel, v.is(Knob::Combine, 3)) {
+            *t = (Vec4::from(*t) * n.extend(1.0)).to_array();
+        }
         if let Some(t) = texel {
             let dark = rgb(t).length() < 0.5;
             let discarded = match v.get(Knob::Discard) {
@@ -353,10 +360,6 @@ impl<'a> ModelReference<'a> {
                 return None;
             }
         }
-        let normal_texel = self
-            .textures
-            .normal
-            .map(|t| rgb(t.sample_bilinear(uv.x, uv.y)));
         let lit = match vertices {
             Some(colours) => {
                 let side = usize::from(!f.front && v.is(Knob::BackFaces, 1));
