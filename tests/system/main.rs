@@ -10,8 +10,10 @@
 
 mod budget;
 mod bump_spots;
+mod course;
 mod docs;
 mod extremes;
+mod grader;
 mod illumination;
 mod layout;
 mod minimal;

@@ -11,6 +11,7 @@
 
 pub mod context;
 pub mod mesh;
+pub mod probe;
 pub mod renderer;
 pub mod shader;
 pub mod target;
@@ -20,6 +21,8 @@ pub use context::{
     ContextProfile, DevicePreference, DriverInfo, GlVersion, Headless, MIN_GL, WindowContext,
     create_headless,
 };
+pub use probe::{Faces, Probe, ProbePixel};
+pub use renderer::course::{CourseProgram, CourseReport, CourseShaders};
 pub use renderer::{BlockSizes, Features, Limits, Renderer, TerrainVertex, shader_mode_for_driver};
 pub use shader::{Bindings, GLSL_VERSION, ShaderError, ShaderLibrary};
 pub use target::{Aov, ColorFormat, Offscreen, OffscreenSpec, Target, read_default_rgba8};
