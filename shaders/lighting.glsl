@@ -98,11 +98,36 @@ const float LUEUR_ZERO2 = 1e-12;
 // The narrowest Direct3D soft edge; narrower is a hard step, since
 // smoothstep with equal edges is undefined.
 const float LUEUR_MIN_EDGE = 1e-6;
+// The band of N.L above 0 over which a light's specular term fades in: a
+// light in the plane of a face has N.L = 0 give or take rounding, and a
+// term that switched on at N.L > 0 would flip from pixel to pixel.
+const float LUEUR_RASANT = 0.02;
+
+// Lengths are taken on v divided by its largest component: the squared
+// length of a vector 1e20 long overflows a float, the scaled one cannot.
+float longueur(vec3 v)
+{
+    float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    if (m > 0.0)
+    {
+        vec3 u = v / m;
+        return m * sqrt(dot(u, u));
+    }
+    return 0.0;
+}
 
 vec3 normaliserOu(vec3 v, vec3 secours)
 {
-    float l2 = dot(v, v);
-    return l2 > LUEUR_ZERO2 ? v * (1.0 / sqrt(l2)) : secours;
+    float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    if (m > 0.0)
+    {
+        vec3 u = v / m;
+        float u2 = dot(u, u);
+        // |v|^2 = m^2 u^2, compared without forming m^2.
+        if (u2 > LUEUR_ZERO2 / m / m)
+            return u * (1.0 / sqrt(u2));
+    }
+    return secours;
 }
 
 vec3 perpendiculaire(vec3 n)
@@ -158,18 +183,17 @@ vec4 calculerReflexion(int j, vec3 lumiDir, vec3 N, vec3 O, vec3 D, vec2 cone)
     vec3 L = normaliserOu(lumiDir, vec3(0.0));
     vec4 coul = FrontMaterial.ambient * LightSource.ambient[j];
     float NdotL = dot(N, L);
-    if (NdotL > 0.0)
-    {
-        coul += FrontMaterial.diffuse * LightSource.diffuse[j] * NdotL;
-        float s = UTILISE_BLINN ? dot(normaliserOu(L + O, N), N)
-                                : dot(reflect(-L, N), O);
-        // s > 0 keeps pow away from pow(0, 0) and negative bases.
-        if (s > 0.0)
-            coul += FrontMaterial.specular * LightSource.specular[j]
-                    * pow(s, max(FrontMaterial.shininess, 0.0));
-    }
+    coul += FrontMaterial.diffuse * LightSource.diffuse[j] * max(NdotL, 0.0);
+    float s = UTILISE_BLINN ? dot(normaliserOu(L + O, N), N)
+                            : dot(reflect(-L, N), O);
+    // s > 0 keeps pow away from pow(0, 0) and negative bases; the specular
+    // term fades in with N.L, so it is continuous at grazing incidence.
+    if (s > 0.0)
+        coul += FrontMaterial.specular * LightSource.specular[j]
+                * (pow(s, max(FrontMaterial.shininess, 0.0))
+                   * smoothstep(0.0, LUEUR_RASANT, NdotL));
     float spot = UTILISE_SPOT ? facteurSpot(dot(L, D), cone) : 1.0;
-    return coul * (spot * attenuation(length(lumiDir)));
+    return coul * (spot * attenuation(longueur(lumiDir)));
 }
 
 // The lit colour at camera-space pos; lumiDir[j] = light j - pos,

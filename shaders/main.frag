@@ -80,9 +80,12 @@ void main()
     {
         // The night texture where no light reaches the surface, blended
         // over the terminator (the course's supplementary exercise 7).
+        // A light without diffuse (the one of a scene without lights)
+        // makes no day.
         float jour = 0.0;
         for (int j = 0; j < NB_LUMIERES; j++)
-            jour = max(jour, dot(N, normaliserOu(AttribsIn.lumiDir[j], vec3(0.0))));
+            if (any(greaterThan(LightSource.diffuse[j].rgb, vec3(0.0))))
+                jour = max(jour, dot(N, normaliserOu(AttribsIn.lumiDir[j], vec3(0.0))));
         coul.rgb = mix(texture(laTextureNuit, tc).rgb, coul.rgb, smoothstep(0.0, 0.3, jour));
     }
 

@@ -13,7 +13,9 @@ use lueur_core::InputEvent;
 use lueur_core::extract::{FrameData, extract_frame};
 use lueur_core::render_config::ShaderMode;
 use lueur_core::scene::spawn_tp_scene;
-use lueur_core::scene_file::{LightDesc, MeshDesc, ObjectDesc, ScaleDesc, SceneDesc, parse_scene};
+use lueur_core::scene_file::{
+    MAX_SCENE_FILE_BYTES, MeshDesc, ObjectDesc, ScaleDesc, SceneDesc, parse_scene,
+};
 use lueur_core::systems::{Requests, split_command, toggle_mode};
 
 use crate::scene_load::{SceneEntities, load_scene};
@@ -68,22 +70,10 @@ pub enum SceneSource {
 /// Radius the `--obj` model is fitted to (the TP's model is about this big).
 const OBJ_FIT_RADIUS: f32 = 7.0;
 
-/// The scene of `--obj`: the model under the TP's three lights.
+/// The scene of `--obj`: the model under the TP's three lights (a
+/// scene's default).
 fn obj_scene(path: &std::path::Path) -> SceneDesc {
-    let lights = lueur_core::scene::tp_lights()
-        .iter()
-        .map(|(l, _)| LightDesc {
-            position: l.position.truncate().to_array(),
-            ambient: l.ambient.truncate().to_array(),
-            diffuse: l.diffuse.truncate().to_array(),
-            specular: l.specular.truncate().to_array(),
-            attenuation: [1.0, 0.0, 0.0],
-            spot: None,
-            orbit_rad_per_sec: lueur_core::scene::LIGHT_ORBIT_RAD_PER_SEC,
-        })
-        .collect();
     SceneDesc {
-        lights,
         objects: vec![ObjectDesc {
             mesh: MeshDesc::Obj {
                 path: path.display().to_string(),
@@ -178,8 +168,8 @@ impl App {
             Some(source) => {
                 let (desc, path) = match source {
                     SceneSource::File(path) => {
-                        let text = std::fs::read_to_string(path)
-                            .map_err(|e| AppError::Scene(format!("{}: {e}", path.display())))?;
+                        let text = lueur_mesh::file::read_text(path, MAX_SCENE_FILE_BYTES)
+                            .map_err(|e| AppError::Scene(e.to_string()))?;
                         let desc = parse_scene(&text, &path.display().to_string())
                             .map_err(|e| AppError::Scene(e.to_string()))?;
                         (desc, path)

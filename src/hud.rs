@@ -1,6 +1,8 @@
 //! The window's panel (egui over the GL scene): what state the viewer is
-//! in, editable through the same commands as the keys, the frame time,
-//! shader errors, and the key help (F1) drawn from the one key table.
+//! in, editable through the same commands as the keys, whether the keys
+//! are the view's shortcuts or typing in one of its fields, the frame
+//! time, shader errors, and the key help (F1) drawn from the one key
+//! table.
 
 use std::sync::Arc;
 
@@ -11,7 +13,7 @@ use lueur_core::settings::{
     SpotStyle, TextureFilter,
 };
 use lueur_core::{Command, InputEvent, Material, SetValue, Spot, TextureSet};
-use winit::event::WindowEvent;
+use winit::event::{ElementState, WindowEvent};
 use winit::window::Window;
 
 use crate::app::App;
@@ -70,8 +72,21 @@ impl Hud {
     }
 
     /// Offers a window event to the panel; `true` when the panel used it
-    /// (the pointer is over it, or a text field has the keyboard).
+    /// (the pointer is over it, or one of its text fields is being
+    /// edited). Keys are the view's shortcuts otherwise: egui would take
+    /// every key as soon as any widget had the focus (one Tab gives it),
+    /// so they reach the panel only while a field is being edited, and
+    /// Escape there leaves the field.
     pub fn on_event(&mut self, window: &Window, event: &WindowEvent) -> bool {
+        if let WindowEvent::KeyboardInput { event: key, .. } = event {
+            if !self.ctx.text_edit_focused() {
+                // Releases still reach egui, so it never thinks a key is held.
+                if key.state == ElementState::Released {
+                    let _ = self.state.on_window_event(window, event);
+                }
+                return false;
+            }
+        }
         self.state.on_window_event(window, event).consumed
     }
 
@@ -180,16 +195,31 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
                 "{frame_ms:.2} ms  ({:.0} fps)   F1: keys",
                 if frame_ms > 0.0 { 1e3 / frame_ms } else { 0.0 }
             ));
+            if ctx.text_edit_focused() {
+                ui.label(
+                    RichText::new("keys: typing in a field (Escape leaves it)")
+                        .color(Color32::from_rgb(255, 210, 90)),
+                );
+            } else {
+                ui.weak("keys: shortcuts of the view");
+            }
             ui.separator();
-            list(
-                ui,
-                "model (m)",
-                s.model,
-                ModelKind::ALL,
-                |m| m.label(),
-                SetValue::Model,
-                events,
-            );
+            // The TP's catalog of models and textures; a scene's objects
+            // have their own, which these keys do not change.
+            let tp = app.res.catalog.is_some();
+            if tp {
+                list(
+                    ui,
+                    "model (m)",
+                    s.model,
+                    ModelKind::ALL,
+                    |m| m.label(),
+                    SetValue::Model,
+                    events,
+                );
+            } else {
+                ui.weak("model, textures (m t e): the scene's own");
+            }
             choice(
                 ui,
                 s.illumination,
@@ -264,24 +294,26 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
                 }
             }
             ui.separator();
-            list(
-                ui,
-                "colour texture (t)",
-                s.color_texture,
-                ColorTexture::ALL,
-                |t| t.label(),
-                SetValue::ColorTexture,
-                events,
-            );
-            list(
-                ui,
-                "normal texture (e)",
-                s.normal_texture,
-                NormalTexture::ALL,
-                |t| t.label(),
-                SetValue::NormalTexture,
-                events,
-            );
+            if tp {
+                list(
+                    ui,
+                    "colour texture (t)",
+                    s.color_texture,
+                    ColorTexture::ALL,
+                    |t| t.label(),
+                    SetValue::ColorTexture,
+                    events,
+                );
+                list(
+                    ui,
+                    "normal texture (e)",
+                    s.normal_texture,
+                    NormalTexture::ALL,
+                    |t| t.label(),
+                    SetValue::NormalTexture,
+                    events,
+                );
+            }
             list(
                 ui,
                 "filtering (F5)",

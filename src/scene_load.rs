@@ -1,8 +1,9 @@
 //! From a scene description to entities: meshes are generated or read
 //! (OBJ), textures read, each once however many objects share it; every
-//! file is looked for beside the scene file, then in the asset folder. A
-//! file that cannot be read is reported and replaced (a fallback texture,
-//! a default material) or skipped (a broken OBJ), never a panic.
+//! file is looked for beside the scene file, then in the asset folder. An
+//! OBJ's MTL textures become its texture set. A file that cannot be read
+//! is reported once and replaced (a fallback texture, a default material)
+//! or skipped (a broken OBJ), never a panic.
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -88,21 +89,27 @@ impl Loader<'_> {
         } else {
             self.dirs.iter().map(|d| d.join(p)).collect()
         };
-        tried.iter().find(|t| t.is_file()).cloned().ok_or_else(|| {
+        // The first that exists, whatever it is: the reader then says why a
+        // folder or a device is not a texture.
+        tried.iter().find(|t| t.exists()).cloned().ok_or_else(|| {
             let places: Vec<String> = tried.iter().map(|t| t.display().to_string()).collect();
             format!("{file}: not found (looked for {})", places.join(", "))
         })
     }
 
     fn texture(&mut self, file: &str, heightmap: bool) -> Result<TextureId, String> {
-        let path = match self.find(file) {
-            Ok(p) => p,
+        match self.find(file) {
+            Ok(path) => self.texture_at(path, heightmap),
             Err(e) => {
                 self.messages
                     .push(format!("{e}; showing the fallback texture"));
-                return self.renderer.add_texture(&lueur_mesh::fallback_texture());
+                self.renderer.add_texture(&lueur_mesh::fallback_texture())
             }
-        };
+        }
+    }
+
+    /// The texture of the file at `path`, read once however many objects use it.
+    fn texture_at(&mut self, path: PathBuf, heightmap: bool) -> Result<TextureId, String> {
         if let Some(id) = self.textures.get(&path) {
             return Ok(*id);
         }
@@ -140,6 +147,46 @@ impl Loader<'_> {
             slide_per_sec: t.slide_per_sec,
             slide_offset: 0.0,
         })
+    }
+
+    /// The textures an OBJ part's MTL names (`map_Kd`, and `map_Bump`,
+    /// `bump` or `norm` as its normal map), under those the scene gives
+    /// the object: a texture the scene names wins. A model's own texture
+    /// is never punched through where it is dark: that rule is the TP's,
+    /// for its Earth.
+    fn with_mtl_textures(
+        &mut self,
+        scene: Option<TextureSet>,
+        material: Option<&ObjMaterial>,
+    ) -> Result<Option<TextureSet>, String> {
+        let Some(m) = material else {
+            return Ok(scene);
+        };
+        let mut slot = |file: &Option<PathBuf>| -> Result<Option<TextureSlot>, String> {
+            file.clone()
+                .map(|p| {
+                    self.texture_at(p, false)
+                        .map(|id| TextureSlot { id, number: 1 })
+                })
+                .transpose()
+        };
+        let (color, normal) = (slot(&m.diffuse_texture)?, slot(&m.normal_texture)?);
+        if color.is_none() && normal.is_none() {
+            return Ok(scene);
+        }
+        Ok(Some(match scene {
+            Some(s) => TextureSet {
+                color: s.color.or(color),
+                normal: s.normal.or(normal),
+                ..s
+            },
+            None => TextureSet {
+                color,
+                normal,
+                discard_dark: false,
+                ..TextureSet::default()
+            },
+        }))
     }
 
     fn mesh(&mut self, desc: &MeshDesc) -> Result<Vec<(Mesh, Option<ObjMaterial>)>, String> {
@@ -218,10 +265,10 @@ impl Loader<'_> {
         };
         let size_mb = std::fs::metadata(&path).map_or(0.0, |m| m.len() as f64 / 1e6);
         let start = Instant::now();
+        // Said as it starts, since it may take a while; the time it took is
+        // one of the messages.
         if size_mb > 20.0 {
-            let m = format!("loading {} ({size_mb:.0} MB)…", path.display());
-            eprintln!("viewer: {m}");
-            self.messages.push(m);
+            eprintln!("viewer: loading {} ({size_mb:.0} MB)…", path.display());
         }
         let model = match lueur_mesh::load_obj(&path) {
             Ok(m) => m,
@@ -233,13 +280,11 @@ impl Loader<'_> {
         self.messages.extend(model.warnings.iter().cloned());
         let triangles: usize = model.meshes.iter().map(|m| m.data.triangle_count()).sum();
         if triangles >= BIG_MODEL_TRIANGLES || size_mb > 20.0 {
-            let m = format!(
+            self.messages.push(format!(
                 "loaded {}: {triangles} triangles in {:.1} s",
                 path.display(),
                 start.elapsed().as_secs_f64()
-            );
-            eprintln!("viewer: {m}");
-            self.messages.push(m);
+            ));
         }
         let mut parts: Vec<(MeshData, Option<ObjMaterial>)> = model
             .meshes
@@ -254,7 +299,9 @@ impl Loader<'_> {
 }
 
 /// Centres the parts together and scales them so the half diagonal of
-/// their bounding box is `radius`.
+/// their bounding box is `radius`. Every step halves before it subtracts
+/// and scales a length by its largest component before squaring it, so
+/// coordinates up to the largest float fit without overflow.
 fn fit_meshes(parts: &mut [(MeshData, Option<ObjMaterial>)], radius: f32) {
     let (mut lo, mut hi) = (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY));
     for (m, _) in parts.iter() {
@@ -262,14 +309,19 @@ fn fit_meshes(parts: &mut [(MeshData, Option<ObjMaterial>)], radius: f32) {
         lo = lo.min(Vec3::from(a));
         hi = hi.max(Vec3::from(b));
     }
-    let half = (hi - lo).length() * 0.5;
-    if !half.is_finite() || half <= 0.0 {
+    let half_extent = hi * 0.5 - lo * 0.5;
+    let half = lueur_shading::length_scaled(half_extent);
+    let k = radius / half;
+    if !half.is_finite() || half <= 0.0 || !k.is_finite() {
         return;
     }
-    let (centre, k) = ((lo + hi) * 0.5, radius / half);
+    let centre = lo * 0.5 + hi * 0.5;
     for (m, _) in parts.iter_mut() {
         for p in &mut m.positions {
-            *p = ((Vec3::from(*p) - centre) * k).to_array();
+            // Half the offset, scaled, then doubled: the offset itself may
+            // be twice the largest float.
+            let half_offset = Vec3::from(*p) * 0.5 - centre * 0.5;
+            *p = (half_offset * k * 2.0).to_array();
         }
     }
 }
@@ -367,11 +419,12 @@ pub fn load_scene(
             .as_deref()
             .and_then(|m| materials.get(m))
             .copied();
-        let textures = o.textures.as_ref().map(|t| l.texture_set(t)).transpose()?;
+        let scene_textures = o.textures.as_ref().map(|t| l.texture_set(t)).transpose()?;
         for (mesh, obj_mat) in l.mesh(&o.mesh)? {
             let material = named
                 .or(obj_mat.as_ref().map(obj_material))
                 .unwrap_or_default();
+            let textures = l.with_mtl_textures(scene_textures, obj_mat.as_ref())?;
             let t = transform(o.position, o.rotation_deg, o.scale.axes());
             let e = world.spawn((mesh, t, material));
             if let Some(ts) = textures {

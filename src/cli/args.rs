@@ -3,12 +3,15 @@
 
 use std::path::PathBuf;
 
-use anyhow::bail;
+use anyhow::{anyhow, bail};
 use clap::builder::PossibleValuesParser;
 use clap::{Parser, ValueEnum};
 use lueur_core::ShaderMode;
 use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE};
+use lueur_core::scene_file::MAX_SCENE_FILE_BYTES;
 use lueur_core::systems::is_mode_command;
+use lueur_mesh::MAX_OBJ_FILE_BYTES;
+use lueur_mesh::file::check_file;
 
 use crate::app::{AppOptions, SceneSource};
 
@@ -39,7 +42,8 @@ pub struct Cli {
     /// Seconds per frame; in a window, fixes the step instead of the clock.
     #[arg(long)]
     pub dt: Option<f64>,
-    /// PNG to write (headless; default `shot.png`).
+    /// Picture to write, PNG or JPEG by its extension (headless; default
+    /// `shot.png`).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Print the final state as JSON.
@@ -82,6 +86,15 @@ pub struct Cli {
     /// Print the key table (Markdown) and exit.
     #[arg(long)]
     pub help_keys: bool,
+}
+
+impl Cli {
+    /// The picture a headless run writes.
+    pub fn out_path(&self) -> PathBuf {
+        self.out
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("shot.png"))
+    }
 }
 
 /// The values of `--shader-mode`.
@@ -163,16 +176,14 @@ pub(crate) fn app_options(cli: &Cli) -> anyhow::Result<AppOptions> {
         }
         o.shader_dir = Some(s.clone());
     }
+    // Checked before any window or context is made: a folder, a device or
+    // a file too large to read is refused here, in one line.
     if let Some(scene) = &cli.scene {
-        if !scene.is_file() {
-            bail!("--scene {}: no such file", scene.display());
-        }
+        check_file(scene, MAX_SCENE_FILE_BYTES).map_err(|e| anyhow!("--scene {e}"))?;
         o.scene = Some(SceneSource::File(scene.clone()));
     }
     if let Some(obj) = &cli.obj {
-        if !obj.is_file() {
-            bail!("--obj {}: no such file", obj.display());
-        }
+        check_file(obj, MAX_OBJ_FILE_BYTES).map_err(|e| anyhow!("--obj {e}"))?;
         o.scene = Some(SceneSource::Obj(obj.clone()));
     }
     o.split = cli.split.clone();

@@ -2,7 +2,6 @@
 //! the key script, steps `--frames` frames of `--dt` seconds, writes
 //! `--out` and prints `--print-state`.
 
-use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -11,8 +10,8 @@ use lueur_gl::{Offscreen, OffscreenSpec, Target};
 
 use super::args::Cli;
 use super::print_messages;
-use super::screenshot::{save_screenshot, write_png};
-use super::script::{ScriptStep, play_script};
+use super::screenshot::{save_screenshot, write_image};
+use super::script::{DEFAULT_DT_SECS, ScriptStep, play_script};
 use crate::app::{App, AppOptions};
 use crate::stats::FrameStats;
 
@@ -30,7 +29,7 @@ pub(crate) fn run_headless(
     let mut app = App::new(Arc::clone(&ctx.gl), options)?;
     let (w, h) = cli.size;
     app.set_viewport(w, h);
-    let dt = cli.dt.unwrap_or(0.016);
+    let dt = cli.dt.unwrap_or(DEFAULT_DT_SECS);
     let mut requests = play_script(&mut app, script, dt);
     let target = Offscreen::new(&ctx.gl, OffscreenSpec::rgba8(w, h)).map_err(anyhow::Error::msg)?;
     let mut times = Vec::new();
@@ -52,8 +51,8 @@ pub(crate) fn run_headless(
     }
     app.render(Target::Offscreen(&target));
     let pixels = target.read_rgba8(&ctx.gl);
-    let out = cli.out.clone().unwrap_or_else(|| PathBuf::from("shot.png"));
-    write_png(&out, w, h, &pixels)?;
+    let out = cli.out_path();
+    write_image(&out, w, h, &pixels)?;
     print_messages(&app);
     if cli.print_state {
         println!("{}", serde_json::to_string_pretty(&app.state())?);

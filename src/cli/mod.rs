@@ -17,7 +17,9 @@ use anyhow::bail;
 use clap::Parser;
 
 pub use args::{Cli, ShaderModeArg, key_table_markdown};
-use script::parse_script;
+use lueur_core::time::MAX_STEP_SECS;
+pub use script::MAX_STEPS;
+use script::{DEFAULT_DT_SECS, parse_script, script_steps, secs};
 
 use crate::app::App;
 
@@ -52,11 +54,33 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         print!("{}", key_table_markdown());
         return Ok(());
     }
-    let script = parse_script(&cli.keys)?;
     if let Some(dt) = cli.dt {
         if !dt.is_finite() || dt < 0.0 {
             bail!("--dt {dt}: expected a number of seconds ≥ 0");
         }
+        if dt > MAX_STEP_SECS {
+            bail!(
+                "--dt {}: at most {} s per step",
+                secs(dt),
+                secs(MAX_STEP_SECS)
+            );
+        }
+    }
+    let dt = cli.dt.unwrap_or(DEFAULT_DT_SECS);
+    let script = parse_script(&cli.keys, dt)?;
+    let frames = u64::from(cli.frames.unwrap_or(0));
+    if frames > MAX_STEPS {
+        bail!("--frames {frames}: at most {MAX_STEPS} frames are run");
+    }
+    let total = script_steps(&script, dt) + frames;
+    if total > MAX_STEPS {
+        bail!(
+            "--keys and --frames: {total} steps of --dt {} in all; at most {MAX_STEPS} are run: pass a larger --dt or fewer --frames",
+            secs(dt)
+        );
+    }
+    if cli.headless {
+        screenshot::check_output(&cli.out_path())?;
     }
     let options = args::app_options(&cli)?;
     if cli.headless {
@@ -66,8 +90,10 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     }
 }
 
+/// Prints what loading had to say, once each: every message names its
+/// file and what was done about it.
 fn print_messages(app: &App) {
     for m in &app.messages {
-        eprintln!("viewer: warning: {m}");
+        eprintln!("viewer: {m}");
     }
 }

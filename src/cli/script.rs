@@ -1,10 +1,23 @@
 //! Key scripts: the `--keys` words, applied at start as if typed, with
-//! `wait:SECS` letting time pass between them.
+//! `wait:SECS` letting time pass between them in steps of `--dt`. A run
+//! takes at most [`MAX_STEPS`] steps, waits and frames together, and
+//! stops reading the script at `q` (or Escape), as the viewer stops there.
 
+use anyhow::bail;
 use lueur_core::commands::parse_input_word;
-use lueur_core::{InputEvent, Requests};
+use lueur_core::time::MAX_STEP_SECS;
+use lueur_core::{Command, InputEvent, Requests};
 
 use crate::app::App;
+
+/// Most simulation steps one run takes, every wait and frame together:
+/// a million steps of the systems take seconds, more would be a silent
+/// run of hours.
+pub const MAX_STEPS: u64 = 1_000_000;
+
+/// The step of `--keys` waits and headless frames without `--dt`: a
+/// 60 Hz frame.
+pub(crate) const DEFAULT_DT_SECS: f64 = 0.016;
 
 /// One step of a `--keys` script.
 #[derive(Clone, Debug, PartialEq)]
@@ -15,17 +28,73 @@ pub(crate) enum ScriptStep {
     Wait(f64),
 }
 
-/// Parses `--keys`: input words and `wait:SECS`.
-pub(crate) fn parse_script(text: &str) -> anyhow::Result<Vec<ScriptStep>> {
-    text.split_whitespace()
-        .map(|word| match word.strip_prefix("wait:") {
-            Some(secs) => match secs.parse::<f64>() {
-                Ok(s) if s.is_finite() && s >= 0.0 => Ok(ScriptStep::Wait(s)),
-                _ => anyhow::bail!("--keys: `{word}`: expected `wait:SECS` with SECS ≥ 0"),
+/// Seconds as a person writes them: `0.016`, `1e12`.
+pub(crate) fn secs(v: f64) -> String {
+    if v != 0.0 && !(1e-3..1e6).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+/// The steps `play_script` takes for a wait of `secs` at `dt`.
+fn wait_steps(secs: f64, dt: f64) -> f64 {
+    if dt > 0.0 {
+        (secs / dt - 1e-9).ceil().max(1.0)
+    } else {
+        1.0
+    }
+}
+
+/// Parses `--keys`: input words and `wait:SECS`, each wait at most
+/// [`MAX_STEPS`] steps of `dt`. Words after the first `q` or Escape are
+/// checked but dropped: the user has left by then.
+pub(crate) fn parse_script(text: &str, dt: f64) -> anyhow::Result<Vec<ScriptStep>> {
+    let mut script = Vec::new();
+    let mut quit = false;
+    for word in text.split_whitespace() {
+        let step = match word.strip_prefix("wait:") {
+            Some(s) => match s.parse::<f64>() {
+                Ok(secs) if secs.is_finite() && secs >= 0.0 => {
+                    let steps = wait_steps(secs, dt);
+                    if steps > MAX_STEPS as f64 {
+                        let fit = secs / MAX_STEPS as f64;
+                        let advice = if fit <= MAX_STEP_SECS {
+                            format!("pass --dt {} or more", self::secs(fit))
+                        } else {
+                            format!(
+                                "the longest wait is {MAX_STEPS} steps of --dt {}",
+                                self::secs(MAX_STEP_SECS)
+                            )
+                        };
+                        bail!(
+                            "--keys: `{word}` at --dt {} is {steps:.2e} steps; at most {MAX_STEPS} are run: {advice}",
+                            self::secs(dt),
+                        );
+                    }
+                    ScriptStep::Wait(secs)
+                }
+                _ => bail!("--keys: `{word}`: expected `wait:SECS` with SECS ≥ 0"),
             },
-            None => Ok(ScriptStep::Input(parse_input_word(word)?)),
+            None => ScriptStep::Input(parse_input_word(word)?),
+        };
+        if !quit {
+            quit = step == ScriptStep::Input(InputEvent::Command(Command::Quit));
+            script.push(step);
+        }
+    }
+    Ok(script)
+}
+
+/// The steps a script's waits take at `dt`.
+pub(crate) fn script_steps(script: &[ScriptStep], dt: f64) -> u64 {
+    script
+        .iter()
+        .map(|s| match s {
+            ScriptStep::Wait(secs) => wait_steps(*secs, dt) as u64,
+            ScriptStep::Input(_) => 0,
         })
-        .collect()
+        .sum()
 }
 
 /// Applies a script: input is queued, waits step the app by `dt`.
@@ -57,17 +126,63 @@ mod tests {
         let m = parse_input_word("m").unwrap();
         let p = parse_input_word("p").unwrap();
         assert_eq!(
-            parse_script(" m wait:0.5  p ").unwrap(),
+            parse_script(" m wait:0.5  p ", 0.016).unwrap(),
             [
                 ScriptStep::Input(m),
                 ScriptStep::Wait(0.5),
                 ScriptStep::Input(p)
             ]
         );
-        assert!(parse_script("").unwrap().is_empty());
+        assert!(parse_script("", 0.016).unwrap().is_empty());
         for bad in ["wait:-1", "wait:x", "wait:inf", "m zz"] {
-            let e = parse_script(bad).unwrap_err().to_string();
+            let e = parse_script(bad, 0.016).unwrap_err().to_string();
             assert!(e.contains(bad.rsplit(' ').next().unwrap()), "{bad}: {e}");
         }
+    }
+
+    #[test]
+    fn a_script_ends_at_quit() {
+        let r = parse_input_word("r").unwrap();
+        let q = ScriptStep::Input(InputEvent::Command(Command::Quit));
+        assert_eq!(
+            parse_script("r q r wait:9 r", 0.016).unwrap(),
+            [ScriptStep::Input(r), q.clone()]
+        );
+        assert_eq!(parse_script("escape m", 0.016).unwrap(), [q]);
+        // What follows is still checked.
+        assert!(parse_script("q zz", 0.016).is_err());
+    }
+
+    #[test]
+    fn a_wait_of_more_than_a_million_steps_is_refused_with_a_step_that_fits() {
+        let e = parse_script("wait:1e12", 0.016).unwrap_err().to_string();
+        assert!(
+            e.contains("`wait:1e12`") && e.contains("6.25e13 steps"),
+            "{e}"
+        );
+        assert!(
+            e.contains("at most 1000000") && e.contains("--dt 1e6"),
+            "{e}"
+        );
+        let e = parse_script("wait:1e300", 1e9).unwrap_err().to_string();
+        assert!(
+            e.contains("the longest wait is 1000000 steps of --dt 1e9"),
+            "{e}"
+        );
+        let ok = parse_script("wait:1e12", 1e6).unwrap();
+        assert_eq!(script_steps(&ok, 1e6), 1_000_000);
+        assert_eq!(script_steps(&ok, 0.0), 1);
+        assert_eq!(
+            script_steps(&parse_script("wait:1 wait:0.5", 0.25).unwrap(), 0.25),
+            6
+        );
+    }
+
+    #[test]
+    fn seconds_read_as_written() {
+        assert_eq!(secs(0.016), "0.016");
+        assert_eq!(secs(1e12), "1e12");
+        assert_eq!(secs(1e308), "1e308");
+        assert_eq!(secs(0.0), "0");
     }
 }

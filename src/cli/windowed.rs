@@ -10,7 +10,7 @@ use lueur_platform::{Flow, WindowApp, WindowOptions, run_window};
 use super::args::Cli;
 use super::print_messages;
 use super::screenshot::save_screenshot;
-use super::script::{ScriptStep, play_script};
+use super::script::{DEFAULT_DT_SECS, ScriptStep, play_script};
 use crate::app::{App, AppOptions};
 use crate::hud::Hud;
 use crate::stats::FrameStats;
@@ -144,7 +144,7 @@ pub(crate) fn run_windowed(
             print_messages(&app);
             let size = window.inner_size();
             app.set_viewport(size.width, size.height);
-            let pending = play_script(&mut app, script, fixed_dt.unwrap_or(0.016));
+            let pending = play_script(&mut app, script, fixed_dt.unwrap_or(DEFAULT_DT_SECS));
             Ok(Box::new(Windowed {
                 app,
                 hud,

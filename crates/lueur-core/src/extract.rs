@@ -48,6 +48,9 @@ pub struct DrawItem {
     pub normal_matrix: Mat3,
     /// Index of this draw's entries in `materials` and `vars`.
     pub slot: u32,
+    /// `model` mirrors (its 3×3 has a negative determinant), which turns
+    /// the triangles' winding around: their front faces are clockwise.
+    pub mirrored: bool,
     /// Colour texture to bind, if any.
     pub color_texture: Option<TextureId>,
     /// Normal texture to bind, if any.
@@ -248,6 +251,7 @@ pub fn extract_frame(
             model: m,
             normal_matrix: normal_matrix(out.view * m),
             slot,
+            mirrored: Mat3::from_mat4(m).determinant() < 0.0,
             color_texture: textures.and_then(|t| t.color.map(|s| s.id)),
             normal_texture: textures.and_then(|t| t.normal.map(|s| s.id)),
             night_texture: textures.and_then(|t| t.night.map(|s| s.id)),
@@ -374,6 +378,50 @@ mod tests {
         let t_cam = Mat3::from_mat4(vm) * t;
         let n_cam = nm * n;
         assert!(t_cam.dot(n_cam).abs() < 1e-4);
+    }
+
+    #[test]
+    fn a_negative_scale_on_one_or_three_axes_mirrors_and_on_two_does_not() {
+        let mut world = World::new();
+        for scale in [
+            Vec3::splat(3.0),
+            Vec3::new(-3.0, 3.0, 3.0),
+            Vec3::splat(-3.0),
+            Vec3::new(-3.0, -3.0, 3.0),
+            Vec3::new(3.0, 3.0, 0.0),
+        ] {
+            let transform = Transform {
+                scale,
+                ..Transform::default()
+            };
+            world.spawn((Mesh(0), transform));
+        }
+        let mut frame = FrameData::default();
+        let settings = Settings::default();
+        let camera = Camera::default();
+        let model = LightModel::default();
+        extract_frame(&world, &settings, &camera, &model, UVec2::ONE, &mut frame);
+        let mut mirrored: Vec<(f32, bool)> = frame
+            .draws
+            .iter()
+            .map(|d| {
+                (
+                    d.model.x_axis.x * d.model.y_axis.y * d.model.z_axis.z,
+                    d.mirrored,
+                )
+            })
+            .collect();
+        mirrored.sort_by(|a, b| a.0.total_cmp(&b.0));
+        assert_eq!(
+            mirrored,
+            [
+                (-27.0, true),
+                (-27.0, true),
+                (0.0, false),
+                (27.0, false),
+                (27.0, false)
+            ]
+        );
     }
 
     #[test]

@@ -80,6 +80,13 @@ impl<const N: usize> Default for GpuLightSource<N> {
     }
 }
 
+/// `NB_LUMIERES` for a scene of `lights` lights: GLSL has no empty
+/// arrays, so a scene without lights is drawn by the one-light program,
+/// whose light is all zero and adds nothing.
+pub const fn declared_lights(lights: usize) -> usize {
+    if lights == 0 { 1 } else { lights }
+}
+
 impl<const N: usize> GpuLightSource<N> {
     /// Byte offset of `spotExponent` for `n` lights: five arrays of
     /// 16-byte elements come first.
@@ -92,12 +99,16 @@ impl<const N: usize> GpuLightSource<N> {
         Self::scalars_offset(n) + 32
     }
 
-    /// Appends the std140 bytes of the block declared with `n` lights
-    /// (the first `n` entries of each array; `n` is capped at `N`). The
-    /// struct is `repr(C)` with no implicit padding (16-byte arrays, then
-    /// eight floats), so for `n == N` this is exactly its memory image.
+    /// Appends the std140 bytes of the block of a scene with `n` lights,
+    /// as the program of [`declared_lights`]`(n)` declares it: the first
+    /// `n` entries of each array (`n` capped at `N`), and for no lights
+    /// one light of zero intensity, so that the scalars are where that
+    /// program reads them. The struct is `repr(C)` with no implicit
+    /// padding (16-byte arrays, then eight floats), so for `n == N` this
+    /// is exactly its memory image.
     pub fn write_to(&self, n: usize, out: &mut Vec<u8>) {
         let n = n.min(N);
+        let none = [[0.0f32; 4]];
         for array in [
             &self.ambient,
             &self.diffuse,
@@ -105,7 +116,8 @@ impl<const N: usize> GpuLightSource<N> {
             &self.position,
             &self.spot_direction,
         ] {
-            out.extend_from_slice(bytemuck::cast_slice(&array[..n]));
+            let entries = if n == 0 { &none[..] } else { &array[..n] };
+            out.extend_from_slice(bytemuck::cast_slice(entries));
         }
         let scalars = [
             self.spot_exponent,
@@ -422,5 +434,22 @@ mod tests {
         let at = |off: usize| f32::from_ne_bytes(short[off..off + 4].try_into().unwrap());
         assert_eq!(at(3 * 32 + 16 + 4), 2.0);
         assert_eq!(at(GpuLightSource::<MAX_LIGHTS>::scalars_offset(2)), 42.0);
+    }
+
+    #[test]
+    fn no_lights_is_the_one_light_block_with_a_light_of_nothing() {
+        let mut l = GpuLightSource::<MAX_LIGHTS>::default();
+        // Whatever the unused entries hold, none of it reaches the block.
+        l.ambient[0] = [1.0; 4];
+        l.diffuse[0] = [1.0; 4];
+        l.spot_exponent = 7.0;
+        let mut bytes = Vec::new();
+        l.write_to(0, &mut bytes);
+        assert_eq!(declared_lights(0), 1);
+        assert_eq!(bytes.len(), GpuLightSource::<MAX_LIGHTS>::block_size(1));
+        let at = |off: usize| f32::from_ne_bytes(bytes[off..off + 4].try_into().unwrap());
+        // ambient[0], diffuse[0] and specular[0]: zero.
+        assert!((0..48).step_by(4).all(|off| at(off) == 0.0));
+        assert_eq!(at(GpuLightSource::<MAX_LIGHTS>::scalars_offset(1)), 7.0);
     }
 }

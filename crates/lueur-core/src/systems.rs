@@ -86,6 +86,9 @@ impl std::ops::BitOrAssign for Requests {
 /// application.
 pub fn update(world: &mut World, res: &mut Resources, delta_secs: f64) -> Requests {
     res.time.advance(delta_secs);
+    if res.catalog.is_none() {
+        res.input.events.retain(|e| !is_catalog_input(e));
+    }
     let requests = apply_commands(world, &mut res.settings, &mut res.camera, &mut res.input);
     if let Some(catalog) = &res.catalog {
         update_tp_scene(world, &res.settings, catalog);
@@ -95,6 +98,21 @@ pub fn update(world: &mut World, res: &mut Resources, delta_secs: f64) -> Reques
     slide_textures(world, &res.settings, &res.time);
     update_camera(&mut res.camera);
     requests
+}
+
+/// Whether `event` chooses among the TP catalog's models and textures
+/// (`m`, `t`, `e`, the panel's lists). A scene file's objects have their
+/// own meshes and textures, so without a catalog these do nothing, and the
+/// settings never claim a model or texture the picture does not show.
+pub fn is_catalog_input(event: &InputEvent) -> bool {
+    matches!(
+        event,
+        InputEvent::Command(
+            Command::CycleModel | Command::CycleColorTexture | Command::CycleNormalTexture
+        ) | InputEvent::Set(
+            SetValue::Model(_) | SetValue::ColorTexture(_) | SetValue::NormalTexture(_)
+        )
+    )
 }
 
 /// Applies and drains the pending input; returns what it asked of the
@@ -468,7 +486,9 @@ mod tests {
     use super::*;
     use crate::commands::{KEY_TABLE, parse_input_sequence};
     use crate::scene::{TpScene, spawn_tp_scene};
-    use crate::settings::{Illumination, ModelKind, Projection, Specular, SpotStyle};
+    use crate::settings::{
+        ColorTexture, Illumination, ModelKind, NormalTexture, Projection, Specular, SpotStyle,
+    };
     use crate::{Mesh, Spot};
 
     fn tp() -> (World, Resources, TpScene) {
@@ -550,6 +570,23 @@ mod tests {
             (spot.angle_deg, spot.exponent),
             (19.0, 0.0),
             "the exponent stops at 0"
+        );
+    }
+
+    #[test]
+    fn without_a_catalog_the_model_and_texture_keys_change_nothing() {
+        let (mut world, mut res, _) = tp();
+        res.catalog = None;
+        press(&mut world, &mut res, "m t t e p");
+        let s = &res.settings;
+        assert_eq!(
+            (s.model, s.color_texture, s.normal_texture),
+            (ModelKind::Cube, ColorTexture::None, NormalTexture::None)
+        );
+        assert_eq!(
+            s.illumination,
+            Illumination::Gouraud,
+            "other keys still act"
         );
     }
 

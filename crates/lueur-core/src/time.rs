@@ -15,12 +15,17 @@ pub struct Time {
     pub frame: u64,
 }
 
+/// The longest step, in seconds (about 32 years): every rate times a
+/// step, and the elapsed time of a million of them, stay finite.
+pub const MAX_STEP_SECS: f64 = 1e9;
+
 impl Time {
     /// Starts a new frame that lasts `delta_secs`. Negative or non-finite
-    /// steps (a clock going backwards, a bad `--dt`) count as zero.
+    /// steps (a clock going backwards, a bad `--dt`) count as zero, longer
+    /// ones as [`MAX_STEP_SECS`].
     pub fn advance(&mut self, delta_secs: f64) {
         let dt = if delta_secs.is_finite() {
-            delta_secs.max(0.0)
+            delta_secs.clamp(0.0, MAX_STEP_SECS)
         } else {
             0.0
         };
@@ -52,6 +57,18 @@ mod tests {
         t.advance(f64::INFINITY);
         assert_eq!(t.elapsed_secs, 0.0);
         assert_eq!(t.frame, 3);
+    }
+
+    #[test]
+    fn a_huge_step_counts_as_the_longest_and_time_stays_finite() {
+        let mut t = Time::default();
+        for _ in 0..1000 {
+            t.advance(1e308);
+        }
+        assert_eq!(t.delta_secs, MAX_STEP_SECS);
+        assert_eq!(t.elapsed_secs, 1000.0 * MAX_STEP_SECS);
+        let angle = wrap_add(0.0, 1e6, t.delta_secs, std::f64::consts::TAU);
+        assert!((0.0..std::f64::consts::TAU).contains(&angle));
     }
 
     #[test]

@@ -18,5 +18,5 @@ pub mod texture;
 
 pub use context::{DevicePreference, DriverInfo, Headless, WindowContext, create_headless};
 pub use renderer::{BlockSizes, Features, Limits, Renderer, TerrainVertex, shader_mode_for_driver};
-pub use shader::{ShaderError, ShaderLibrary};
+pub use shader::{MAX_SHADER_FILE_BYTES, ShaderError, ShaderLibrary};
 pub use target::{Aov, ColorFormat, Offscreen, OffscreenSpec, Target, read_default_rgba8};

@@ -14,6 +14,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use glow::HasContext;
+use lueur_mesh::file::read_text;
 
 /// Declares the shader files once: their names, and their text embedded
 /// in the binary.
@@ -41,6 +42,9 @@ shader_files!(
     "terrain.tese",
     "terrain.frag",
 );
+
+/// Largest shader file read, in bytes; lueur's are a few kilobytes.
+pub const MAX_SHADER_FILE_BYTES: u64 = 1 << 20;
 
 /// A shader problem, with the file and line when known.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -109,7 +113,8 @@ impl ShaderLibrary {
         }
     }
 
-    /// Reads every shader file from `dir`.
+    /// Reads every shader file from `dir` (regular files of at most
+    /// [`MAX_SHADER_FILE_BYTES`]).
     pub fn from_dir(dir: &Path) -> Result<Self, ShaderError> {
         let mut lib = Self {
             dir: Some(dir.to_path_buf()),
@@ -132,9 +137,9 @@ impl ShaderLibrary {
         let mut files = HashMap::new();
         for name in SHADER_FILES {
             let path = dir.join(name);
-            let text = std::fs::read_to_string(&path).map_err(|e| ShaderError::Io {
+            let text = read_text(&path, MAX_SHADER_FILE_BYTES).map_err(|e| ShaderError::Io {
                 path: path.display().to_string(),
-                reason: e.to_string(),
+                reason: e.problem.to_string(),
             })?;
             files.insert(name.to_string(), text);
         }

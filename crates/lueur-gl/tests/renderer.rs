@@ -115,6 +115,7 @@ fn frame(
             model: Mat4::IDENTITY,
             normal_matrix: Mat3::from_mat4(f.view),
             slot: slot as u32,
+            mirrored: false,
             color_texture: texture,
             normal_texture: None,
             night_texture: None,

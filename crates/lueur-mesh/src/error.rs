@@ -1,7 +1,7 @@
 //! The error type of mesh checks, of the teapot's patch data and of OBJ
 //! loading. Each message names what was being read (the OBJ path, the patch
-//! data) and what is wrong with it. Depends on nothing but `std`, `thiserror`
-//! and `serde_json`'s error type.
+//! data) and what is wrong with it. Depends on nothing but `std`, `thiserror`,
+//! `serde_json`'s error type and the file reader's.
 
 use std::path::PathBuf;
 
@@ -83,14 +83,12 @@ pub enum MeshError {
         /// What is wrong.
         reason: String,
     },
-    /// An OBJ file could not be read at all.
-    #[error("OBJ {}: cannot read the file: {source}", path.display())]
+    /// An OBJ file was not read: missing, not a regular file, too large.
+    #[error("OBJ {source}")]
     ObjRead {
-        /// The file.
-        path: PathBuf,
-        /// The I/O error.
+        /// What the reader said, with the file's name.
         #[source]
-        source: std::io::Error,
+        source: crate::file::FileError,
     },
     /// An OBJ file was read but its content is broken or empty.
     #[error("OBJ {}: {reason}", path.display())]

@@ -1,7 +1,7 @@
 //! lueur's geometry and image data: procedural shapes (cube, sphere, torus,
 //! cylinder, cone, plane), Newell's teapot from its Bézier patches, Wavefront
 //! OBJ/MTL loading and PNG/JPEG texture decoding, all as plain CPU-side data
-//! ready to be uploaded.
+//! ready to be uploaded, and the bounded reader every file goes through.
 //!
 //! This crate is pure: it must not depend on OpenGL, a window or any other
 //! lueur crate, so everything in it is unit-tested without a context. Bad
@@ -10,6 +10,7 @@
 #![forbid(unsafe_code)]
 
 mod error;
+pub mod file;
 mod mesh;
 pub mod obj;
 pub mod shapes;
@@ -17,6 +18,7 @@ pub mod teapot;
 pub mod texture;
 
 pub use error::MeshError;
+pub use file::{FileError, FileProblem};
 pub use mesh::{MeshData, ORTHOGONALITY_TOLERANCE, UNIT_TOLERANCE, WELD_TOLERANCE};
 pub use obj::*;
 pub use shapes::*;

@@ -4,8 +4,9 @@
 //! Anything in the file can be wrong, so nothing here panics: the OBJ is
 //! scanned first for the face indices `tobj` would trip over, and `tobj`'s
 //! output is checked again before a mesh is built. A broken OBJ is an error
-//! naming the file; a missing or broken MTL, or a missing texture, is only a
-//! warning. Depends on `tobj` and the file system, never on GL.
+//! naming the file; a missing or broken MTL is only a warning, and texture
+//! files are resolved here but read (and reported) by whoever uses them.
+//! Depends on `tobj` and the file system, never on GL.
 
 use std::cell::RefCell;
 use std::collections::BTreeSet;
@@ -14,6 +15,7 @@ use std::path::{Path, PathBuf};
 
 use glam::Vec3;
 
+use crate::file::read_file;
 use crate::{MeshData, MeshError};
 
 /// What a default material looks like: OpenGL's glMaterial defaults, used
@@ -67,19 +69,29 @@ pub struct ObjMaterial {
     /// folder; from [`load_obj_from_bytes`] it is kept as written. Options
     /// before the file name (`-s 1 1 1 file.png`) are dropped.
     pub diffuse_texture: Option<PathBuf>,
+    /// `map_Bump`, `bump` or `norm` file, taken as a normal map, resolved
+    /// like `diffuse_texture`.
+    pub normal_texture: Option<PathBuf>,
 }
 
+/// Largest OBJ file read, in bytes (a model of ten million triangles
+/// or so); parsing needs a few times as much memory.
+pub const MAX_OBJ_FILE_BYTES: u64 = 512 << 20;
+
+/// Largest MTL file read, in bytes: material libraries are small text.
+pub const MAX_MTL_FILE_BYTES: u64 = 16 << 20;
+
 /// Loads an OBJ file, its MTL libraries (looked up next to it) and resolves
-/// texture paths against its folder. A `map_Kd` absolute path that does not
+/// texture paths against its folder. A texture absolute path that does not
 /// exist is replaced, with a warning, by its file name next to the OBJ.
+/// Only regular files are read, of at most [`MAX_OBJ_FILE_BYTES`] and
+/// [`MAX_MTL_FILE_BYTES`].
 pub fn load_obj(path: &Path) -> Result<LoadedModel, MeshError> {
-    let bytes = std::fs::read(path).map_err(|source| MeshError::ObjRead {
-        path: path.to_owned(),
-        source,
-    })?;
+    let bytes =
+        read_file(path, MAX_OBJ_FILE_BYTES).map_err(|source| MeshError::ObjRead { source })?;
     let folder = path.parent().unwrap_or(Path::new(""));
     load(&bytes, path, Some(folder), |mtl| {
-        std::fs::read(mtl).map_err(|e| e.to_string())
+        read_file(mtl, MAX_MTL_FILE_BYTES).map_err(|e| e.problem.to_string())
     })
 }
 
@@ -421,6 +433,13 @@ fn convert_material(
         .diffuse_texture
         .as_deref()
         .map(|raw| resolve_texture(raw, folder, name, warnings));
+    // tobj reads `map_Bump` and `bump` as the normal texture and leaves
+    // `norm` among the parameters it does not know.
+    let normal_texture = material
+        .normal_texture
+        .as_deref()
+        .or(material.unknown_param.get("norm").map(String::as_str))
+        .map(|raw| resolve_texture(raw, folder, name, warnings));
     ObjMaterial {
         name: name.clone(),
         ambient,
@@ -428,10 +447,12 @@ fn convert_material(
         specular,
         shininess,
         diffuse_texture,
+        normal_texture,
     }
 }
 
-/// The file named by a `map_Kd` value, found relative to `folder`.
+/// The file named by a texture value (`map_Kd`, `map_Bump`…), found
+/// relative to `folder`.
 fn resolve_texture(
     raw: &str,
     folder: Option<&Path>,
@@ -448,7 +469,8 @@ fn resolve_texture(
     let Some(folder) = folder else {
         return given;
     };
-    let resolved = if given.is_absolute() {
+    // Whether the file exists is said by whoever reads it, once.
+    if given.is_absolute() {
         if given.exists() {
             return given;
         }
@@ -468,14 +490,7 @@ fn resolve_texture(
         beside
     } else {
         folder.join(&given)
-    };
-    if !resolved.exists() {
-        warnings.push(format!(
-            "material '{material}': texture {} not found",
-            resolved.display()
-        ));
     }
-    resolved
 }
 
 #[cfg(test)]
@@ -695,6 +710,58 @@ f 1/1/1 2/2/1 3/3/1 4/4/1
     }
 
     #[test]
+    fn every_normal_map_keyword_names_the_normal_texture() {
+        for line in [
+            "map_Bump -bm 0.5 n.png",
+            "map_bump n.png",
+            "bump n.png",
+            "norm n.png",
+        ] {
+            let mtl = format!("newmtl m\nmap_Kd c.png\n{line}\n");
+            let obj = format!("mtllib m.mtl\nusemtl m\n{QUAD}");
+            let model = load_obj_from_bytes(obj.as_bytes(), Some(mtl.as_bytes())).unwrap();
+            let m = model.meshes[0].material.as_ref().unwrap();
+            assert_eq!(m.normal_texture, Some(PathBuf::from("n.png")), "{line}");
+            assert_eq!(m.diffuse_texture, Some(PathBuf::from("c.png")), "{line}");
+        }
+    }
+
+    #[test]
+    fn an_obj_that_is_not_a_regular_file_is_refused_by_name() {
+        let dir = TempDir::new("not-regular");
+        for path in [dir.0.clone(), PathBuf::from("/dev/zero")] {
+            let e = load_obj(&path).unwrap_err().to_string();
+            assert!(e.starts_with(&format!("OBJ {}: ", path.display())), "{e}");
+        }
+        let sparse = dir.0.join("big.obj");
+        std::fs::File::create(&sparse)
+            .unwrap()
+            .set_len(MAX_OBJ_FILE_BYTES + 1)
+            .unwrap();
+        assert!(
+            load_obj(&sparse)
+                .unwrap_err()
+                .to_string()
+                .contains("at most 512 MiB")
+        );
+        let big_mtl = dir.0.join("big.mtl");
+        std::fs::File::create(&big_mtl)
+            .unwrap()
+            .set_len(MAX_MTL_FILE_BYTES + 1)
+            .unwrap();
+        let obj = dir.write("m.obj", &format!("mtllib big.mtl\n{QUAD}"));
+        let model = load_obj(&obj).unwrap();
+        assert!(
+            model
+                .warnings
+                .iter()
+                .any(|w| w.contains("big.mtl") && w.contains("at most 16 MiB")),
+            "{:?}",
+            model.warnings
+        );
+    }
+
+    #[test]
     fn defaults_for_missing_colours() {
         let obj = format!("mtllib m.mtl\nusemtl plain\n{BARE_QUAD}");
         let model = load_obj_from_bytes(obj.as_bytes(), Some(b"newmtl plain\n")).unwrap();
@@ -787,7 +854,8 @@ f 1/1/1 2/2/1 3/3/1 4/4/1
         assert_eq!(texture(2), dir.0.join("lost.png"));
         let joined = model.warnings.join("\n");
         assert!(joined.contains("does not exist; trying"), "{joined}");
-        assert!(joined.contains("lost.png not found"), "{joined}");
+        // Whoever reads lost.png says it is missing, once.
+        assert!(!joined.contains("lost.png"), "{joined}");
         assert!(!joined.contains("wood"), "{joined}");
     }
 

@@ -3,14 +3,17 @@
 //! GL_REPEAT, used as the reference in GPU tests.
 //!
 //! Decoding goes through the `image` crate (PNG and JPEG only). This module
-//! must not depend on GL; it reads files only in [`load_texture`]. Every
-//! failure is a [`TextureError`] naming the file and the reason, and the
-//! renderer shows [`fallback_texture`] instead.
+//! must not depend on GL; it reads files only in [`load_texture`], through
+//! the bounded reader of [`crate::file`]. Every failure is a
+//! [`TextureError`] naming the file and the reason, and the renderer shows
+//! [`fallback_texture`] instead.
 
 use std::io::Cursor;
 use std::path::Path;
 
 use image::{ImageError, ImageFormat, ImageReader, Limits};
+
+use crate::file::{FileError, FileProblem, read_file};
 
 /// Largest accepted width or height, in pixels.
 pub const MAX_TEXTURE_SIDE: u32 = 16384;
@@ -41,14 +44,13 @@ pub enum TextureError {
         /// The file.
         name: String,
     },
-    /// The file exists but could not be read.
-    #[error("texture {name}: cannot read the file: {source}")]
-    Io {
-        /// The file.
-        name: String,
-        /// The I/O error.
+    /// The file exists but is not read: not a regular file, too large,
+    /// or refused by the system.
+    #[error("texture {source}")]
+    File {
+        /// What the reader said, with the file's name.
         #[source]
-        source: std::io::Error,
+        source: FileError,
     },
     /// The file has no bytes.
     #[error("texture {name}: the file is empty (0 bytes)")]
@@ -97,18 +99,17 @@ pub enum TextureError {
     },
 }
 
-/// Reads and decodes a PNG or JPEG file.
+/// Largest texture file read, in bytes: a PNG of the largest accepted
+/// image stored without compression is 256 MiB.
+pub const MAX_TEXTURE_FILE_BYTES: u64 = 256 << 20;
+
+/// Reads (at most [`MAX_TEXTURE_FILE_BYTES`] of a regular file) and
+/// decodes a PNG or JPEG file.
 pub fn load_texture(path: &Path) -> Result<TextureData, TextureError> {
     let name = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|source| {
-        if source.kind() == std::io::ErrorKind::NotFound {
-            TextureError::Missing { name: name.clone() }
-        } else {
-            TextureError::Io {
-                name: name.clone(),
-                source,
-            }
-        }
+    let bytes = read_file(path, MAX_TEXTURE_FILE_BYTES).map_err(|source| match source.problem {
+        FileProblem::NotFound => TextureError::Missing { name: name.clone() },
+        _ => TextureError::File { source },
     })?;
     decode_texture(&bytes, &name)
 }

@@ -1,8 +1,9 @@
 //! The CPU reference of every lighting formula lueur's shaders use:
 //! Phong and Blinn specular (Appendix D.1), the simplified and the
 //! tangent-space bump (D.2), the OpenGL and Direct3D spots (D.3), with
-//! the same guards against zero vectors, `pow(0, 0)` and equal
-//! `smoothstep` edges as `shaders/lighting.glsl`.
+//! the same guards as `shaders/lighting.glsl` against zero vectors,
+//! `pow(0, 0)`, equal `smoothstep` edges, squared lengths that overflow,
+//! and a specular term that would flip at grazing incidence.
 //!
 //! It mirrors the GLSL operation by operation in f32, so a rendered
 //! pixel can be compared with it at a tolerance of a couple of 8-bit
@@ -23,14 +24,49 @@ pub const ZERO_LENGTH2: f32 = 1e-12;
 /// equal edges is undefined.
 pub const MIN_SMOOTHSTEP_WIDTH: f32 = 1e-6;
 
-/// `normaliserOu`: `v / |v|`, or `fallback` when `v` is (nearly) zero.
-pub fn normalize_or(v: Vec3, fallback: Vec3) -> Vec3 {
-    let l2 = v.dot(v);
-    if l2 > ZERO_LENGTH2 {
-        v * (1.0 / l2.sqrt())
+/// Width of the band of N·L above 0 over which a light's specular term
+/// fades in (`LUEUR_RASANT` in the shaders): at grazing incidence N·L is
+/// zero give or take rounding, and a term that switched on at N·L > 0
+/// would flip from pixel to pixel.
+pub const GRAZING_FADE: f32 = 0.02;
+
+/// The largest absolute component of `v`.
+fn max_abs(v: Vec3) -> f32 {
+    v.x.abs().max(v.y.abs()).max(v.z.abs())
+}
+
+/// `longueur`: `|v|` computed on `v` divided by its largest component, so
+/// that a vector whose squared length overflows a float (a light 10²⁰
+/// away) still has a length.
+pub fn length_scaled(v: Vec3) -> f32 {
+    let m = max_abs(v);
+    if m > 0.0 {
+        let u = v / m;
+        m * u.dot(u).sqrt()
     } else {
-        fallback
+        0.0
     }
+}
+
+/// `normaliserOu`: `v / |v|`, or `fallback` when `v` is (nearly) zero,
+/// with `|v|` taken as [`length_scaled`] does.
+pub fn normalize_or(v: Vec3, fallback: Vec3) -> Vec3 {
+    let m = max_abs(v);
+    if m > 0.0 {
+        let u = v / m;
+        let u2 = u.dot(u);
+        // |v|² = m²·u², compared without forming m², which may overflow.
+        if u2 > ZERO_LENGTH2 / m / m {
+            return u * (1.0 / u2.sqrt());
+        }
+    }
+    fallback
+}
+
+/// The factor of a light's specular term at `n_dot_l`: 0 at or below
+/// grazing incidence, rising smoothly to 1 over [`GRAZING_FADE`].
+pub fn grazing_factor(n_dot_l: f32) -> f32 {
+    smoothstep(0.0, GRAZING_FADE, n_dot_l)
 }
 
 /// GLSL `reflect(i, n)`.
@@ -219,16 +255,17 @@ impl Lighting {
         let l = normalize_or(light_vec, Vec3::ZERO);
         let mut color = Vec4::from(m.ambient) * light.ambient;
         let n_dot_l = n.dot(l);
-        if n_dot_l > 0.0 {
-            color += Vec4::from(m.diffuse) * light.diffuse * n_dot_l;
-            let s = if self.blinn {
-                normalize_or(l + o, n).dot(n)
-            } else {
-                reflect(-l, n).dot(o)
-            };
-            if s > 0.0 {
-                color += Vec4::from(m.specular) * light.specular * s.powf(m.shininess.max(0.0));
-            }
+        color += Vec4::from(m.diffuse) * light.diffuse * n_dot_l.max(0.0);
+        let s = if self.blinn {
+            normalize_or(l + o, n).dot(n)
+        } else {
+            reflect(-l, n).dot(o)
+        };
+        // s > 0 keeps pow away from pow(0, 0) and negative bases.
+        if s > 0.0 {
+            color += Vec4::from(m.specular)
+                * light.specular
+                * (s.powf(m.shininess.max(0.0)) * grazing_factor(n_dot_l));
         }
         let spot = if self.spot {
             spot_factor(
@@ -241,7 +278,7 @@ impl Lighting {
             1.0
         };
         let [kc, kl, kq] = self.attenuation;
-        color * (spot * attenuation(kc, kl, kq, light_vec.length()))
+        color * (spot * attenuation(kc, kl, kq, length_scaled(light_vec)))
     }
 
     /// `eclairage` before clamping, at camera-space `pos` with unit
@@ -379,6 +416,65 @@ mod tests {
             l.material.shininess = s;
             let c = l.shade_unclamped(Vec3::new(1.0, 2.0, -20.0), Vec3::new(0.0, 0.6, 0.8));
             assert!(c.is_finite(), "{s}: {c}");
+        }
+    }
+
+    #[test]
+    fn a_light_in_the_plane_of_the_surface_adds_only_its_ambient_whatever_the_rounding() {
+        let mut l = setup();
+        l.material.shininess = 2.0;
+        let p = Vec3::new(0.0, 0.0, -20.0);
+        let ambient = l.base() + Vec4::from(l.material.ambient) * l.lights[0].ambient;
+        for blinn in [false, true] {
+            l.blinn = blinn;
+            // N·L of ±1e-7: the light exactly in the plane, after rounding.
+            for z in [-2e-6, -1e-6, 0.0, 1e-6, 2e-6] {
+                l.lights[0].position = Vec3::new(10.0, 0.0, -20.0 + z);
+                let c = l.shade_unclamped(p, Vec3::Z);
+                assert!((c - ambient).abs().max_element() < 1e-4, "{blinn} {z}: {c}");
+            }
+            // Moving the light out of the plane fades the highlight in
+            // without a jump: no step between neighbours exceeds the slope.
+            let mut last = ambient;
+            for k in 1..=400 {
+                let z = k as f32 * 0.001;
+                l.lights[0].position = Vec3::new(10.0, 0.0, -20.0 + z);
+                let c = l.shade_unclamped(p, Vec3::Z);
+                assert!(
+                    (c - last).abs().max_element() < 0.05,
+                    "{blinn} {z}: {last} → {c}"
+                );
+                last = c;
+            }
+        }
+        assert_eq!(grazing_factor(-1e-7), 0.0);
+        assert_eq!(grazing_factor(GRAZING_FADE), 1.0);
+        assert!(grazing_factor(1e-7) < 1e-9);
+    }
+
+    #[test]
+    fn lengths_and_directions_survive_vectors_whose_square_overflows() {
+        let huge = Vec3::new(0.0, 2e19, 0.0);
+        assert!(huge.dot(huge).is_infinite(), "the case this guards against");
+        assert_eq!(normalize_or(huge, Vec3::ZERO), Vec3::Y);
+        assert!((length_scaled(Vec3::new(3e30, 4e30, 0.0)) / 5e30 - 1.0).abs() < 1e-6);
+        assert_eq!(length_scaled(Vec3::ZERO), 0.0);
+        assert_eq!(normalize_or(Vec3::splat(1e-7), Vec3::X), Vec3::X);
+        assert_eq!(normalize_or(Vec3::new(1e-30, 0.0, 0.0), Vec3::X), Vec3::X);
+        let just = normalize_or(Vec3::new(2e-6, 0.0, 0.0), Vec3::X * 7.0);
+        assert!((just - Vec3::X).length() < 1e-6);
+        // A light far above lights a face towards it as a light near above.
+        let mut l = setup();
+        let p = Vec3::new(0.0, 0.0, -20.0);
+        l.lights[0].position = Vec3::new(0.0, 1e3, -20.0);
+        let near = l.shade_unclamped(p, Vec3::Y);
+        for y in [1e18, 2e19, 1e30] {
+            l.lights[0].position = Vec3::new(0.0, y, -20.0);
+            let far = l.shade_unclamped(p, Vec3::Y);
+            assert!(
+                (far - near).abs().max_element() < 1e-3,
+                "{y}: {far} vs {near}"
+            );
         }
     }
 

@@ -1,6 +1,6 @@
 //! What a scene description must respect beyond its syntax: finite values,
-//! ranges, names that exist, and the limits of the `LightSource` block and
-//! of the engine. Every message names the entry at fault
+//! coordinates a float can transform, ranges, names that exist, and the
+//! limits of the `LightSource` block and of the engine. Every message names the entry at fault
 //! (`objects[3]: unknown material …`).
 
 use super::desc::{GridDesc, LightDesc, MaterialDesc, MeshDesc, ObjectDesc, SceneDesc};
@@ -19,8 +19,27 @@ const MAX_TEAPOT_SUBDIVISIONS: u32 = 64;
 /// Most terrain patches per side.
 const MAX_TERRAIN_PATCHES: u32 = 64;
 
+/// Largest coordinate, scale or distance a scene may give: a float holds
+/// 3.4·10³⁸, and the view and model matrices multiply and add a few of
+/// these, which must stay finite.
+pub const MAX_COORDINATE: f32 = 1e30;
+
+/// Largest half size and height scale of a terrain: its shaders take
+/// lengths of patch edges, whose squares must stay finite.
+pub const MAX_TERRAIN_SIZE: f32 = 1e15;
+
 fn finite(values: &[f32]) -> bool {
     values.iter().all(|v| v.is_finite())
+}
+
+/// An error naming `at` and the first of `values` beyond `±limit`.
+fn within(values: &[f32], limit: f32, at: &str) -> Result<(), String> {
+    match values.iter().find(|v| v.abs() > limit) {
+        Some(v) => Err(format!(
+            "{at}: {v:e} is beyond ±{limit:e}, the largest value lueur draws"
+        )),
+        None => Ok(()),
+    }
 }
 
 /// Checks every part of `scene`; the first fault found is the error.
@@ -45,6 +64,7 @@ pub(super) fn check_scene(scene: &SceneDesc) -> Result<(), String> {
         if !t.half_size.is_finite() || !t.height_scale.is_finite() || t.half_size <= 0.0 {
             return Err("terrain: half_size must be > 0 and values finite".into());
         }
+        within(&[t.half_size, t.height_scale], MAX_TERRAIN_SIZE, "terrain")?;
         if !(1..=MAX_TERRAIN_PATCHES).contains(&t.patches) {
             return Err(format!(
                 "terrain: patches must be in [1, {MAX_TERRAIN_PATCHES}]"
@@ -63,6 +83,8 @@ pub(super) fn check_scene(scene: &SceneDesc) -> Result<(), String> {
     if !finite(&v) || !finite(&c.target) || c.near <= 0.0 || c.far <= c.near {
         return Err("camera: values must be finite, with 0 < near < far".into());
     }
+    within(&c.target, MAX_COORDINATE, "camera.target")?;
+    within(&[c.distance, c.far], MAX_COORDINATE, "camera")?;
     if !finite(&scene.light_model.ambient) {
         return Err("light_model: ambient must be finite".into());
     }
@@ -88,6 +110,11 @@ fn check_lights(lights: &[LightDesc]) -> Result<(), String> {
         if !finite(v.as_flattened()) || !l.orbit_rad_per_sec.is_finite() {
             return Err(format!("lights[{i}]: every value must be a finite number"));
         }
+        within(
+            &l.position,
+            MAX_COORDINATE,
+            &format!("lights[{i}].position"),
+        )?;
         if l.attenuation.iter().any(|&a| a < 0.0) {
             return Err(format!("lights[{i}]: attenuation coefficients must be ≥ 0"));
         }
@@ -141,6 +168,8 @@ fn check_object(scene: &SceneDesc, o: &ObjectDesc, at: &str) -> Result<(), Strin
     if !finite(v.as_flattened()) || o.spin_rad_per_sec.is_some_and(|s| !s.is_finite()) {
         return Err(format!("{at}: every value must be a finite number"));
     }
+    within(&o.position, MAX_COORDINATE, &format!("{at}.position"))?;
+    within(&o.scale.axes(), MAX_COORDINATE, &format!("{at}.scale"))?;
     if let Some(t) = &o.textures {
         if !t.slide_per_sec.is_finite() {
             return Err(format!("{at}.textures: slide_per_sec must be finite"));
@@ -160,6 +189,15 @@ fn check_grid(g: &GridDesc, at: &str) -> Result<(), String> {
     if !g.spacing.is_finite() || !finite(&g.center) || !finite(&g.scale.axes()) {
         return Err(format!("{at}: every value must be a finite number"));
     }
+    within(&g.center, MAX_COORDINATE, &format!("{at}.center"))?;
+    within(&g.scale.axes(), MAX_COORDINATE, &format!("{at}.scale"))?;
+    // The farthest cell is count × spacing from the centre.
+    let reach = g.count.iter().map(|&c| c as f32 * g.spacing.abs());
+    within(
+        &reach.collect::<Vec<_>>(),
+        MAX_COORDINATE,
+        &format!("{at}.spacing × count"),
+    )?;
     Ok(())
 }
 

@@ -111,6 +111,29 @@ pub struct LightDesc {
     pub orbit_rad_per_sec: f64,
 }
 
+impl LightDesc {
+    /// The course's three coloured lights, as point lights orbiting at the
+    /// TP's speed under SPACE.
+    pub fn tp_lights() -> Vec<LightDesc> {
+        scene::tp_lights()
+            .iter()
+            .map(|(l, _)| LightDesc {
+                position: l.position.truncate().to_array(),
+                ambient: l.ambient.truncate().to_array(),
+                diffuse: l.diffuse.truncate().to_array(),
+                specular: l.specular.truncate().to_array(),
+                attenuation: [
+                    l.constant_attenuation,
+                    l.linear_attenuation,
+                    l.quadratic_attenuation,
+                ],
+                spot: None,
+                orbit_rad_per_sec: scene::LIGHT_ORBIT_RAD_PER_SEC,
+            })
+            .collect()
+    }
+}
+
 /// White light at full strength.
 fn full_intensity() -> [f32; 3] {
     [1.0; 3]
@@ -264,8 +287,7 @@ impl Default for TexturesDesc {
 }
 
 /// A scale: one number for every axis, or three.
-#[derive(Clone, Copy, Debug, Deserialize, PartialEq)]
-#[serde(untagged)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ScaleDesc {
     /// The same on every axis.
     Uniform(f32),
@@ -276,6 +298,53 @@ pub enum ScaleDesc {
 impl Default for ScaleDesc {
     fn default() -> Self {
         ScaleDesc::Uniform(1.0)
+    }
+}
+
+/// Reads a number or a sequence of exactly three, and otherwise says
+/// which forms a scale takes.
+struct ScaleVisitor;
+
+impl<'de> serde::de::Visitor<'de> for ScaleVisitor {
+    type Value = ScaleDesc;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("a scale: one number for every axis (`scale: 2`) or three (`scale: (1, 2, 3)`)")
+    }
+
+    fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<ScaleDesc, E> {
+        Ok(ScaleDesc::Uniform(v as f32))
+    }
+
+    fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<ScaleDesc, E> {
+        Ok(ScaleDesc::Uniform(v as f32))
+    }
+
+    fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<ScaleDesc, E> {
+        Ok(ScaleDesc::Uniform(v as f32))
+    }
+
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<ScaleDesc, A::Error> {
+        let mut axes = [0.0f32; 3];
+        for (i, axis) in axes.iter_mut().enumerate() {
+            *axis = seq
+                .next_element()?
+                .ok_or_else(|| serde::de::Error::invalid_length(i, &self))?;
+        }
+        let mut extra = 0;
+        while seq.next_element::<serde::de::IgnoredAny>()?.is_some() {
+            extra += 1;
+        }
+        if extra > 0 {
+            return Err(serde::de::Error::invalid_length(3 + extra, &self));
+        }
+        Ok(ScaleDesc::Axes(axes))
+    }
+}
+
+impl<'de> Deserialize<'de> for ScaleDesc {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(ScaleVisitor)
     }
 }
 
@@ -434,7 +503,7 @@ impl ModesDesc {
 }
 
 /// A whole scene.
-#[derive(Clone, Debug, Default, Deserialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct SceneDesc {
     /// The camera.
@@ -443,7 +512,9 @@ pub struct SceneDesc {
     pub light_model: LightModelDesc,
     /// Modes at start.
     pub modes: ModesDesc,
-    /// Lights, at most [`crate::gpu::MAX_LIGHTS`].
+    /// Lights, at most [`crate::gpu::MAX_LIGHTS`]; the TP's three
+    /// ([`LightDesc::tp_lights`]) when the file leaves them out, none for
+    /// `lights: []`.
     pub lights: Vec<LightDesc>,
     /// Named materials.
     pub materials: BTreeMap<String, MaterialDesc>,
@@ -456,6 +527,23 @@ pub struct SceneDesc {
     /// A key whose mode the right half of the view shows, against the
     /// left half without it (e.g. `"d"` compares the spot styles).
     pub split: Option<String>,
+}
+
+impl Default for SceneDesc {
+    /// Nothing to see, under the TP's three lights.
+    fn default() -> Self {
+        Self {
+            camera: CameraDesc::default(),
+            light_model: LightModelDesc::default(),
+            modes: ModesDesc::default(),
+            lights: LightDesc::tp_lights(),
+            materials: BTreeMap::new(),
+            objects: Vec::new(),
+            grids: Vec::new(),
+            terrain: None,
+            split: None,
+        }
+    }
 }
 
 impl SceneDesc {

@@ -16,11 +16,15 @@ use std::fmt;
 mod check;
 mod desc;
 
-pub use check::{MAX_ENTITIES, MAX_SEGMENTS};
+pub use check::{MAX_COORDINATE, MAX_ENTITIES, MAX_SEGMENTS, MAX_TERRAIN_SIZE};
 pub use desc::{
     CameraDesc, CubeUvDesc, GridDesc, LightDesc, LightModelDesc, MaterialDesc, MeshDesc, ModesDesc,
     ObjectDesc, ScaleDesc, SceneDesc, SpotDesc, TerrainDesc, TexturesDesc,
 };
+
+/// Largest scene file read, in bytes: a hundred thousand objects written
+/// out one by one fit in it.
+pub const MAX_SCENE_FILE_BYTES: u64 = 64 << 20;
 
 /// Why a scene file was refused.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -139,6 +143,70 @@ mod tests {
                 .message
                 .contains("at most 8")
         );
+    }
+
+    #[test]
+    fn a_wrong_scale_says_which_forms_a_scale_takes() {
+        for (scale, want) in [
+            ("\"big\"", "one number for every axis (`scale: 2`) or three"),
+            ("(1, 2)", "three"),
+            ("(1, 2, 3, 4)", "three"),
+            ("Some(2)", "one number"),
+        ] {
+            let text = format!("(objects: [(mesh: Cube(), scale: {scale})])");
+            let e = parse_scene(&text, "s.ron").unwrap_err().to_string();
+            assert!(e.contains("scale") && e.contains(want), "{scale}: {e}");
+            assert!(!e.contains("ScaleDesc") && !e.contains("untagged"), "{e}");
+        }
+        for (scale, axes) in [
+            ("2", [2.0; 3]),
+            ("0.5", [0.5; 3]),
+            ("(1, -2, 3)", [1.0, -2.0, 3.0]),
+        ] {
+            let text = format!("(objects: [(mesh: Cube(), scale: {scale})])");
+            let s = parse_scene(&text, "s.ron").unwrap();
+            assert_eq!(s.objects[0].scale.axes(), axes, "{scale}");
+        }
+    }
+
+    #[test]
+    fn coordinates_a_float_cannot_transform_are_refused_with_the_limit() {
+        for (text, want) in [
+            (
+                "(lights: [(position: (0, 1e31, 0))])",
+                "lights[0].position: 1e31 is beyond ±1e30",
+            ),
+            (
+                "(objects: [(mesh: Cube(), position: (-2e30, 0, 0))])",
+                "objects[0].position: -2e30",
+            ),
+            (
+                "(objects: [(mesh: Cube(), scale: 5e30)])",
+                "objects[0].scale: 5e30",
+            ),
+            (
+                "(grids: [(meshes: [Cube()], count: (10, 1, 1), spacing: 1e30)])",
+                "grids[0].spacing × count",
+            ),
+            (
+                "(terrain: Some((heightmap: \"h.png\", half_size: 1e16)))",
+                "terrain: 1e16 is beyond ±1e15",
+            ),
+            ("(camera: (distance: 1e31, far: 2e31))", "camera: 1e31"),
+        ] {
+            let e = parse_scene(text, "s.ron").unwrap_err().to_string();
+            assert!(e.contains(want), "{text}: {e}");
+        }
+        parse_scene("(lights: [(position: (0, 1e30, 0))])", "s.ron").unwrap();
+    }
+
+    #[test]
+    fn left_out_lights_are_the_tp_s_and_an_empty_list_is_none() {
+        let s = parse_scene("(objects: [(mesh: Cube())])", "s.ron").unwrap();
+        assert_eq!(s.lights, LightDesc::tp_lights());
+        assert_eq!(s.lights.len(), crate::gpu::TP_LIGHTS);
+        let s = parse_scene("(lights: [], objects: [(mesh: Cube())])", "s.ron").unwrap();
+        assert!(s.lights.is_empty());
     }
 
     #[test]

@@ -1,7 +1,8 @@
 //! The lit meshes' pass: for each draw, the texture units it samples
-//! (bound only when they change), then one program per pass — one pass,
-//! or a depth pass and a shading pass for a mesh whose dark texels are
-//! discarded (see [`MeshPass`]).
+//! (bound only when they change), the front faces' winding (clockwise for
+//! a mirrored transform), then one program per pass — one pass, or a depth
+//! pass and a shading pass for a mesh whose dark texels are discarded (see
+//! [`MeshPass`]).
 
 use glow::HasContext;
 use lueur_core::extract::FrameData;
@@ -33,6 +34,9 @@ impl Renderer {
         let gl = &self.gl;
         let store = &self.store;
         let mut current: Option<ProgramKey> = None;
+        // A mirrored draw's triangles wind the other way on screen; its
+        // front faces must stay front faces for two-sided lighting.
+        let mut clockwise = false;
         for d in &frame.draws {
             let Some(mesh) = store.mesh(d.mesh) else {
                 continue;
@@ -71,6 +75,10 @@ impl Renderer {
                 self.blocks.bind_slot(d.slot, layout);
                 // SAFETY: uniforms of the program in use and plain state.
                 unsafe {
+                    if d.mirrored != clockwise {
+                        clockwise = d.mirrored;
+                        gl.front_face(if clockwise { glow::CW } else { glow::CCW });
+                    }
                     gl.uniform_matrix_4_f32_slice(
                         p.matr_model.as_ref(),
                         false,
@@ -101,6 +109,10 @@ impl Renderer {
                     }
                 }
             }
+        }
+        if clockwise {
+            // SAFETY: plain state, back to GL's default for the next passes.
+            unsafe { gl.front_face(glow::CCW) };
         }
         counts
     }

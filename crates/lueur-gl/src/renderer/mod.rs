@@ -260,6 +260,7 @@ fn begin_frame(gl: &glow::Context, frame: &FrameData, target: Target<'_>, w: u32
         gl.enable(glow::DEPTH_TEST);
         gl.depth_func(glow::LESS);
         gl.disable(glow::CULL_FACE);
+        gl.front_face(glow::CCW);
         gl.disable(glow::BLEND);
         // A panel drawn over the last frame may have left this changed.
         gl.depth_mask(true);

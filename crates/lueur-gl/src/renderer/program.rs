@@ -12,7 +12,7 @@ use std::collections::hash_map::Entry;
 use std::sync::Arc;
 
 use lueur_core::extract::FrameData;
-use lueur_core::gpu::GpuVarsUnif;
+use lueur_core::gpu::{GpuVarsUnif, declared_lights};
 use lueur_core::render_config::ShaderMode;
 
 use super::Renderer;
@@ -167,7 +167,7 @@ impl ProgramKey {
     /// The program of one pass of a lit mesh drawn with `vars`.
     pub(crate) fn mesh(frame: &FrameData, vars: &GpuVarsUnif, aov: bool, pass: MeshPass) -> Self {
         ProgramKey::Main {
-            lights: frame.light_count.max(1),
+            lights: declared_lights(frame.light_count),
             // The depth pass writes no colour, so no AOV either.
             aov: aov && pass != MeshPass::Depth,
             features: features_for(frame, vars),
@@ -184,7 +184,7 @@ impl ProgramKey {
     /// The spec's uniform-driven lit program for `lights` lights.
     pub(crate) fn uniform_main(lights: usize, feedback: bool) -> Self {
         ProgramKey::Main {
-            lights: lights.max(1),
+            lights: declared_lights(lights),
             aov: false,
             features: None,
             feedback,
@@ -195,7 +195,7 @@ impl ProgramKey {
     /// The terrain's program for this frame.
     pub(crate) fn terrain(frame: &FrameData, vars: &GpuVarsUnif, feedback: bool) -> Self {
         ProgramKey::Terrain {
-            lights: frame.light_count.max(1),
+            lights: declared_lights(frame.light_count),
             features: features_for(frame, vars),
             feedback,
             wireframe: frame.wireframe,
@@ -217,7 +217,10 @@ impl ProgramKey {
     fn spec(&self) -> ProgramSpec {
         let stage = |kind, file| Stage { kind, file };
         let common = |lights: usize, features: Option<Features>| {
-            let mut defines = vec![("NB_LUMIERES".to_string(), lights.max(1).to_string())];
+            let mut defines = vec![(
+                "NB_LUMIERES".to_string(),
+                declared_lights(lights).to_string(),
+            )];
             defines.extend(features.iter().flat_map(Features::defines));
             defines
         };
