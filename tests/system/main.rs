@@ -7,6 +7,7 @@
 mod bump_spots;
 mod docs;
 mod extremes;
+mod hostile;
 mod illumination;
 mod layout;
 mod reload;
