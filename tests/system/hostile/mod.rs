@@ -32,9 +32,15 @@ pub fn viewer_binary() -> PathBuf {
         .parent()
         .and_then(|deps| deps.parent())
         .expect("target/<profile>/deps");
-    profile_dir
+    let bin = profile_dir
         .join("examples")
-        .join(format!("viewer{}", std::env::consts::EXE_SUFFIX))
+        .join(format!("viewer{}", std::env::consts::EXE_SUFFIX));
+    assert!(
+        bin.exists(),
+        "{} is missing: run the tests with `cargo test`, which builds the examples",
+        bin.display()
+    );
+    bin
 }
 
 /// What one run of the viewer gave.
