@@ -470,10 +470,22 @@ mod tests {
             for _ in 0..2000 {
                 let pos = Vec3::new(next() * 6.0, next() * 6.0, -30.0 + next() * 6.0);
                 let n = normalize_or(Vec3::new(next(), next(), next()), Vec3::Z);
+                // lueur fades the specular term in over the last
+                // GRAZING_FADE of N·L; the course's rule, which students
+                // write and the grader expects, cuts it at N·L = 0.
+                let grazing = ours.lights.iter().any(|l| {
+                    let n_dot_l = n.dot(normalize_or(l.camera - pos, Vec3::ZERO));
+                    n_dot_l > 0.0 && n_dot_l < lueur_shading::GRAZING_FADE
+                });
+                if grazing {
+                    continue;
+                }
                 let (lit, shine) = ours.shade(&Variant::default(), pos, n);
                 let expected = theirs.shade_unclamped(pos, n);
+                // Float rounding, relative to the unclamped sum (up to ~6).
+                let tolerance = 1e-5 * expected.abs().max_element().max(1.0);
                 assert!(
-                    (lit + shine - expected).abs().max_element() < 1e-5,
+                    (lit + shine - expected).abs().max_element() < tolerance,
                     "{pos} {n}: {} vs {expected}",
                     lit + shine
                 );

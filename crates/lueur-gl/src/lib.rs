@@ -24,5 +24,5 @@ pub use context::{
 pub use probe::{Faces, Probe, ProbePixel};
 pub use renderer::course::{CourseProgram, CourseReport, CourseShaders};
 pub use renderer::{BlockSizes, Features, Limits, Renderer, TerrainVertex, shader_mode_for_driver};
-pub use shader::{Bindings, GLSL_VERSION, ShaderError, ShaderLibrary};
+pub use shader::{Bindings, GLSL_VERSION, MAX_SHADER_FILE_BYTES, ShaderError, ShaderLibrary};
 pub use target::{Aov, ColorFormat, Offscreen, OffscreenSpec, Target, read_default_rgba8};

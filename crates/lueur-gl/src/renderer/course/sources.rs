@@ -14,7 +14,9 @@ use std::sync::Arc;
 use glow::HasContext;
 
 use crate::mesh::location;
-use crate::shader::{Assembled, ShaderError};
+use lueur_mesh::file::{FileProblem, read_text};
+
+use crate::shader::{Assembled, MAX_SHADER_FILE_BYTES, ShaderError};
 
 /// The files of a course shader folder, in the order the course lists them.
 pub const COURSE_FILES: [&str; 8] = [
@@ -143,13 +145,15 @@ impl CourseShaders {
         let mut files = HashMap::new();
         for name in COURSE_FILES {
             let path = self.dir.join(name);
-            let text = match std::fs::read_to_string(&path) {
+            // Bounded like lueur's own shader files: a device, a FIFO or
+            // a huge file is refused by name, never read.
+            let text = match read_text(&path, MAX_SHADER_FILE_BYTES) {
                 Ok(text) => text,
-                Err(e) if e.kind() == std::io::ErrorKind::NotFound => String::new(),
+                Err(e) if matches!(e.problem, FileProblem::NotFound) => String::new(),
                 Err(e) => {
                     return Err(ShaderError::Io {
                         path: path.display().to_string(),
-                        reason: e.to_string(),
+                        reason: e.problem.to_string(),
                     });
                 }
             };
