@@ -85,6 +85,7 @@ fn obj_scene(path: &std::path::Path) -> SceneDesc {
     SceneDesc {
         lights,
         objects: vec![ObjectDesc {
+            name: None,
             mesh: MeshDesc::Obj {
                 path: path.display().to_string(),
                 fit: Some(OBJ_FIT_RADIUS),

@@ -5,6 +5,7 @@
 use std::sync::Arc;
 
 use egui::{Color32, ComboBox, RichText, Slider};
+use lueur_core::camera_control::CAMERA_KEYS;
 use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE, key_of};
 use lueur_core::settings::{
     BumpMode, ColorTexture, Illumination, ModelKind, NormalTexture, Projection, Specular,
@@ -368,6 +369,12 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
                 Command::ToggleProjection,
                 events,
             );
+            let c = &app.res.camera;
+            ui.label(format!(
+                "camera θ {:.0}° φ {:.0}° d {:.1} → ({:.1}, {:.1}, {:.1})",
+                c.theta_deg, c.phi_deg, c.distance, c.target.x, c.target.y, c.target.z
+            ));
+            ui.weak("arrows, + −, Shift+drag, Ctrl+wheel");
             ui.horizontal(|ui| {
                 toggle(
                     ui,
@@ -445,6 +452,11 @@ fn help(ctx: &egui::Context, events: &mut Vec<InputEvent>) {
                             };
                             ui.monospace(key);
                             ui.label(b.description);
+                            ui.end_row();
+                        }
+                        for k in CAMERA_KEYS {
+                            ui.monospace(k.key);
+                            ui.label(k.description);
                             ui.end_row();
                         }
                         for m in MOUSE_TABLE {

@@ -305,12 +305,13 @@ pub fn load_scene(
         theta_deg: c.theta_deg,
         phi_deg: c.phi_deg,
         distance: c.distance,
-        target: Vec3::from(c.target),
+        target: Vec3::from(desc.camera_target()),
         fovy_deg: c.fovy_deg,
         near: c.near,
         far: c.far,
         ..Camera::default()
     };
+    res.camera_home = res.camera;
     res.light_model.ambient = rgb(desc.light_model.ambient);
     res.light_model.two_side = desc.light_model.two_side;
     desc.modes.apply(&mut res.settings);

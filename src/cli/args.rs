@@ -7,6 +7,7 @@ use anyhow::bail;
 use clap::builder::PossibleValuesParser;
 use clap::{Parser, ValueEnum};
 use lueur_core::ShaderMode;
+use lueur_core::camera_control::CAMERA_KEYS;
 use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE};
 use lueur_core::systems::is_mode_command;
 
@@ -28,8 +29,11 @@ pub struct Cli {
     pub size: (u32, u32),
     /// Keys and mouse actions applied at start, as if typed: Appendix A
     /// names separated by spaces (`space`, `slash`), `lmb:DX,DY`,
-    /// `mmb:DX,DY`, `rmb:DX,DY` (optionally `@X,Y`), `wheel:N`, and
-    /// `wait:SECS` to let time pass (in `--dt` steps) between two keys.
+    /// `mmb:DX,DY`, `rmb:DX,DY` (optionally `@X,Y`), `wheel:N`, the camera's
+    /// `shift+lmb:DX,DY`, `shift+rmb:DX,DY`, `ctrl+wheel:N`, camera keys
+    /// (`left`, `shift+up`, `plus`…: held one step, or `KEY:SECS` held
+    /// SECS seconds while time passes), and `wait:SECS` to let time pass
+    /// (in `--dt` steps) between two keys.
     #[arg(long, default_value = "")]
     pub keys: String,
     /// Frames to step: headless, before the picture is written (default
@@ -140,10 +144,15 @@ pub fn key_table_markdown() -> String {
             b.spec.unwrap_or("(lueur)")
         ));
     }
+    for k in CAMERA_KEYS {
+        s.push_str(&format!("| `{}` | {} | (lueur) |\n", k.key, k.description));
+    }
     for m in MOUSE_TABLE {
         s.push_str(&format!(
             "| `{}` | {} | {} |\n",
-            m.syntax, m.description, m.spec
+            m.syntax,
+            m.description,
+            m.spec.unwrap_or("(lueur)")
         ));
     }
     s
@@ -198,6 +207,12 @@ mod tests {
         let t = key_table_markdown();
         for b in KEY_TABLE {
             assert!(t.contains(b.description), "{}", b.key);
+        }
+        for k in CAMERA_KEYS {
+            assert!(t.contains(&format!("| `{}` | {} |", k.key, k.description)));
+        }
+        for m in MOUSE_TABLE {
+            assert!(t.contains(m.syntax) && t.contains(m.description));
         }
         assert!(t.contains("`/`") && t.contains("SPACE"));
     }

@@ -250,6 +250,58 @@ fn scene_errors_name_the_file_line_and_column() {
     let _ = std::fs::remove_dir_all(dir);
 }
 
+#[test]
+fn a_scene_names_the_object_its_camera_looks_at_and_zero_goes_back_to_it() {
+    let dir = temp_dir("camera-target");
+    let scene = dir.join("target.ron");
+    std::fs::write(
+        &scene,
+        "(camera: (target: \"pot\", distance: 12), lights: [(position: (0, 10, 20))], objects: [(mesh: Cube()), (name: Some(\"pot\"), mesh: Teapot(subdivisions: 4), position: (4, 1, -2))])",
+    )
+    .unwrap();
+    let out = dir.join("x.png");
+    let state = |keys: &str| {
+        crate::viewer_cli::state_of(&run_viewer(&[
+            "--headless",
+            "--size",
+            "160x120",
+            "--scene",
+            scene.to_str().unwrap(),
+            "--keys",
+            keys,
+            "--out",
+            out.to_str().unwrap(),
+            "--print-state",
+        ]))
+    };
+    let start = state("");
+    assert_eq!(
+        start["camera"]["target"],
+        serde_json::json!([4.0, 1.0, -2.0])
+    );
+    assert_eq!(start["camera"]["distance"], serde_json::json!(12.0));
+    // Panned, turned and zoomed, `0` brings back the scene's camera, not the TP's.
+    let back = state("shift+rmb:30,10 left:1 minus:1 0");
+    assert_eq!(back["camera"], start["camera"]);
+
+    std::fs::write(
+        &scene,
+        "(camera: (target: \"cup\"), objects: [(name: Some(\"pot\"), mesh: Cube())])",
+    )
+    .unwrap();
+    let out = run_scene(&scene, &dir);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{err}");
+    assert!(
+        err.contains("target.ron")
+            && err.contains("camera.target")
+            && err.contains("`cup`")
+            && err.contains("pot"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(dir);
+}
+
 fn write_obj(dir: &Path, name: &str, text: &str) -> PathBuf {
     let p = dir.join(name);
     std::fs::write(&p, text).unwrap();

@@ -303,3 +303,73 @@ fn every_appendix_a_key_changes_the_state_it_should_and_is_in_the_help() {
         assert!(help.contains(b.description), "--help-keys misses {}", b.key);
     }
 }
+
+/// Runs the viewer headless at 160×120 with `keys` and `--dt dt`, and
+/// returns its state.
+fn state_with_dt(keys: &str, dt: &str) -> serde_json::Value {
+    let png = temp_png(&format!("dt{}-{dt}", keys.len()));
+    let out = run_viewer(&[
+        "--headless",
+        "--size",
+        "160x120",
+        "--keys",
+        keys,
+        "--dt",
+        dt,
+        "--out",
+        png.to_str().unwrap(),
+        "--print-state",
+    ]);
+    let _ = std::fs::remove_file(png);
+    state_of(&out)
+}
+
+#[test]
+fn the_camera_controls_move_the_camera_per_second_and_zero_restores_it() {
+    let number = |s: &serde_json::Value, p: &str| at(s, p).as_f64().unwrap();
+    let base = state_after("");
+    assert_eq!(number(&base, "/camera/theta_deg"), 30.0);
+    assert_eq!(number(&base, "/camera/distance"), 30.0);
+    // Held keys move per second, whatever the step.
+    for dt in ["0.1", "0.004"] {
+        let s = state_with_dt("left:0.5 plus:1 shift+up:0.5", dt);
+        assert!(
+            (number(&s, "/camera/theta_deg") - 345.0).abs() < 1e-3,
+            "--dt {dt}: {s}"
+        );
+        assert!((number(&s, "/camera/distance") - 15.0).abs() < 1e-3);
+        assert!(number(&s, "/camera/target/1") > 1.0, "panned up: {s}");
+    }
+    // A key word is held for one step.
+    let tap = state_with_dt("right", "0.1");
+    assert!((number(&tap, "/camera/theta_deg") - 39.0).abs() < 1e-3);
+    // Drags with Shift orbit and pan, Ctrl + wheel zooms: the model and
+    // the lights stay as they were.
+    let dragged = state_after("shift+lmb:60,0 shift+rmb:0,30 ctrl+wheel:1");
+    assert!((number(&dragged, "/camera/theta_deg") - 300.0).abs() < 1e-3);
+    assert!((number(&dragged, "/camera/distance") - 30.0 / 1.1).abs() < 1e-3);
+    assert_ne!(at(&dragged, "/camera/target"), at(&base, "/camera/target"));
+    assert_ne!(at(&dragged, "/camera_eye"), at(&base, "/camera_eye"));
+    for path in [
+        "/model/model_matrix",
+        "/lights/0/position_world",
+        "/lights/0/spot_angle_deg",
+    ] {
+        assert_eq!(at(&dragged, path), at(&base, path), "{path}");
+    }
+    // `0` restores the camera.
+    let back = state_after("shift+lmb:60,0 shift+rmb:0,30 minus:3 0");
+    assert_eq!(at(&back, "/camera"), at(&base, "/camera"));
+    assert_eq!(at(&back, "/view_matrix"), at(&base, "/view_matrix"));
+    // Zoom stops short of the target and of the far plane.
+    let near = state_with_dt("plus:30", "0.5");
+    let far = state_with_dt("minus:30", "0.5");
+    assert!(
+        (number(&near, "/camera/distance") - 0.2).abs() < 1e-4,
+        "{near}"
+    );
+    assert!(
+        (number(&far, "/camera/distance") - 48.0).abs() < 1e-3,
+        "{far}"
+    );
+}

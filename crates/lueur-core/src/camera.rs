@@ -46,8 +46,19 @@ impl Default for Camera {
     }
 }
 
-/// Elevation limit that keeps the view's up vector well defined.
-const MAX_PHI_DEG: f32 = 89.0;
+/// Elevation limit that keeps the view's up vector well defined: the
+/// camera stops short of the poles instead of flipping over them.
+pub const MAX_PHI_DEG: f32 = 89.0;
+
+/// The closest the camera controls bring the eye to the target, in near
+/// distances: the target stays in front of the near plane, so zooming in
+/// never passes through it.
+const MIN_DISTANCE_IN_NEARS: f32 = 2.0;
+
+/// The farthest the camera controls take the eye, as a fraction of the
+/// far distance: the target stays inside the frustum with a fifth of the
+/// depth range behind it for what surrounds it.
+const MAX_DISTANCE_OF_FAR: f32 = 0.8;
 
 impl Camera {
     /// The eye position in world space.
@@ -79,6 +90,36 @@ impl Camera {
                 let h = self.ortho_half_height;
                 opengl::orthographic(-h * aspect, h * aspect, -h, h, self.near, self.far)
             }
+        }
+    }
+
+    /// Camera right and up axes in world space.
+    pub fn axes(&self) -> (Vec3, Vec3) {
+        let inv = self.view().inverse();
+        (inv.x_axis.truncate(), inv.y_axis.truncate())
+    }
+
+    /// The nearest distance to the target the camera controls allow.
+    pub fn min_distance(&self) -> f32 {
+        MIN_DISTANCE_IN_NEARS * self.near
+    }
+
+    /// The farthest distance from the target the camera controls allow
+    /// (never below [`Self::min_distance`]).
+    pub fn max_distance(&self) -> f32 {
+        (MAX_DISTANCE_OF_FAR * self.far).max(self.min_distance())
+    }
+
+    /// World units a pixel spans at `depth` in front of the eye, in a
+    /// viewport `height_px` pixels high: what a drag along the screen
+    /// moves a point at that depth by, so the point follows the cursor.
+    pub fn units_per_pixel(&self, projection: Projection, depth: f32, height_px: u32) -> f32 {
+        let h = height_px.max(1) as f32;
+        match projection {
+            Projection::Perspective => {
+                2.0 * depth.max(self.near) * (self.fovy_deg.to_radians() * 0.5).tan() / h
+            }
+            Projection::Orthographic => 2.0 * self.ortho_half_height / h,
         }
     }
 
@@ -129,5 +170,20 @@ mod tests {
         assert_eq!(c.phi_deg, MAX_PHI_DEG);
         assert_eq!(c.distance, c.far);
         assert_eq!(c.theta_deg, 330.0);
+    }
+
+    #[test]
+    fn the_controls_range_keeps_the_target_between_the_planes() {
+        let c = Camera::default();
+        assert!(c.min_distance() > c.near && c.max_distance() < c.far);
+        assert!(c.min_distance() < c.distance && c.distance < c.max_distance());
+        let (right, up) = c.axes();
+        assert!(right.dot(up).abs() < 1e-5 && right.y.abs() < 1e-5);
+        // A pixel at the target spans the visible height over the pixel count.
+        let visible = 2.0 * 30.0 * (17.5f32).to_radians().tan();
+        let u = c.units_per_pixel(Projection::Perspective, 30.0, 600);
+        assert!((u - visible / 600.0).abs() < 1e-6);
+        let o = c.units_per_pixel(Projection::Orthographic, 30.0, 600);
+        assert!((o - 16.0 / 600.0).abs() < 1e-6);
     }
 }

@@ -1,10 +1,13 @@
 //! The commands of Appendix A and the single table that binds them to
 //! keys. The window's key map, the headless `--keys` parser, the in-app
-//! help and the README's key table all read [`KEY_TABLE`], so they cannot
-//! drift apart.
+//! help and the README's key table all read [`KEY_TABLE`] (and the camera
+//! keys of [`crate::camera_control::CAMERA_KEYS`]), so they cannot drift
+//! apart; [`drag_input`] and [`wheel_input`] say once what a modifier
+//! does to the mouse, for the window and for `--keys` alike.
 
 use std::fmt;
 
+use crate::camera_control::{CameraInput, camera_motion};
 use crate::settings::{ColorTexture, ModelKind, NormalTexture, TextureFilter};
 
 /// Something the user asks for. Mouse input is an [`InputEvent`].
@@ -118,6 +121,49 @@ pub enum InputEvent {
     /// A value set directly (the panel's sliders and lists), within the
     /// same bounds as the keys.
     Set(SetValue),
+    /// The camera controls (held keys, modifier drags, Ctrl + wheel).
+    Camera(CameraInput),
+}
+
+/// Modifier keys held during a mouse action.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Modifiers {
+    /// Shift: drags move the camera.
+    pub shift: bool,
+    /// Control: the wheel zooms.
+    pub ctrl: bool,
+}
+
+/// What a drag with `button` held does under `modifiers`: Shift + left
+/// orbits the camera and Shift + right pans it; every other drag is the
+/// TP's (Appendix A).
+pub fn drag_input(
+    button: MouseButton,
+    modifiers: Modifiers,
+    dx: f32,
+    dy: f32,
+    from: Option<(f32, f32)>,
+) -> InputEvent {
+    match (modifiers.shift, button) {
+        (true, MouseButton::Left) => InputEvent::Camera(CameraInput::Orbit { dx, dy }),
+        (true, MouseButton::Right) => InputEvent::Camera(CameraInput::Pan { dx, dy }),
+        _ => InputEvent::Drag {
+            button,
+            dx,
+            dy,
+            from,
+        },
+    }
+}
+
+/// What `notches` of the wheel do under `modifiers`: Ctrl + wheel zooms
+/// the camera; the plain wheel sizes the spots (Appendix A).
+pub fn wheel_input(modifiers: Modifiers, notches: f32) -> InputEvent {
+    if modifiers.ctrl {
+        InputEvent::Camera(CameraInput::Zoom(notches))
+    } else {
+        InputEvent::Wheel(notches)
+    }
 }
 
 /// A value the panel sets.
@@ -392,31 +438,46 @@ pub struct MouseBinding {
     pub syntax: &'static str,
     /// What it does.
     pub description: &'static str,
-    /// The spec's own words.
-    pub spec: &'static str,
+    /// The spec's own words, or `None` for actions beyond it.
+    pub spec: Option<&'static str>,
 }
 
-/// The mouse actions of Appendix A.
+/// The mouse actions of Appendix A, then the camera's (with a modifier).
 pub const MOUSE_TABLE: &[MouseBinding] = &[
     MouseBinding {
         syntax: "lmb:DX,DY",
         description: "Left drag: turn the object",
-        spec: "Tourner l'objet",
+        spec: Some("Tourner l'objet"),
     },
     MouseBinding {
         syntax: "mmb:DX,DY",
         description: "Middle drag: turn the spot of the light nearest the cursor",
-        spec: "Modifier l'orientation du spot",
+        spec: Some("Modifier l'orientation du spot"),
     },
     MouseBinding {
         syntax: "rmb:DX,DY",
         description: "Right drag: move the light nearest the cursor",
-        spec: "Déplacer la lumière",
+        spec: Some("Déplacer la lumière"),
     },
     MouseBinding {
         syntax: "wheel:N",
         description: "Wheel: spot size (opening angle ±1° per notch)",
-        spec: "Changer la taille du spot",
+        spec: Some("Changer la taille du spot"),
+    },
+    MouseBinding {
+        syntax: "shift+lmb:DX,DY",
+        description: "Shift + left drag: orbit the camera around its target (the window's height is half a turn)",
+        spec: None,
+    },
+    MouseBinding {
+        syntax: "shift+rmb:DX,DY",
+        description: "Shift + right drag: pan the camera (the scene follows the cursor)",
+        spec: None,
+    },
+    MouseBinding {
+        syntax: "ctrl+wheel:N",
+        description: "Ctrl + wheel: zoom the camera (distance ÷ 1.1 per notch away)",
+        spec: None,
     },
 ];
 
@@ -457,9 +518,27 @@ fn parse_pair(text: &str) -> Option<(f32, f32)> {
     (a.is_finite() && b.is_finite()).then_some((a, b))
 }
 
+/// Splits `shift+` and `ctrl+` off the front of a word.
+fn strip_modifiers(mut word: &str) -> (Modifiers, &str) {
+    let mut m = Modifiers::default();
+    loop {
+        if let Some(rest) = word.strip_prefix("shift+") {
+            m.shift = true;
+            word = rest;
+        } else if let Some(rest) = word.strip_prefix("ctrl+") {
+            m.ctrl = true;
+            word = rest;
+        } else {
+            return (m, word);
+        }
+    }
+}
+
 /// Parses one word of a `--keys` sequence: a key name from [`KEY_TABLE`],
-/// `lmb:DX,DY`, `mmb:DX,DY`, `rmb:DX,DY` (each optionally followed by
-/// `@X,Y`, the start in pixels) or `wheel:N`.
+/// a camera key (held for one step), `lmb:DX,DY`, `mmb:DX,DY`,
+/// `rmb:DX,DY` (each optionally followed by `@X,Y`, the start in pixels)
+/// or `wheel:N`, the mouse words optionally after `shift+` or `ctrl+`
+/// (see [`drag_input`], [`wheel_input`]).
 pub fn parse_input_word(word: &str) -> Result<InputEvent, KeyParseError> {
     let err = |reason: &str| KeyParseError {
         word: word.to_string(),
@@ -469,12 +548,16 @@ pub fn parse_input_word(word: &str) -> Result<InputEvent, KeyParseError> {
     if let Some(b) = binding(&lower) {
         return Ok(InputEvent::Command(b.command));
     }
+    if let Some(motion) = camera_motion(&lower) {
+        return Ok(InputEvent::Camera(CameraInput::Tap(motion)));
+    }
     if lower == "/" {
         return Ok(InputEvent::Command(Command::ToggleProjection));
     }
     if lower == "esc" {
         return Ok(InputEvent::Command(Command::Quit));
     }
+    let (modifiers, lower) = strip_modifiers(&lower);
     let Some((head, rest)) = lower.split_once(':') else {
         return Err(err(
             "unknown key (see `--help-keys`; write `space` and `slash` in full)",
@@ -486,7 +569,7 @@ pub fn parse_input_word(word: &str) -> Result<InputEvent, KeyParseError> {
         "rmb" => MouseButton::Right,
         "wheel" => {
             return match rest.trim().parse::<f32>() {
-                Ok(n) if n.is_finite() => Ok(InputEvent::Wheel(n)),
+                Ok(n) if n.is_finite() => Ok(wheel_input(modifiers, n)),
                 _ => Err(err("expected `wheel:N` with a number N")),
             };
         }
@@ -501,12 +584,7 @@ pub fn parse_input_word(word: &str) -> Result<InputEvent, KeyParseError> {
         Some(f) => Some(parse_pair(f).ok_or_else(|| err("expected `@X,Y` in pixels"))?),
         None => None,
     };
-    Ok(InputEvent::Drag {
-        button,
-        dx,
-        dy,
-        from,
-    })
+    Ok(drag_input(button, modifiers, dx, dy, from))
 }
 
 /// Parses a whole space-separated `--keys` sequence.
@@ -564,6 +642,40 @@ mod tests {
             }
         );
         assert_eq!(seq[7], InputEvent::Wheel(-2.0));
+    }
+
+    #[test]
+    fn modifiers_turn_the_mouse_words_into_camera_input_and_camera_keys_tap() {
+        use crate::camera_control::CameraMotion;
+        let seq = parse_input_sequence(
+            "shift+lmb:10,-5 SHIFT+rmb:1,2@3,4 ctrl+wheel:2 shift+mmb:1,1 ctrl+lmb:1,0 left shift+up pageup",
+        )
+        .unwrap();
+        let camera = |c| InputEvent::Camera(c);
+        assert_eq!(seq[0], camera(CameraInput::Orbit { dx: 10.0, dy: -5.0 }));
+        assert_eq!(seq[1], camera(CameraInput::Pan { dx: 1.0, dy: 2.0 }));
+        assert_eq!(seq[2], camera(CameraInput::Zoom(2.0)));
+        // Middle drags and Ctrl drags stay the TP's.
+        assert!(matches!(
+            seq[3],
+            InputEvent::Drag {
+                button: MouseButton::Middle,
+                ..
+            }
+        ));
+        assert!(matches!(
+            seq[4],
+            InputEvent::Drag {
+                button: MouseButton::Left,
+                ..
+            }
+        ));
+        assert_eq!(seq[5], camera(CameraInput::Tap(CameraMotion::OrbitLeft)));
+        assert_eq!(seq[6], camera(CameraInput::Tap(CameraMotion::PanUp)));
+        assert_eq!(seq[7], camera(CameraInput::Tap(CameraMotion::ZoomIn)));
+        for bad in ["shift+m", "ctrl+left", "shift+wheel:x"] {
+            assert_eq!(parse_input_word(bad).unwrap_err().word, bad);
+        }
     }
 
     #[test]

@@ -12,6 +12,7 @@
 #![forbid(unsafe_code)]
 
 pub mod camera;
+pub mod camera_control;
 pub mod commands;
 pub mod components;
 pub mod extract;
@@ -25,7 +26,8 @@ pub mod systems;
 pub mod time;
 
 pub use camera::Camera;
-pub use commands::{Command, InputEvent, KEY_TABLE, KeyBinding, MouseButton, SetValue};
+pub use camera_control::{CameraInput, CameraMotion};
+pub use commands::{Command, InputEvent, KEY_TABLE, KeyBinding, Modifiers, MouseButton, SetValue};
 pub use components::*;
 pub use extract::{DrawItem, FrameData, LineVertex, TerrainDraw};
 pub use gpu::{GpuLightModel, GpuLightSource, GpuMaterial, GpuVarsUnif, MAX_LIGHTS};

@@ -53,6 +53,8 @@ pub struct StateReport {
     pub settings: crate::settings::Settings,
     /// Viewport in pixels.
     pub viewport: [u32; 2],
+    /// The camera: its angles, distance, target and planes.
+    pub camera: crate::camera::Camera,
     /// Eye position.
     pub camera_eye: [f32; 3],
     /// Target position.
@@ -123,6 +125,7 @@ pub fn report(world: &World, res: &Resources, viewport: UVec2) -> StateReport {
     StateReport {
         settings: res.settings.clone(),
         viewport: viewport.to_array(),
+        camera: res.camera,
         camera_eye: res.camera.eye().to_array(),
         camera_target: res.camera.target.to_array(),
         view_matrix: mat(view),

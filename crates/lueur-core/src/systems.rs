@@ -10,6 +10,7 @@ use glam::{DQuat, Mat4, Quat, UVec2, Vec2, Vec3};
 use hecs::World;
 
 use crate::camera::Camera;
+use crate::camera_control::{HeldKeys, apply_camera_input, drive_camera};
 use crate::commands::{Command, InputEvent, KEY_TABLE, MouseButton, SetValue, binding};
 use crate::components::{
     Light, LightRig, Material, Selected, Spin, Spot, Terrain, TextureSet, Transform,
@@ -29,6 +30,8 @@ pub struct Input {
     pub events: Vec<InputEvent>,
     /// The viewport the mouse coordinates refer to, in pixels.
     pub viewport: UVec2,
+    /// The camera keys down now (they move the camera every step).
+    pub held: HeldKeys,
 }
 
 /// The resources hecs does not hold, passed to the systems explicitly.
@@ -38,6 +41,8 @@ pub struct Resources {
     pub settings: Settings,
     /// The camera.
     pub camera: Camera,
+    /// The camera `0` restores: the scene's (the course's for the TP).
+    pub camera_home: Camera,
     /// Frame time.
     pub time: Time,
     /// Pending input.
@@ -82,34 +87,47 @@ impl std::ops::BitOrAssign for Requests {
 
 /// One frame of simulation, `delta_secs` long, in the fixed order:
 /// commands, the TP scene's systems (when the scene is the TP's), spins,
-/// lights, textures, camera. Returns what the input asked of the
-/// application.
+/// lights, textures, the camera keys, camera. Returns what the input
+/// asked of the application.
 pub fn update(world: &mut World, res: &mut Resources, delta_secs: f64) -> Requests {
     res.time.advance(delta_secs);
-    let requests = apply_commands(world, &mut res.settings, &mut res.camera, &mut res.input);
+    let requests = apply_commands(world, res);
     if let Some(catalog) = &res.catalog {
         update_tp_scene(world, &res.settings, catalog);
     }
     spin_objects(world, &res.settings, &res.time);
     animate_lights(world, &res.settings, &res.time);
     slide_textures(world, &res.settings, &res.time);
+    drive_camera(
+        &mut res.camera,
+        &mut res.input.held,
+        res.settings.projection,
+        res.time.delta_secs,
+    );
     update_camera(&mut res.camera);
     requests
 }
 
 /// Applies and drains the pending input; returns what it asked of the
 /// application.
-pub fn apply_commands(
-    world: &mut World,
-    settings: &mut Settings,
-    camera: &mut Camera,
-    input: &mut Input,
-) -> Requests {
+pub fn apply_commands(world: &mut World, res: &mut Resources) -> Requests {
+    let Resources {
+        settings,
+        camera,
+        camera_home,
+        input,
+        ..
+    } = res;
     let viewport = input.viewport;
     let mut requests = Requests::default();
     for event in input.events.drain(..) {
         match event {
-            InputEvent::Command(c) => requests |= apply_command(world, settings, camera, c),
+            InputEvent::Command(c) => {
+                requests |= apply_command(world, settings, (camera, camera_home), c);
+            }
+            InputEvent::Camera(c) => {
+                apply_camera_input(camera, &mut input.held, c, settings.projection, viewport);
+            }
             InputEvent::Wheel(notches) => {
                 step_spots(world, notches * limits::SPOT_ANGLE_STEP_DEG, 0.0);
             }
@@ -181,10 +199,11 @@ pub fn split_command(key: &str) -> Result<Command, String> {
     }
 }
 
+/// `camera` is the camera and the home `0` restores.
 fn apply_command(
     world: &mut World,
     settings: &mut Settings,
-    camera: &mut Camera,
+    camera: (&mut Camera, &Camera),
     command: Command,
 ) -> Requests {
     let mut requests = Requests::default();
@@ -218,12 +237,12 @@ fn apply_command(
             s.tess_inner = s.step_tess_level(s.tess_inner, -1);
             s.tess_outer = s.step_tess_level(s.tess_outer, -1);
         }
-        Command::ResetView => reset_view(world, camera),
         Command::ResetTime => {
             for t in world.query_mut::<&mut TextureSet>() {
                 t.slide_offset = 0.0;
             }
         }
+        Command::ResetView => reset_view(world, camera.0, camera.1),
         Command::ToggleTime => s.time_running = !s.time_running,
         Command::ToggleAutoRotate => s.auto_rotate = !s.auto_rotate,
         Command::ToggleHelp => s.show_help = !s.show_help,
@@ -300,8 +319,8 @@ fn step_spots(world: &mut World, angle_deg: f32, exponent: f32) {
     }
 }
 
-fn reset_view(world: &mut World, camera: &mut Camera) {
-    *camera = Camera::default();
+fn reset_view(world: &mut World, camera: &mut Camera, home: &Camera) {
+    *camera = *home;
     for rig in world.query_mut::<&mut LightRig>() {
         rig.home = rig.initial;
         rig.home_spot_direction = rig.initial_spot_direction;
@@ -331,14 +350,8 @@ impl Drag {
     }
 }
 
-/// Camera right and up axes in world space.
-fn camera_axes(camera: &Camera) -> (Vec3, Vec3) {
-    let inv = camera.view().inverse();
-    (inv.x_axis.truncate(), inv.y_axis.truncate())
-}
-
 fn drag_rotation(camera: &Camera, drag: &Drag) -> Quat {
-    let (right, up) = camera_axes(camera);
+    let (right, up) = camera.axes();
     let a = drag.angles();
     Quat::from_axis_angle(up, a.x) * Quat::from_axis_angle(right, a.y)
 }
@@ -386,18 +399,10 @@ fn move_light(world: &mut World, settings: &Settings, camera: &Camera, drag: &Dr
     let Ok((light, rig)) = world.query_one_mut::<(&Light, &mut LightRig)>(entity) else {
         return;
     };
-    let (right, up) = camera_axes(camera);
-    let h = drag.viewport.y.max(1) as f32;
+    let (right, up) = camera.axes();
     // World units per pixel at the light's depth, so the light follows the cursor.
-    let world_per_px = match settings.projection {
-        crate::settings::Projection::Perspective => {
-            let depth = (light.position.truncate() - camera.eye())
-                .dot(-camera_forward(camera))
-                .max(camera.near);
-            2.0 * depth * (camera.fovy_deg.to_radians() * 0.5).tan() / h
-        }
-        crate::settings::Projection::Orthographic => 2.0 * camera.ortho_half_height / h,
-    };
+    let depth = (light.position.truncate() - camera.eye()).dot(-camera_forward(camera));
+    let world_per_px = camera.units_per_pixel(settings.projection, depth, drag.viewport.y);
     let delta = (right * drag.delta.x - up * drag.delta.y) * world_per_px;
     rig.home += orbit(rig).inverse() * delta;
 }
@@ -466,10 +471,12 @@ pub fn update_camera(camera: &mut Camera) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::camera_control::CameraInput;
     use crate::commands::{KEY_TABLE, parse_input_sequence};
     use crate::scene::{TpScene, spawn_tp_scene};
     use crate::settings::{Illumination, ModelKind, Projection, Specular, SpotStyle};
     use crate::{Mesh, Spot};
+    use glam::Vec4;
 
     fn tp() -> (World, Resources, TpScene) {
         let mut world = World::new();
@@ -478,8 +485,8 @@ mod tests {
         let res = Resources {
             catalog: Some(c),
             input: Input {
-                events: Vec::new(),
                 viewport: UVec2::new(900, 600),
+                ..Input::default()
             },
             ..Resources::default()
         };
@@ -725,8 +732,8 @@ mod tests {
         let mut world = World::new();
         let mut res = Resources {
             input: Input {
-                events: Vec::new(),
                 viewport: UVec2::new(900, 600),
+                ..Input::default()
             },
             ..Resources::default()
         };
@@ -757,6 +764,149 @@ mod tests {
         press(&mut world, &mut res, "b");
         assert!((shininess(&world, a) - 99.0).abs() < 1e-3);
         assert!((shininess(&world, c) - 90.0 / 1.1).abs() < 1e-3);
+    }
+
+    /// Holds the camera key `key` for `secs` in `steps` equal steps.
+    fn hold(world: &mut World, res: &mut Resources, key: &str, secs: f64, steps: u32) {
+        let motion = crate::camera_control::camera_motion(key).unwrap();
+        let event = |down| InputEvent::Camera(CameraInput::Hold { motion, down });
+        res.input.events.push(event(true));
+        for _ in 0..steps {
+            update(world, res, secs / steps as f64);
+        }
+        res.input.events.push(event(false));
+        update(world, res, 0.0);
+    }
+
+    #[test]
+    fn held_camera_keys_move_per_second_whatever_the_frame_rate() {
+        let run = |steps: u32| {
+            let (mut world, mut res, _) = tp();
+            hold(&mut world, &mut res, "left", 0.5, steps);
+            hold(&mut world, &mut res, "up", 0.2, steps);
+            hold(&mut world, &mut res, "plus", 1.0, steps);
+            hold(&mut world, &mut res, "shift+right", 0.4, steps);
+            res.camera
+        };
+        let (few, many) = (run(5), run(500));
+        assert!((few.theta_deg - 345.0).abs() < 1e-3, "{}", few.theta_deg);
+        assert!((few.phi_deg - 38.0).abs() < 1e-3, "{}", few.phi_deg);
+        assert!((few.distance - 15.0).abs() < 1e-3, "{}", few.distance);
+        assert!((few.theta_deg - many.theta_deg).abs() < 1e-3);
+        assert!((few.phi_deg - many.phi_deg).abs() < 1e-3);
+        assert!((few.distance - many.distance).abs() < 1e-3);
+        assert!((few.target - many.target).length() < 1e-3);
+        // 0.4 s of panning moves a fifth of the visible height, to the right.
+        let visible = 2.0 * 15.0 * (17.5f32).to_radians().tan();
+        assert!((few.target.length() - 0.2 * visible).abs() < 1e-3);
+        let (right, _) = few.axes();
+        assert!(few.target.normalize().dot(right) > 0.999);
+        // A key word of `--keys` is one step of its motion.
+        let (mut world, mut res, _) = tp();
+        res.input
+            .events
+            .extend(parse_input_sequence("right right").unwrap());
+        update(&mut world, &mut res, 0.1);
+        assert!((res.camera.theta_deg - 48.0).abs() < 1e-4);
+        update(&mut world, &mut res, 0.1);
+        assert!((res.camera.theta_deg - 48.0).abs() < 1e-4);
+    }
+
+    #[test]
+    fn modifier_drags_and_ctrl_wheel_move_the_camera_and_nothing_else() {
+        let (mut world, mut res, scene) = tp();
+        let lights = |w: &World| -> Vec<Vec4> {
+            scene
+                .lights
+                .iter()
+                .map(|e| w.get::<&Light>(*e).unwrap().position)
+                .collect()
+        };
+        let before = lights(&world);
+        // 300 px of a 600 px-high viewport is a quarter turn: the eye goes left.
+        press(&mut world, &mut res, "shift+lmb:300,0 shift+lmb:0,-60");
+        assert!(
+            (res.camera.theta_deg - 300.0).abs() < 1e-3,
+            "{}",
+            res.camera.theta_deg
+        );
+        assert!(
+            (res.camera.phi_deg - 2.0).abs() < 1e-3,
+            "{}",
+            res.camera.phi_deg
+        );
+        assert_eq!(model_rotation(&world, &scene), Quat::IDENTITY);
+        assert_eq!(lights(&world), before);
+        // A pan drag carries the point under the cursor with it.
+        let project = |res: &Resources, p: Vec3| {
+            let clip = res.camera.projection(res.settings.projection, 900, 600)
+                * res.camera.view()
+                * p.extend(1.0);
+            Vec2::new(
+                (clip.x / clip.w + 1.0) * 450.0,
+                (1.0 - clip.y / clip.w) * 300.0,
+            )
+        };
+        let point = res.camera.target;
+        let at = project(&res, point);
+        press(&mut world, &mut res, "shift+rmb:40,-25");
+        let moved = project(&res, point) - at;
+        assert!((moved - Vec2::new(40.0, -25.0)).length() < 0.05, "{moved}");
+        press(&mut world, &mut res, "ctrl+wheel:2");
+        assert!((res.camera.distance - 30.0 / 1.21).abs() < 1e-3);
+        let spot = world.get::<&Spot>(scene.lights[0]).unwrap().angle_deg;
+        assert_eq!(
+            spot,
+            crate::scene::SPOT_ANGLE_DEG,
+            "ctrl + wheel left the spots"
+        );
+        let zoomed = res.camera;
+        press(&mut world, &mut res, "wheel:1");
+        assert_eq!(res.camera, zoomed, "the plain wheel left the camera");
+        // A drag across the window height is the same turn in any window.
+        let turn = |h: u32| {
+            let (mut world, mut res, _) = tp();
+            res.input.viewport = UVec2::new(h * 3 / 2, h);
+            press(&mut world, &mut res, &format!("shift+lmb:{},0", h / 3));
+            res.camera.theta_deg
+        };
+        assert!((turn(300) - turn(1200)).abs() < 1e-3);
+    }
+
+    #[test]
+    fn the_camera_stops_at_its_limits_and_zero_restores_the_scene_camera() {
+        let (mut world, mut res, _) = tp();
+        let home = Camera {
+            theta_deg: 10.0,
+            distance: 12.0,
+            target: Vec3::new(1.0, 2.0, 3.0),
+            ..Camera::default()
+        };
+        res.camera = home;
+        res.camera_home = home;
+        hold(&mut world, &mut res, "plus", 100.0, 50);
+        assert_eq!(res.camera.distance, res.camera.min_distance());
+        let in_view = |c: &Camera| {
+            let clip =
+                c.projection(Projection::Perspective, 900, 600) * c.view() * c.target.extend(1.0);
+            clip.w > 0.0 && (clip.z / clip.w).abs() < 1.0
+        };
+        assert!(
+            in_view(&res.camera),
+            "the target is in front of the near plane"
+        );
+        hold(&mut world, &mut res, "minus", 100.0, 50);
+        assert_eq!(res.camera.distance, res.camera.max_distance());
+        assert!(in_view(&res.camera), "the target is short of the far plane");
+        hold(&mut world, &mut res, "up", 10.0, 7);
+        assert_eq!(res.camera.phi_deg, crate::camera::MAX_PHI_DEG);
+        // Short of the pole the view is still upright: no flip.
+        let (_, up) = res.camera.axes();
+        assert!(up.y > 0.0 && res.camera.view().is_finite());
+        hold(&mut world, &mut res, "down", 100.0, 7);
+        assert_eq!(res.camera.phi_deg, -crate::camera::MAX_PHI_DEG);
+        press(&mut world, &mut res, "shift+rmb:100,100 0");
+        assert_eq!(res.camera, home);
     }
 
     #[test]

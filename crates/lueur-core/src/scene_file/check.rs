@@ -3,7 +3,7 @@
 //! of the engine. Every message names the entry at fault
 //! (`objects[3]: unknown material …`).
 
-use super::desc::{GridDesc, LightDesc, MaterialDesc, MeshDesc, ObjectDesc, SceneDesc};
+use super::desc::{GridDesc, LightDesc, MaterialDesc, MeshDesc, ObjectDesc, SceneDesc, TargetDesc};
 use crate::gpu::MAX_LIGHTS;
 use crate::systems::split_command;
 
@@ -31,6 +31,7 @@ pub(super) fn check_scene(scene: &SceneDesc) -> Result<(), String> {
     }
     for (i, o) in scene.objects.iter().enumerate() {
         check_object(scene, o, &format!("objects[{i}]"))?;
+        check_name(scene, i)?;
     }
     for (i, g) in scene.grids.iter().enumerate() {
         check_grid(g, &format!("grids[{i}]"))?;
@@ -60,8 +61,22 @@ pub(super) fn check_scene(scene: &SceneDesc) -> Result<(), String> {
         c.near,
         c.far,
     ];
-    if !finite(&v) || !finite(&c.target) || c.near <= 0.0 || c.far <= c.near {
+    if !finite(&v) || !finite(&scene.camera_target()) || c.near <= 0.0 || c.far <= c.near {
         return Err("camera: values must be finite, with 0 < near < far".into());
+    }
+    if let TargetDesc::Object(name) = &c.target {
+        let named = || scene.objects.iter().filter_map(|o| o.name.as_deref());
+        if !named().any(|n| n == name) {
+            let known: Vec<&str> = named().collect();
+            return Err(format!(
+                "camera.target: no object is named `{name}` (named objects: {})",
+                if known.is_empty() {
+                    "none".to_string()
+                } else {
+                    known.join(", ")
+                }
+            ));
+        }
     }
     if !finite(&scene.light_model.ambient) {
         return Err("light_model: ambient must be finite".into());
@@ -147,6 +162,25 @@ fn check_object(scene: &SceneDesc, o: &ObjectDesc, at: &str) -> Result<(), Strin
         }
     }
     Ok(())
+}
+
+/// Object `i`'s name, if it has one, is not empty and no earlier object's.
+fn check_name(scene: &SceneDesc, i: usize) -> Result<(), String> {
+    let Some(name) = scene.objects[i].name.as_deref() else {
+        return Ok(());
+    };
+    if name.is_empty() {
+        return Err(format!("objects[{i}]: the name is empty"));
+    }
+    match scene.objects[..i]
+        .iter()
+        .position(|o| o.name.as_deref() == Some(name))
+    {
+        Some(j) => Err(format!(
+            "objects[{i}]: the name `{name}` is already objects[{j}]'s"
+        )),
+        None => Ok(()),
+    }
 }
 
 /// `at` names the grid in the messages.

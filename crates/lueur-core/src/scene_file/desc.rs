@@ -3,8 +3,10 @@
 //! only; what the values must respect is checked in `check.rs`.
 
 use std::collections::BTreeMap;
+use std::fmt;
 
 use serde::Deserialize;
+use serde::de::{self, Deserializer, SeqAccess, Visitor};
 
 use crate::scene;
 use crate::settings::{BumpMode, Illumination, Projection, Settings, Specular, SpotStyle};
@@ -19,8 +21,8 @@ pub struct CameraDesc {
     pub phi_deg: f32,
     /// Distance to the target.
     pub distance: f32,
-    /// The point looked at.
-    pub target: [f32; 3],
+    /// What is looked at: a point, or a named object.
+    pub target: TargetDesc,
     /// Vertical field of view, degrees.
     pub fovy_deg: f32,
     /// Near plane.
@@ -36,11 +38,62 @@ impl Default for CameraDesc {
             theta_deg: c.theta_deg,
             phi_deg: c.phi_deg,
             distance: c.distance,
-            target: c.target.to_array(),
+            target: TargetDesc::Point(c.target.to_array()),
             fovy_deg: c.fovy_deg,
             near: c.near,
             far: c.far,
         }
+    }
+}
+
+/// What the camera looks at: a point `(x, y, z)`, or an object's name
+/// (`"teapot"`), which stands for that object's position.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TargetDesc {
+    /// A point in world space.
+    Point([f32; 3]),
+    /// The position of the object of this `name`.
+    Object(String),
+}
+
+impl Default for TargetDesc {
+    /// The origin.
+    fn default() -> Self {
+        Self::Point([0.0; 3])
+    }
+}
+
+/// Reads a target from a tuple of three numbers or a string.
+struct TargetVisitor;
+
+impl<'de> Visitor<'de> for TargetVisitor {
+    type Value = TargetDesc;
+
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a point (x, y, z) or an object's name")
+    }
+
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<TargetDesc, E> {
+        Ok(TargetDesc::Object(v.to_string()))
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<TargetDesc, A::Error> {
+        let mut p = [0.0f32; 3];
+        for (i, v) in p.iter_mut().enumerate() {
+            *v = seq
+                .next_element()?
+                .ok_or_else(|| de::Error::invalid_length(i, &self))?;
+        }
+        if seq.next_element::<de::IgnoredAny>()?.is_some() {
+            return Err(de::Error::invalid_length(4, &self));
+        }
+        Ok(TargetDesc::Point(p))
+    }
+}
+
+impl<'de> Deserialize<'de> for TargetDesc {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        deserializer.deserialize_any(TargetVisitor)
     }
 }
 
@@ -293,6 +346,9 @@ impl ScaleDesc {
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct ObjectDesc {
+    /// A name, unique in the scene, for the camera's `target`.
+    #[serde(default)]
+    pub name: Option<String>,
     /// Its mesh.
     pub mesh: MeshDesc,
     /// A name from `materials`; the course's material when absent.
@@ -459,6 +515,20 @@ pub struct SceneDesc {
 }
 
 impl SceneDesc {
+    /// The point the camera looks at: its `target` point, or the position
+    /// of the object it names (the origin if none has the name, which
+    /// the checks refuse).
+    pub fn camera_target(&self) -> [f32; 3] {
+        match &self.camera.target {
+            TargetDesc::Point(p) => *p,
+            TargetDesc::Object(name) => self
+                .objects
+                .iter()
+                .find(|o| o.name.as_deref() == Some(name.as_str()))
+                .map_or([0.0; 3], |o| o.position),
+        }
+    }
+
     /// Objects and grid cells the scene asks for.
     pub fn entity_count(&self) -> usize {
         let cells = self.grids.iter().map(|g| {

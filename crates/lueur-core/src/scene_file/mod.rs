@@ -19,7 +19,7 @@ mod desc;
 pub use check::{MAX_ENTITIES, MAX_SEGMENTS};
 pub use desc::{
     CameraDesc, CubeUvDesc, GridDesc, LightDesc, LightModelDesc, MaterialDesc, MeshDesc, ModesDesc,
-    ObjectDesc, ScaleDesc, SceneDesc, SpotDesc, TerrainDesc, TexturesDesc,
+    ObjectDesc, ScaleDesc, SceneDesc, SpotDesc, TargetDesc, TerrainDesc, TexturesDesc,
 };
 
 /// Why a scene file was refused.
@@ -127,6 +127,22 @@ mod tests {
             ),
             ("(split: Some(\"zz\"))", "split"),
             ("(camera: (near: 0))", "camera"),
+            (
+                "(camera: (target: \"pot\"), objects: [(name: Some(\"cup\"), mesh: Cube())])",
+                "camera.target: no object is named `pot` (named objects: cup)",
+            ),
+            (
+                "(objects: [(name: Some(\"a\"), mesh: Cube()), (name: Some(\"a\"), mesh: Cube())])",
+                "objects[1]: the name `a` is already objects[0]'s",
+            ),
+            (
+                "(objects: [(name: Some(\"\"), mesh: Cube())])",
+                "objects[0]: the name is empty",
+            ),
+            (
+                "(camera: (target: (1, 2)))",
+                "a point (x, y, z) or an object's name",
+            ),
         ];
         for (text, want) in cases {
             let e = parse_scene(text, "s.ron").unwrap_err().to_string();
@@ -155,6 +171,21 @@ mod tests {
         assert_eq!(e.position.map(|p| p.0), Some(2), "{e}");
         assert!(e.message.contains("`direct`"), "{e}");
         assert!(e.message.contains("opengl, direct3d"), "{e}");
+    }
+
+    #[test]
+    fn the_camera_looks_at_a_point_or_at_a_named_object() {
+        let point = parse_scene("(camera: (target: (1, 2, 3)))", "t.ron").unwrap();
+        assert_eq!(point.camera.target, TargetDesc::Point([1.0, 2.0, 3.0]));
+        assert_eq!(point.camera_target(), [1.0, 2.0, 3.0]);
+        let text = "(camera: (target: \"pot\"), objects: [(mesh: Cube()), (name: Some(\"pot\"), mesh: Teapot(subdivisions: 4), position: (4, 0, -2))])";
+        let named = parse_scene(text, "t.ron").unwrap();
+        assert_eq!(named.camera.target, TargetDesc::Object("pot".into()));
+        assert_eq!(named.camera_target(), [4.0, 0.0, -2.0]);
+        assert_eq!(
+            parse_scene("()", "t.ron").unwrap().camera_target(),
+            [0.0; 3]
+        );
     }
 
     #[test]
