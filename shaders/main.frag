@@ -87,6 +87,7 @@ void main()
     }
 
     FragColor = AFFICHE_NORMALES ? couleurNormale(N) : coul;
+    FragColor = sortie(FragColor);
 
 #ifdef LUEUR_AOV
     aovPosition = vec4(AttribsIn.pos, 1.0);

@@ -20,7 +20,7 @@ void main()
 {
     if (!ECLAIRE_TERRAIN)
     {
-        FragColor = vec4(vec3(AttribsIn.hauteur), 1.0);
+        FragColor = sortie(vec4(vec3(AttribsIn.hauteur), 1.0));
         return;
     }
     vec3 N = normaliserOu(AttribsIn.normale, vec3(0.0, 0.0, 1.0));
@@ -42,5 +42,5 @@ void main()
             discard;
         coul *= texel;
     }
-    FragColor = AFFICHE_NORMALES ? couleurNormale(N) : coul;
+    FragColor = sortie(AFFICHE_NORMALES ? couleurNormale(N) : coul);
 }

@@ -8,8 +8,8 @@ use egui::{Color32, ComboBox, RichText, Slider};
 use lueur_core::camera_control::CAMERA_KEYS;
 use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE, key_of};
 use lueur_core::settings::{
-    BumpMode, ColorTexture, Illumination, ModelKind, NormalTexture, Projection, Specular,
-    SpotStyle, TextureFilter,
+    BumpMode, ColorSpace, ColorTexture, Illumination, ModelKind, NormalTexture, Projection,
+    Specular, SpotStyle, TextureFilter,
 };
 use lueur_core::{Command, InputEvent, Material, SetValue, Spot, TextureSet};
 use winit::event::WindowEvent;
@@ -294,6 +294,19 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
             );
             choice(
                 ui,
+                s.color_space,
+                &[
+                    (ColorSpace::Course, "course look"),
+                    (ColorSpace::Srgb, "sRGB-correct"),
+                ],
+                Command::ToggleColorSpace,
+                events,
+            );
+            if app.renderer.srgb_encoding() == Some(lueur_gl::SrgbEncoding::Shader) {
+                ui.weak("(encoded by the shaders: this window has no sRGB framebuffer)");
+            }
+            choice(
+                ui,
                 s.bump_mode,
                 &[
                     (BumpMode::Simplified, "simplified bump"),
@@ -371,7 +384,7 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
             );
             let c = &app.res.camera;
             ui.label(format!(
-                "camera θ {:.0}° φ {:.0}° d {:.1} → ({:.1}, {:.1}, {:.1})",
+                "camera θ {:.0}° φ {:.0}°, distance {:.1}, target ({:.1}, {:.1}, {:.1})",
                 c.theta_deg, c.phi_deg, c.distance, c.target.x, c.target.y, c.target.z
             ));
             ui.weak("arrows, + −, Shift+drag, Ctrl+wheel");

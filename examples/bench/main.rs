@@ -1,8 +1,9 @@
 //! The bench: for each quality knob of lueur, what it costs and how far
 //! its picture is from a computed ground truth, measured on the same
 //! frames; the budget states of the TP against their budgets, headless and
-//! in a window; and how the frame cost scales with entities, resolution
-//! and lights.
+//! in a window, and what sRGB-correct lighting costs them and changes in
+//! their pictures; and how the frame cost scales with entities,
+//! resolution and lights.
 //!
 //! Run it (5 to 10 minutes on 2 cores with llvmpipe):
 //!     cargo build --release --examples && cargo run --release --example bench -- --out bench/

@@ -199,6 +199,7 @@ impl Plan {
                 Part::Tessellation => tess,
                 Part::Filtering => filter,
                 Part::Msaa => msaa,
+                Part::Srgb => 2 * states,
                 Part::Entities => self.entities.len(),
                 Part::Resolution => 2 * self.resolutions.len(),
                 Part::Lights => self.lights.len(),

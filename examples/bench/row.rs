@@ -32,6 +32,8 @@ pub enum Section {
     Filtering,
     /// Multisampling.
     Msaa,
+    /// sRGB-correct lighting against the course's look.
+    Srgb,
     /// Frame cost against the number of entities.
     Entities,
     /// Frame cost against the resolution.
@@ -54,6 +56,7 @@ impl Section {
             Self::Tessellation => "tessellation",
             Self::Filtering => "filtering",
             Self::Msaa => "msaa",
+            Self::Srgb => "srgb",
             Self::Entities => "entities",
             Self::Resolution => "resolution",
             Self::Lights => "lights",

@@ -58,34 +58,48 @@ fn every_normal_map_with_every_light_kind_matches_the_cpu_reference() {
             (true, SpotStyle::Direct3D),
         ] {
             for specular in [Specular::Phong, Specular::Blinn] {
-                let s = &mut app.res.settings;
-                s.normal_texture = normal;
-                s.spots = spots;
-                s.spot_style = style;
-                s.specular = specular;
-                // Wide spots, so the cone crosses the sphere.
-                for spot in app.world.query_mut::<&mut Spot>() {
-                    spot.angle_deg = 35.0;
-                    spot.exponent = 4.0;
+                let mut normal_texels = Vec::new();
+                for space in COLOR_SPACES {
+                    let s = &mut app.res.settings;
+                    s.normal_texture = normal;
+                    s.spots = spots;
+                    s.spot_style = style;
+                    s.specular = specular;
+                    s.color_space = space;
+                    // Wide spots, so the cone crosses the sphere.
+                    for spot in app.world.query_mut::<&mut Spot>() {
+                        spot.angle_deg = 35.0;
+                        spot.exponent = 4.0;
+                    }
+                    app.step(0.0);
+                    let frame = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba8);
+                    let l = lighting(&app, 0);
+                    let reference = stored(&bump_reference(&frame, &l, BumpMode::Simplified), &l);
+                    let name = format!(
+                        "bump-{}-{}-{}-{}-{}",
+                        normal.label(),
+                        spots,
+                        style.label(),
+                        specular.label(),
+                        space.label()
+                    );
+                    let c = assert_matches(&name, SIZE, &frame.color, &reference, 5_000);
+                    let sampled = frame
+                        .covered()
+                        .filter(|&i| frame.texel_normal[i][3] > 0.5)
+                        .count();
+                    assert_eq!(
+                        sampled, c.pixels,
+                        "{name}: the normal map was not sampled everywhere"
+                    );
+                    normal_texels.push(frame.texel_normal);
                 }
-                app.step(0.0);
-                let frame = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba8);
-                let reference = bump_reference(&frame, &lighting(&app, 0), BumpMode::Simplified);
-                let name = format!(
-                    "bump-{}-{}-{}-{}",
-                    normal.label(),
-                    spots,
-                    style.label(),
-                    specular.label()
-                );
-                let c = assert_matches(&name, SIZE, &frame.color, &reference, 5_000);
-                let sampled = frame
-                    .covered()
-                    .filter(|&i| frame.texel_normal[i][3] > 0.5)
-                    .count();
-                assert_eq!(
-                    sampled, c.pixels,
-                    "{name}: the normal map was not sampled everywhere"
+                // A normal map is data: sRGB-correct lighting reads the
+                // same texels, undecoded.
+                assert!(
+                    normal_texels[0] == normal_texels[1],
+                    "{}: the normal texels differ between the looks",
+                    normal.label()
                 );
             }
         }
@@ -98,26 +112,29 @@ fn tangent_space_bump_matches_its_reference_and_differs_from_the_simplification(
     let mut app = tp_app(&ctx);
     app.res.settings.illumination = Illumination::Phong;
     app.res.settings.normal_texture = NormalTexture::Brick;
-    for &model in &[
-        ModelKind::Cube,
-        ModelKind::Sphere,
-        ModelKind::Torus,
-        ModelKind::Teapot,
-    ] {
-        app.res.settings.model = model;
-        app.res.settings.bump_mode = BumpMode::TangentSpace;
-        app.step(0.0);
-        let frame = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba8);
-        let l = lighting(&app, 0);
-        let name = format!("bump-tangent-{}", model.label());
-        let tangent = bump_reference(&frame, &l, BumpMode::TangentSpace);
-        assert_matches(&name, SIZE, &frame.color, &tangent, 3_000);
-        let simplified = bump_reference(&frame, &l, BumpMode::Simplified);
-        let c = compare_lighting(SIZE, &frame.color, &simplified);
-        assert!(
-            c.beyond_fraction() > 0.05,
-            "{name}: the two bump modes look the same: {c}"
-        );
+    for space in COLOR_SPACES {
+        app.res.settings.color_space = space;
+        for &model in &[
+            ModelKind::Cube,
+            ModelKind::Sphere,
+            ModelKind::Torus,
+            ModelKind::Teapot,
+        ] {
+            app.res.settings.model = model;
+            app.res.settings.bump_mode = BumpMode::TangentSpace;
+            app.step(0.0);
+            let frame = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba8);
+            let l = lighting(&app, 0);
+            let name = format!("bump-tangent-{}-{}", model.label(), space.label());
+            let tangent = stored(&bump_reference(&frame, &l, BumpMode::TangentSpace), &l);
+            assert_matches(&name, SIZE, &frame.color, &tangent, 3_000);
+            let simplified = stored(&bump_reference(&frame, &l, BumpMode::Simplified), &l);
+            let c = compare_lighting(SIZE, &frame.color, &simplified);
+            assert!(
+                c.beyond_fraction() > 0.05,
+                "{name}: the two bump modes look the same: {c}"
+            );
+        }
     }
 }
 
@@ -386,32 +403,41 @@ fn a_light_on_or_inside_the_surface_and_a_mid_grey_normal_texel_are_finite() {
 #[test]
 fn colour_and_normal_textures_together_match_the_reference() {
     // E12: any colour texture with any normal map: the lit, bumped colour
-    // times the texel.
+    // times the texel, in both looks.
     let ctx = context();
     let mut app = tp_app(&ctx);
     app.res.settings.model = ModelKind::Teapot;
     app.res.settings.illumination = Illumination::Phong;
-    for (color, normal) in [
-        (
-            lueur_core::settings::ColorTexture::Wall,
-            NormalTexture::Wall,
-        ),
-        (
-            lueur_core::settings::ColorTexture::Metal,
-            NormalTexture::Circuit,
-        ),
-        (
-            lueur_core::settings::ColorTexture::Mosaic,
-            NormalTexture::Stone,
-        ),
-    ] {
-        app.res.settings.color_texture = color;
-        app.res.settings.normal_texture = normal;
-        app.step(0.0);
-        let frame = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba8);
-        let bumped = bump_reference(&frame, &lighting(&app, 0), BumpMode::Simplified);
-        let reference = times_texel(&bumped, &frame);
-        let name = format!("colour-and-bump-{}-{}", color.label(), normal.label());
-        assert_matches(&name, SIZE, &frame.color, &reference, 3_000);
+    for space in COLOR_SPACES {
+        app.res.settings.color_space = space;
+        for (color, normal) in [
+            (
+                lueur_core::settings::ColorTexture::Wall,
+                NormalTexture::Wall,
+            ),
+            (
+                lueur_core::settings::ColorTexture::Metal,
+                NormalTexture::Circuit,
+            ),
+            (
+                lueur_core::settings::ColorTexture::Mosaic,
+                NormalTexture::Stone,
+            ),
+        ] {
+            app.res.settings.color_texture = color;
+            app.res.settings.normal_texture = normal;
+            app.step(0.0);
+            let frame = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba8);
+            let l = lighting(&app, 0);
+            let bumped = bump_reference(&frame, &l, BumpMode::Simplified);
+            let reference = times_texel(&bumped, &frame, &l);
+            let name = format!(
+                "colour-and-bump-{}-{}-{}",
+                color.label(),
+                normal.label(),
+                space.label()
+            );
+            assert_matches(&name, SIZE, &frame.color, &reference, 3_000);
+        }
     }
 }

@@ -24,13 +24,22 @@ fn show(app: &mut lueur::App, model: ModelKind, illumination: Illumination, spec
 fn phong_and_blinn_match_the_cpu_reference_on_every_model() {
     let ctx = context();
     let mut app = tp_app(&ctx);
-    for &model in ModelKind::ALL {
-        for specular in [Specular::Phong, Specular::Blinn] {
-            show(&mut app, model, Illumination::Phong, specular);
-            let frame = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba8);
-            let reference = phong_reference(&frame, &lighting(&app, 0));
-            let name = format!("phong-{}-{}", model.label(), specular.label());
-            assert_matches(&name, SIZE, &frame.color, &reference, 5_000);
+    for space in COLOR_SPACES {
+        app.res.settings.color_space = space;
+        for &model in ModelKind::ALL {
+            for specular in [Specular::Phong, Specular::Blinn] {
+                show(&mut app, model, Illumination::Phong, specular);
+                let frame = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba8);
+                let l = lighting(&app, 0);
+                let reference = stored(&phong_reference(&frame, &l), &l);
+                let name = format!(
+                    "phong-{}-{}-{}",
+                    model.label(),
+                    specular.label(),
+                    space.label()
+                );
+                assert_matches(&name, SIZE, &frame.color, &reference, 5_000);
+            }
         }
     }
 }

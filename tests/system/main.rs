@@ -16,6 +16,7 @@ mod layout;
 mod minimal;
 mod reload;
 mod scenes;
+mod srgb;
 mod support;
 mod terrain;
 mod textures;

@@ -1,8 +1,9 @@
 //! Shared machinery of the system tests: a headless context per test,
 //! the TP app, renders into AOV targets, the CPU reference for a frame's
-//! uniform blocks, and the assertions over `lueur::picture` comparisons
-//! that write `actual`/`expected`/`diff` PNGs under `target/test-output/`
-//! when they fail.
+//! uniform blocks in either look (the course's, sRGB-correct), and the
+//! assertions over `lueur::picture` comparisons that write
+//! `actual`/`expected`/`diff` PNGs under `target/test-output/` when they
+//! fail.
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -11,6 +12,7 @@ use glam::{Mat3, Mat4, Vec3, Vec4};
 use lueur::app::{App, AppOptions};
 use lueur::picture::{self, Comparison, Expected, Limits, Picture};
 use lueur_core::extract::CLEAR_COLOR;
+use lueur_core::settings::ColorSpace;
 use lueur_gl::{
     Aov, ColorFormat, DevicePreference, Headless, Offscreen, OffscreenSpec, Target, create_headless,
 };
@@ -261,16 +263,36 @@ pub fn drawn_fraction(picture: &Picture) -> f64 {
         .beyond_fraction()
 }
 
-/// `reference` times the colour texel the GPU sampled, where it sampled one.
-pub fn times_texel(reference: &[Option<[f32; 4]>], frame: &AovFrame) -> Vec<Option<[f32; 4]>> {
+/// Both looks, for the comparisons of lit pictures with the reference.
+pub const COLOR_SPACES: [ColorSpace; 2] = [ColorSpace::Course, ColorSpace::Srgb];
+
+/// A lit `reference` (linear light in sRGB-correct lighting) as the
+/// target stores it: encoded in that look, as it is in the course's.
+pub fn stored(reference: &[Option<[f32; 4]>], lighting: &Lighting) -> Vec<Option<[f32; 4]>> {
     reference
+        .iter()
+        .map(|r| r.map(|r| lighting.encode(Vec4::from(r)).to_array()))
+        .collect()
+}
+
+/// The lit `reference` times the colour texel the GPU sampled, where it
+/// sampled one, as the target stores it. The texel is the one the shader
+/// multiplied by, already decoded in sRGB-correct lighting (the sRGB
+/// tests check that decoding against the CPU's separately).
+pub fn times_texel(
+    reference: &[Option<[f32; 4]>],
+    frame: &AovFrame,
+    lighting: &Lighting,
+) -> Vec<Option<[f32; 4]>> {
+    let textured: Vec<Option<[f32; 4]>> = reference
         .iter()
         .zip(&frame.texel_color)
         .map(|(r, t)| {
             r.filter(|_| t[3] > 0.5)
                 .map(|r| [r[0] * t[0], r[1] * t[1], r[2] * t[2], 1.0])
         })
-        .collect()
+        .collect();
+    stored(&textured, lighting)
 }
 
 /// The CPU reference colour of every covered pixel of an AOV frame, for
@@ -291,6 +313,15 @@ pub fn phong_reference(frame: &AovFrame, lighting: &Lighting) -> Vec<Option<[f32
 
 /// Two 8-bit steps: the tolerance of GPU-vs-CPU lighting comparisons
 /// (one for float rounding in pow, one for the 8-bit quantisation).
+///
+/// The same bound holds for sRGB-correct lighting, compared on the
+/// encoded values as the target stores them: the encoding's slope is
+/// 12.92 at black and would multiply a linear error there, but the lit
+/// pictures never get that dark (the course's ambient floor is 0.3 × 0.2
+/// = 0.06, where the slope is 2.4, and the errors in linear light are
+/// float roundings, far below a step); the driver's own approximation of
+/// the curve adds about 0.15 step, so on llvmpipe the worst pixel is 0.65
+/// step away (1.3 on a cube's edge), as against 0.5 in the course's look.
 pub const TWO_STEPS: f32 = 2.0 / 255.0;
 
 /// At least 99.9 % of the covered pixels must be within tolerance; the

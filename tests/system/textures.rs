@@ -200,40 +200,53 @@ fn other_textures_cover_each_cube_face_whole_and_unmirrored() {
 fn textures_modulate_the_lighting_in_phong_and_gouraud() {
     let ctx = context();
     let mut app = tp_app(&ctx);
-    for &model in &[ModelKind::Sphere, ModelKind::Torus, ModelKind::Teapot] {
-        app.res.settings.model = model;
-        app.res.settings.illumination = Illumination::Phong;
-        app.res.settings.color_texture = ColorTexture::Wall;
-        app.step(0.0);
-        let frame = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba8);
-        let reference = times_texel(&phong_reference(&frame, &lighting(&app, 0)), &frame);
-        let name = format!("lit-texture-phong-{}", model.label());
-        assert_matches(&name, SIZE, &frame.color, &reference, 3_000);
+    for space in COLOR_SPACES {
+        app.res.settings.color_space = space;
+        for &model in &[ModelKind::Sphere, ModelKind::Torus, ModelKind::Teapot] {
+            app.res.settings.model = model;
+            app.res.settings.illumination = Illumination::Phong;
+            app.res.settings.color_texture = ColorTexture::Wall;
+            app.step(0.0);
+            let frame = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba8);
+            let l = lighting(&app, 0);
+            let reference = times_texel(&phong_reference(&frame, &l), &frame, &l);
+            let name = format!("lit-texture-phong-{}-{}", model.label(), space.label());
+            assert_matches(&name, SIZE, &frame.color, &reference, 3_000);
 
-        // Gouraud: the textured picture is the untextured one times the texel.
-        app.res.settings.illumination = Illumination::Gouraud;
-        app.res.settings.color_texture = ColorTexture::None;
-        app.step(0.0);
-        let plain = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba32F);
-        app.res.settings.color_texture = ColorTexture::Wall;
-        app.step(0.0);
-        let textured = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba32F);
-        let expected: Vec<Option<[f32; 4]>> = (0..plain.color.len())
-            .map(|i| {
-                let (c, t) = (plain.color[i], textured.texel_color[i]);
-                (plain.position[i][3] > 0.5 && t[3] > 0.5)
-                    .then(|| [c[0] * t[0], c[1] * t[1], c[2] * t[2], 1.0])
-            })
-            .collect();
-        let name = format!("lit-texture-gouraud-{}", model.label());
-        let (actual, expected) = pictures(SIZE, &textured.color, &expected);
-        let limits = Limits {
-            tolerance: 1e-4,
-            max_beyond_fraction: 0.0,
-            min_pixels: 3_000,
-            ..Limits::default()
-        };
-        assert_picture(&name, &actual, &expected, &limits);
+            // Gouraud: the textured picture is the untextured one times
+            // the texel, in linear light (float targets hold the colour
+            // unrounded, encoded by the shader in sRGB-correct lighting).
+            app.res.settings.illumination = Illumination::Gouraud;
+            app.res.settings.color_texture = ColorTexture::None;
+            app.step(0.0);
+            let plain = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba32F);
+            app.res.settings.color_texture = ColorTexture::Wall;
+            app.step(0.0);
+            let textured = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba32F);
+            let expected: Vec<Option<[f32; 4]>> = (0..plain.color.len())
+                .map(|i| {
+                    let (c, t) = (
+                        Vec4::from(plain.color[i]),
+                        Vec4::from(textured.texel_color[i]),
+                    );
+                    (plain.position[i][3] > 0.5 && t.w > 0.5).then(|| {
+                        let lit = l.decode(c) * t.truncate().extend(1.0);
+                        l.encode(lit).to_array()
+                    })
+                })
+                .collect();
+            let name = format!("lit-texture-gouraud-{}-{}", model.label(), space.label());
+            let (actual, expected) = pictures(SIZE, &textured.color, &expected);
+            let limits = Limits {
+                // f32 rounding; through the sRGB curve and back, whose
+                // slope reaches 12.92 near black, it stays below 1e-4.
+                tolerance: 1e-4,
+                max_beyond_fraction: 0.0,
+                min_pixels: 3_000,
+                ..Limits::default()
+            };
+            assert_picture(&name, &actual, &expected, &limits);
+        }
     }
 }
 

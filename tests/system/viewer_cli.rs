@@ -373,3 +373,16 @@ fn the_camera_controls_move_the_camera_per_second_and_zero_restores_it() {
         "{far}"
     );
 }
+
+#[test]
+fn f6_switches_to_srgb_correct_lighting_and_the_state_says_so() {
+    let base = state_after("");
+    assert_eq!(at(&base, "/settings/color_space"), "Course");
+    let srgb = state_after("f6");
+    assert_eq!(at(&srgb, "/settings/color_space"), "Srgb");
+    assert_eq!(at(&state_after("f6 f6"), "/settings/color_space"), "Course");
+    // Nothing else changes: the same lights, camera and model.
+    for path in ["/lights", "/camera", "/model"] {
+        assert_eq!(at(&srgb, path), at(&base, path), "{path}");
+    }
+}

@@ -149,6 +149,40 @@ fn keys_typed_in_a_real_window_change_the_picture() {
         brightest(&gouraud)
     );
 
+    // F6: sRGB-correct lighting through the window's sRGB framebuffer
+    // (or the shaders): the partly lit model comes out lighter.
+    let srgb = press_and_capture(&display, &dir, &["F6"]);
+    let lightness = |img: &image::RgbaImage| -> u64 {
+        img.pixels()
+            .filter(|p| !background(p))
+            .map(|p| p.0[..3].iter().map(|&c| u64::from(c)).sum::<u64>())
+            .sum()
+    };
+    assert!(
+        lightness(&srgb) > lightness(&gouraud) * 11 / 10,
+        "sRGB-correct lighting did not lighten the model: {} vs {}",
+        lightness(&srgb),
+        lightness(&gouraud)
+    );
+    // A held arrow orbits the camera; `0` brings it back.
+    xdotool(&display, &["keydown", "Right"]);
+    std::thread::sleep(Duration::from_millis(500));
+    xdotool(&display, &["keyup", "Right"]);
+    let orbited = press_and_capture(&display, &dir, &[]);
+    let differ = |a: &image::RgbaImage, b: &image::RgbaImage| {
+        a.pixels()
+            .zip(b.pixels())
+            .filter(|(x, y)| (0..3).any(|i| x.0[i].abs_diff(y.0[i]) > 12))
+            .count()
+    };
+    assert!(
+        differ(&orbited, &srgb) > covered / 10,
+        "holding → changed only {} pixels",
+        differ(&orbited, &srgb)
+    );
+    let back = press_and_capture(&display, &dir, &["0", "F6"]);
+    assert_eq!(differ(&back, &gouraud), 0, "`0` did not restore the camera");
+
     // A resize reaches the framebuffer.
     xdotool(&display, &["windowsize", &window, "320", "320"]);
     std::thread::sleep(Duration::from_millis(300));

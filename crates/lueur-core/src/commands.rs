@@ -77,6 +77,8 @@ pub enum Command {
     ToggleBumpMode,
     /// Texture filtering: nearest, linear, trilinear (beyond the spec).
     CycleTextureFilter,
+    /// The course's look ↔ sRGB-correct lighting (beyond the spec).
+    ToggleColorSpace,
     /// Key help overlay (beyond the spec).
     ToggleHelp,
     /// Terrain lit and textured, or coloured by height (beyond the spec).
@@ -423,6 +425,11 @@ pub const KEY_TABLE: &[KeyBinding] = &[
         "f5",
         Command::CycleTextureFilter,
         "Texture filtering: nearest, linear (the default), trilinear",
+    ),
+    extra(
+        "f6",
+        Command::ToggleColorSpace,
+        "Colour: the course's look (8-bit values lit as stored) / sRGB-correct (textures decoded, lit in linear space, encoded)",
     ),
     extra(
         "f12",

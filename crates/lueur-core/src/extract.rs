@@ -128,7 +128,7 @@ pub struct FrameData {
     /// Background colour.
     pub clear_color: [f32; 4],
     /// How to draw it: extraction fills the options the settings hold
-    /// (the texture filter); the application sets the rest (the shader
+    /// (the texture filter, the colour space); the application sets the rest (the shader
     /// mode), which this frame keeps from the previous one.
     pub config: RenderConfig,
     scratch_lights: Vec<(Entity, Light, Option<Spot>)>,
@@ -220,6 +220,7 @@ pub fn extract_frame(
     out.wireframe = settings.wireframe;
     out.clear_color = CLEAR_COLOR;
     out.config.texture_filter = settings.texture_filter;
+    out.config.color_space = settings.color_space;
     out.light_model = GpuLightModel {
         ambient: vec4(light_model.ambient),
         two_side: light_model.two_side as u32,

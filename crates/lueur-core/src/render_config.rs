@@ -4,7 +4,7 @@
 //!
 //! Plain data, no GL: lueur-gl maps each option to programs and GL state.
 
-use crate::settings::TextureFilter;
+use crate::settings::{ColorSpace, TextureFilter};
 
 /// How the lit programs read the shader switches of `varsUnif`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -37,6 +37,10 @@ pub struct RenderConfig {
     /// How colour, normal and night textures are filtered (heightmaps are
     /// always bilinear).
     pub texture_filter: TextureFilter,
+    /// The course's look, or colour textures decoded from sRGB, lighting
+    /// in linear space and the framebuffer encoded back to sRGB (normal
+    /// maps and heightmaps are linear data in both).
+    pub color_space: ColorSpace,
 }
 
 #[cfg(test)]
@@ -44,10 +48,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_default_config_is_the_spec_s_uniform_programs_with_linear_filtering() {
+    fn the_default_config_is_the_spec_s_uniform_programs_with_linear_filtering_and_the_course_s_look()
+     {
         let c = RenderConfig::default();
         assert_eq!(c.shader_mode, ShaderMode::Uniform);
         assert_eq!(c.texture_filter, TextureFilter::Linear);
+        assert_eq!(c.color_space, ColorSpace::Course);
         assert_eq!(ShaderMode::Specialized.label(), "specialized");
     }
 }

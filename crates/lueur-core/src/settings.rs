@@ -209,6 +209,27 @@ cycling_enum! {
     }
 }
 
+cycling_enum! {
+    /// What the stored 8-bit colours mean to the lighting (F6).
+    ColorSpace {
+        /// The course's look, the default: textures lit as stored, the
+        /// result written as computed.
+        Course => "course",
+        /// sRGB-correct: colour textures decoded from sRGB, lighting in
+        /// linear space (the light and material numbers taken as linear
+        /// values), the result encoded back to sRGB.
+        Srgb => "srgb",
+    }
+}
+
+// The cycling enums share one derive list, so the default is written out.
+#[allow(clippy::derivable_impls)]
+impl Default for ColorSpace {
+    fn default() -> Self {
+        Self::Course
+    }
+}
+
 /// Bounds of the values the keys change; the scene or the HUD may set
 /// others within the same bounds.
 pub mod limits {
@@ -255,6 +276,8 @@ pub struct Settings {
     pub bump_mode: BumpMode,
     /// Texture filtering (F5).
     pub texture_filter: TextureFilter,
+    /// The course's look or sRGB-correct lighting (F6).
+    pub color_space: ColorSpace,
     /// The terrain is drawn (`9`); the TP scene hides its model meanwhile.
     pub show_terrain: bool,
     /// Terrain lit and textured like the model, instead of coloured by
@@ -290,6 +313,7 @@ impl Default for Settings {
             normal_texture: NormalTexture::None,
             bump_mode: BumpMode::Simplified,
             texture_filter: TextureFilter::Linear,
+            color_space: ColorSpace::Course,
             show_terrain: false,
             terrain_lit: false,
             tess_inner: 8,

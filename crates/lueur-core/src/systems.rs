@@ -170,6 +170,7 @@ pub fn toggle_mode(s: &mut Settings, command: Command) -> bool {
         Command::ToggleBumpMode => s.bump_mode = s.bump_mode.next(),
         Command::ToggleProjection => s.projection = s.projection.next(),
         Command::ToggleTerrainLighting => s.terrain_lit = !s.terrain_lit,
+        Command::ToggleColorSpace => s.color_space = s.color_space.next(),
         _ => return false,
     }
     true

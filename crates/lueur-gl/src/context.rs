@@ -208,11 +208,15 @@ impl WindowContext {
         // SAFETY: config comes from display and raw_window is the live window it was chosen for.
         let not_current = unsafe { display.create_context(config, &core_45(Some(raw_window))) }
             .map_err(glutin_err("OpenGL 4.5 core context"))?;
-        let attrs = SurfaceAttributesBuilder::<WindowSurface>::new().build(
-            raw_window,
-            NonZeroU32::new(size.0.max(1)).unwrap_or(NonZeroU32::MIN),
-            NonZeroU32::new(size.1.max(1)).unwrap_or(NonZeroU32::MIN),
-        );
+        // An sRGB-capable surface, for sRGB-correct lighting (EGL asks for
+        // it here; GLX and the others through the config).
+        let attrs = SurfaceAttributesBuilder::<WindowSurface>::new()
+            .with_srgb(Some(true))
+            .build(
+                raw_window,
+                NonZeroU32::new(size.0.max(1)).unwrap_or(NonZeroU32::MIN),
+                NonZeroU32::new(size.1.max(1)).unwrap_or(NonZeroU32::MIN),
+            );
         // SAFETY: as above; the window outlives the surface (the platform drops the surface first).
         let surface = unsafe { display.create_window_surface(config, &attrs) }
             .map_err(glutin_err("window surface"))?;

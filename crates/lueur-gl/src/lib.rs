@@ -17,6 +17,8 @@ pub mod target;
 pub mod texture;
 
 pub use context::{DevicePreference, DriverInfo, Headless, WindowContext, create_headless};
-pub use renderer::{BlockSizes, Features, Limits, Renderer, TerrainVertex, shader_mode_for_driver};
+pub use renderer::{
+    BlockSizes, Features, Limits, Renderer, SrgbEncoding, TerrainVertex, shader_mode_for_driver,
+};
 pub use shader::{ShaderError, ShaderLibrary};
 pub use target::{Aov, ColorFormat, Offscreen, OffscreenSpec, Target, read_default_rgba8};

@@ -2,6 +2,10 @@
 //! with an 8-bit or float colour buffer, optional multisampling, and
 //! optional float attachments (AOVs) holding the rasterised camera-space
 //! position, normal and texels that the tests feed to the CPU reference.
+//! The 8-bit colour buffer is `SRGB8_ALPHA8`: it stores what is written
+//! as it is unless `GL_FRAMEBUFFER_SRGB` is on, which the renderer turns
+//! on for sRGB-correct lighting only, so one target holds either look
+//! (and a split view both).
 //! An offscreen target is freed explicitly with [`Offscreen::delete`]: it
 //! does not hold the context.
 
@@ -57,7 +61,8 @@ pub enum Aov {
 /// The colour buffer's format.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ColorFormat {
-    /// RGBA8, like a window.
+    /// 8 bits per channel, like a window (stored `SRGB8_ALPHA8`, written
+    /// as it is unless the renderer encodes).
     Rgba8,
     /// RGBA32F, to see values before any 8-bit rounding (NaN included).
     Rgba32F,
@@ -106,7 +111,7 @@ pub struct Offscreen {
 
 fn internal_format(c: ColorFormat) -> u32 {
     match c {
-        ColorFormat::Rgba8 => glow::RGBA8,
+        ColorFormat::Rgba8 => glow::SRGB8_ALPHA8,
         ColorFormat::Rgba32F => glow::RGBA32F,
     }
 }

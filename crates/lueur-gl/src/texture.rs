@@ -1,8 +1,10 @@
 //! Textures on the GPU. Colour textures and normal maps are stored RGBA8
 //! and sampled as they are (no sRGB decode): lueur, like the course,
 //! lights the stored values directly, and normal maps must stay linear.
-//! Heightmaps are single-channel floats. A texture frees itself when
-//! dropped.
+//! For sRGB-correct lighting a colour texture gets a twin stored
+//! `SRGB8_ALPHA8`, which the sampler decodes to linear values (its
+//! mipmaps averaged in linear space). Heightmaps are single-channel
+//! floats. A texture frees itself when dropped.
 
 use std::sync::Arc;
 
@@ -30,6 +32,42 @@ impl GpuTexture {
         data: &TextureData,
         filter: TextureFilter,
     ) -> Result<Self, String> {
+        Self::upload_rgba8(gl, data, glow::RGBA8, filter)
+    }
+
+    /// The same texels stored `SRGB8_ALPHA8`, so that sampling decodes
+    /// them from sRGB to linear values: read back from this texture's
+    /// level 0 (exactly the bytes uploaded), with its own mipmap chain.
+    pub fn srgb_twin(&self, filter: TextureFilter) -> Result<Self, String> {
+        let mut pixels = vec![0u8; self.width as usize * self.height as usize * 4];
+        // SAFETY: `pixels` holds the width × height RGBA8 texels of level
+        // 0; the pack alignment is set to 1 for any width.
+        unsafe {
+            self.gl.bind_texture(glow::TEXTURE_2D, Some(self.raw));
+            self.gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
+            self.gl.get_tex_image(
+                glow::TEXTURE_2D,
+                0,
+                glow::RGBA,
+                glow::UNSIGNED_BYTE,
+                glow::PixelPackData::Slice(Some(&mut pixels)),
+            );
+        }
+        let data = TextureData {
+            width: self.width,
+            height: self.height,
+            pixels,
+        };
+        Self::upload_rgba8(&self.gl, &data, glow::SRGB8_ALPHA8, filter)
+    }
+
+    /// Uploads RGBA8 data with `internal` storage (`RGBA8` or `SRGB8_ALPHA8`).
+    fn upload_rgba8(
+        gl: &Arc<glow::Context>,
+        data: &TextureData,
+        internal: u32,
+        filter: TextureFilter,
+    ) -> Result<Self, String> {
         let expected = data.width as usize * data.height as usize * 4;
         if data.width == 0 || data.height == 0 || data.pixels.len() != expected {
             return Err(format!(
@@ -48,7 +86,7 @@ impl GpuTexture {
             gl.tex_image_2d(
                 glow::TEXTURE_2D,
                 0,
-                glow::RGBA8 as i32,
+                internal as i32,
                 data.width as i32,
                 data.height as i32,
                 0,

@@ -106,14 +106,17 @@ impl Runner<'_> {
         let (window, config) = DisplayBuilder::new()
             .with_window_attributes(Some(attrs))
             .build(event_loop, template, |configs| {
+                // A 24-bit depth buffer, then an sRGB-capable colour buffer
+                // (for sRGB-correct lighting), then the fewest samples.
+                let rank = |c: &glutin::config::Config| {
+                    (
+                        c.depth_size() >= 24,
+                        c.srgb_capable(),
+                        std::cmp::Reverse(c.num_samples()),
+                    )
+                };
                 configs
-                    .reduce(|best, c| {
-                        if c.depth_size() >= 24 && c.num_samples() < best.num_samples() {
-                            c
-                        } else {
-                            best
-                        }
-                    })
+                    .reduce(|best, c| if rank(&c) > rank(&best) { c } else { best })
                     .expect("glutin lists at least one config")
             })
             .map_err(|e| PlatformError::Context(e.to_string()))?;

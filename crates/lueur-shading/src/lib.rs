@@ -6,13 +6,17 @@
 //!
 //! It mirrors the GLSL operation by operation in f32, so a rendered
 //! pixel can be compared with it at a tolerance of a couple of 8-bit
-//! steps. It depends on glam and on lueur-core's uniform-block mirrors
-//! only: no GL.
+//! steps. Both looks are here: the course's, which lights the stored
+//! 8-bit values, and sRGB-correct lighting, which decodes the colour
+//! texels from sRGB, lights in linear space and encodes the result as the
+//! sRGB framebuffer stores it ([`Lighting::shade_stored`]). It depends on
+//! glam and on lueur-core's uniform-block mirrors only: no GL.
 #![forbid(unsafe_code)]
 
 use glam::{Mat3, Mat4, Vec3, Vec4};
 use lueur_core::extract::FrameData;
 use lueur_core::gpu::{GpuLightModel, GpuLightSource, GpuMaterial, GpuVarsUnif};
+use lueur_core::settings::ColorSpace;
 
 /// Squared length under which a vector counts as zero
 /// (`LUEUR_ZERO2` in the shaders).
@@ -106,6 +110,30 @@ pub fn bump_tangent_space(n: Vec3, tangent: Vec3, sign: f32, texel: Vec3) -> Vec
     normalize_or(Mat3::from_cols(t, b, n) * d, n)
 }
 
+/// The sRGB transfer function's decoding (IEC 61966-2-1): a stored value
+/// in `[0, 1]` to linear light, what `SRGB8_ALPHA8` sampling returns.
+pub fn srgb_to_linear(c: f32) -> f32 {
+    let c = c.clamp(0.0, 1.0);
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// The sRGB transfer function's encoding: linear light in `[0, 1]` to the
+/// value an sRGB framebuffer stores (`GL_FRAMEBUFFER_SRGB`). Its slope is
+/// 12.92 near black, so a small error in linear light is a larger one
+/// once encoded there.
+pub fn linear_to_srgb(c: f32) -> f32 {
+    let c = c.clamp(0.0, 1.0);
+    if c <= 0.003_130_8 {
+        c * 12.92
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    }
+}
+
 /// One light as the shaders see it, in camera space.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CameraLight {
@@ -142,6 +170,9 @@ pub struct Lighting {
     pub spot_angle_deg: f32,
     /// Attenuation coefficients (constant, linear, quadratic).
     pub attenuation: [f32; 3],
+    /// The course's look, or sRGB-correct lighting (the frame's
+    /// `RenderConfig::color_space`).
+    pub color_space: ColorSpace,
 }
 
 impl Lighting {
@@ -181,20 +212,63 @@ impl Lighting {
                 ls.linear_attenuation,
                 ls.quadratic_attenuation,
             ],
+            color_space: ColorSpace::Course,
         }
     }
 
     /// The lighting of draw slot `slot` of an extracted frame: what its
-    /// program reads from the uniform blocks.
+    /// program reads from the uniform blocks, in the frame's colour space.
     pub fn from_frame(frame: &FrameData, slot: usize) -> Self {
-        Self::from_blocks(
-            &frame.light_source,
-            frame.light_count,
-            &frame.materials[slot],
-            &frame.light_model,
-            &frame.vars[slot],
-            frame.view,
-        )
+        Self {
+            color_space: frame.config.color_space,
+            ..Self::from_blocks(
+                &frame.light_source,
+                frame.light_count,
+                &frame.materials[slot],
+                &frame.light_model,
+                &frame.vars[slot],
+                frame.view,
+            )
+        }
+    }
+
+    /// A stored colour (a colour texel, or a pixel as an 8-bit target
+    /// holds it) as linear light: decoded from sRGB in sRGB-correct
+    /// lighting (alpha stays as stored), as stored in the course's look.
+    /// Normal texels are data and never decoded.
+    pub fn decode(&self, stored: Vec4) -> Vec4 {
+        match self.color_space {
+            ColorSpace::Course => stored,
+            ColorSpace::Srgb => Vec4::new(
+                srgb_to_linear(stored.x),
+                srgb_to_linear(stored.y),
+                srgb_to_linear(stored.z),
+                stored.w,
+            ),
+        }
+    }
+
+    /// A lit colour as the target stores it: encoded to sRGB in
+    /// sRGB-correct lighting (alpha stays linear), as computed in the
+    /// course's look.
+    pub fn encode(&self, lit: Vec4) -> Vec4 {
+        match self.color_space {
+            ColorSpace::Course => lit,
+            ColorSpace::Srgb => Vec4::new(
+                linear_to_srgb(lit.x),
+                linear_to_srgb(lit.y),
+                linear_to_srgb(lit.z),
+                lit.w,
+            ),
+        }
+    }
+
+    /// The stored colour of a lit, textured pixel: the texel (stored)
+    /// decoded, times the clamped lighting at `pos` with unit normal `n`,
+    /// encoded. Without a texture the texel is white.
+    pub fn shade_stored(&self, pos: Vec3, n: Vec3, stored_texel: Option<Vec4>) -> Vec4 {
+        let texel = stored_texel.map_or(Vec4::ONE, |t| self.decode(t));
+        self.encode(self.shade(pos, n) * texel)
     }
 
     /// The same lighting with only light `j` (for the additivity test).
@@ -289,7 +363,47 @@ mod tests {
             spot_exponent: 1.0,
             spot_angle_deg: 20.0,
             attenuation: [1.0, 0.0, 0.0],
+            color_space: ColorSpace::Course,
         }
+    }
+
+    #[test]
+    fn the_srgb_curve_decodes_and_encodes_both_ways() {
+        assert!((srgb_to_linear(0.5) - 0.214_041).abs() < 1e-5);
+        assert!((linear_to_srgb(0.5) - 0.735_357).abs() < 1e-5);
+        assert_eq!(srgb_to_linear(0.0), 0.0);
+        assert_eq!(linear_to_srgb(0.0), 0.0);
+        assert!((srgb_to_linear(1.0) - 1.0).abs() < 1e-6);
+        assert!((linear_to_srgb(1.0) - 1.0).abs() < 1e-6);
+        let mut last = -1.0;
+        for i in 0..=255 {
+            let v = i as f32 / 255.0;
+            let back = linear_to_srgb(srgb_to_linear(v));
+            assert!((back - v).abs() < 1e-5, "{i}: {back}");
+            assert!(srgb_to_linear(v) > last, "{i}: not increasing");
+            last = srgb_to_linear(v);
+        }
+        // The two pieces meet: no jump where the curve changes formula.
+        let (lo, hi) = (srgb_to_linear(0.04045), srgb_to_linear(0.040_451));
+        assert!((hi - lo).abs() < 1e-6);
+    }
+
+    #[test]
+    fn the_course_look_lights_the_stored_texel_and_srgb_the_decoded_one() {
+        let mut l = setup();
+        let (p, n) = (Vec3::new(1.0, 0.0, -20.0), Vec3::new(0.0, 0.6, 0.8));
+        let texel = Vec4::new(0.5, 0.25, 1.0, 1.0);
+        let lit = l.shade(p, n);
+        assert!(lit.x < 0.99, "unclamped, so the test sees the texel: {lit}");
+        assert_eq!(l.shade_stored(p, n, Some(texel)), lit * texel);
+        assert_eq!(l.shade_stored(p, n, None), lit);
+        l.color_space = ColorSpace::Srgb;
+        let srgb = l.shade_stored(p, n, Some(texel));
+        let expected = linear_to_srgb(lit.x * srgb_to_linear(0.5));
+        assert!((srgb.x - expected).abs() < 1e-6);
+        // Lighting in linear space and encoding brightens the mid-tones.
+        assert!(srgb.x > lit.x * 0.5 && srgb.y > lit.y * 0.25);
+        assert_eq!(srgb.w, lit.w * texel.w, "alpha is not encoded");
     }
 
     #[test]

@@ -368,6 +368,44 @@ fn msaa(rows: &[Row], s: &mut String) {
     }
 }
 
+fn srgb(rows: &[Row], s: &mut String) {
+    let pairs: Vec<(&Row, &Row)> = of(rows, Section::Srgb)
+        .filter(|r| r.variant == "course")
+        .filter_map(|c| {
+            let x = of(rows, Section::Srgb).find(|r| r.scene == c.scene && r.variant == "srgb")?;
+            Some((c, x))
+        })
+        .collect();
+    if pairs.is_empty() {
+        return;
+    }
+    let costs: Vec<f64> = pairs.iter().map(|(c, x)| pct(x.ms(), c.ms())).collect();
+    let fold = |v: &[f64], f: fn(f64, f64) -> f64, init| v.iter().copied().fold(init, f);
+    let (lo, hi) = (
+        fold(&costs, f64::min, f64::INFINITY),
+        fold(&costs, f64::max, f64::NEG_INFINITY),
+    );
+    let (least, most) = pairs
+        .iter()
+        .fold((pairs[0].1, pairs[0].1), |(a, b), (_, x)| {
+            (
+                if x.rmse() < a.rmse() { x } else { a },
+                if x.rmse() > b.rmse() { x } else { b },
+            )
+        });
+    let _ = write!(
+        s,
+        "sRGB-correct lighting costs {lo:+.0} to {hi:+.0} % of the frame against the course's \
+         look, and moves the picture by an RMSE of {:.4} ({}) to {:.4} ({}) over the pixels \
+         drawn: the mid-tones of a partly lit surface come out lighter once encoded, which \
+         is the look a student's numbers give on a display that expects sRGB. ",
+        least.rmse(),
+        least.scene,
+        most.rmse(),
+        most.scene
+    );
+}
+
 fn shaders(rows: &[Row], s: &mut String) {
     let spec: Vec<&Row> = of(rows, Section::ShaderMode).collect();
     if spec.is_empty() {
@@ -531,6 +569,7 @@ pub fn paragraph(
     tessellation(rows, &mut s);
     filtering(rows, &mut s);
     msaa(rows, &mut s);
+    srgb(rows, &mut s);
     shaders(rows, &mut s);
     budgets(rows, floor, per_entity, specialised_default, &mut s);
     s

@@ -325,6 +325,10 @@ impl Report<'_> {
                 self.list_table(Section::Filtering, "Filter"),
             ),
             ("MSAA", self.list_table(Section::Msaa, "Samples")),
+            (
+                "sRGB-correct lighting against the course's look",
+                self.srgb_table(),
+            ),
             ("Scaling: entities (cube grid)", self.entities_table()),
             ("Scaling: resolution", self.resolution_table()),
             ("Scaling: lights", self.lights_table()),

@@ -44,6 +44,27 @@ impl Report<'_> {
         s
     }
 
+    pub fn srgb_table(&self) -> String {
+        let mut s = String::from(
+            "| State | Course's look, ms | sRGB-correct, ms | cost | RMSE between the looks | p99 | max |\n|---|---|---|---|---|---|---|\n",
+        );
+        for c in self.of(Section::Srgb).filter(|r| r.variant == "course") {
+            let Some(x) = self.find(Section::Srgb, &c.scene, "srgb") else {
+                continue;
+            };
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {:+.0} % | {} |",
+                c.scene,
+                cost_ms(c),
+                cost_ms(x),
+                100.0 * (x.ms() / c.ms() - 1.0),
+                err3(x)
+            );
+        }
+        s
+    }
+
     pub fn specular_table(&self) -> String {
         let mut s = String::from(
             "| Phong exponent | Phong, ms | RMSE | Blinn same exponent, ms | RMSE | Best-matching Blinn exponent | ratio | Blinn matched, ms | RMSE | Blinn↔Phong RMSE at the match / same exponent |\n|---|---|---|---|---|---|---|---|---|---|\n",

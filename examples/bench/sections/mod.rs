@@ -7,6 +7,7 @@ mod filtering;
 mod msaa;
 mod scaling;
 mod specular;
+mod srgb;
 mod tessellation;
 mod window;
 
@@ -33,6 +34,8 @@ pub enum Part {
     Filtering,
     /// Multisampling.
     Msaa,
+    /// sRGB-correct lighting against the course's look.
+    Srgb,
     /// Frame cost against the number of entities.
     Entities,
     /// Frame cost against the resolution.
@@ -58,6 +61,7 @@ impl Part {
             Self::Tessellation => tessellation::tessellation(b),
             Self::Filtering => filtering::filtering(b),
             Self::Msaa => msaa::msaa(b),
+            Self::Srgb => srgb::srgb(b),
             Self::Entities => scaling::entities(b),
             Self::Resolution => scaling::resolution(b),
             Self::Lights => scaling::lights(b),
@@ -86,6 +90,7 @@ mod tests {
                 "tessellation",
                 "filtering",
                 "msaa",
+                "srgb",
                 "entities",
                 "resolution",
                 "lights"

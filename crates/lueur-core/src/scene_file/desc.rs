@@ -9,7 +9,9 @@ use serde::Deserialize;
 use serde::de::{self, Deserializer, SeqAccess, Visitor};
 
 use crate::scene;
-use crate::settings::{BumpMode, Illumination, Projection, Settings, Specular, SpotStyle};
+use crate::settings::{
+    BumpMode, ColorSpace, Illumination, Projection, Settings, Specular, SpotStyle,
+};
 
 /// The camera (defaults: the course's).
 #[derive(Clone, Debug, Deserialize, PartialEq)]
@@ -444,6 +446,8 @@ pub struct ModesDesc {
     pub bump_mode: Option<BumpMode>,
     /// `"perspective"` or `"orthographic"`.
     pub projection: Option<Projection>,
+    /// `"course"` (the course's look) or `"srgb"` (sRGB-correct lighting).
+    pub color_space: Option<ColorSpace>,
     /// Axes and light markers.
     pub show_axes: Option<bool>,
     /// Terrain shown.
@@ -472,6 +476,7 @@ impl ModesDesc {
         set(self.spot_style, &mut s.spot_style);
         set(self.bump_mode, &mut s.bump_mode);
         set(self.projection, &mut s.projection);
+        set(self.color_space, &mut s.color_space);
         for (value, flag) in [
             (self.spots, &mut s.spots),
             (self.show_axes, &mut s.show_axes),

@@ -64,7 +64,7 @@ pub fn parse_scene(text: &str, file: &str) -> Result<SceneDesc, SceneError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::settings::{BumpMode, Illumination, Settings};
+    use crate::settings::{BumpMode, ColorSpace, Illumination, Settings};
 
     const SMALL: &str = r#"
 (
@@ -159,12 +159,13 @@ mod tests {
 
     #[test]
     fn modes_read_into_the_settings_and_unknown_names_are_listed() {
-        let text = "(modes: (illumination: Some(\"gouraud\"), bump_mode: Some(\"tangent-space\"), tess_levels: Some((3, 500))))";
+        let text = "(modes: (illumination: Some(\"gouraud\"), bump_mode: Some(\"tangent-space\"), color_space: Some(\"srgb\"), tess_levels: Some((3, 500))))";
         let s = parse_scene(text, "m.ron").unwrap();
         let mut settings = Settings::default();
         s.modes.apply(&mut settings);
         assert_eq!(settings.illumination, Illumination::Gouraud);
         assert_eq!(settings.bump_mode, BumpMode::TangentSpace);
+        assert_eq!(settings.color_space, ColorSpace::Srgb);
         assert_eq!(settings.specular, Settings::default().specular);
         assert_eq!((settings.tess_inner, settings.tess_outer), (3, 64));
         let e = parse_scene("(\n  modes: (spot_style: Some(\"direct\")),\n)", "m.ron").unwrap_err();

@@ -221,7 +221,7 @@ impl Renderer {
         let t = frame
             .terrain
             .ok_or_else(|| ShaderError::Gl("the frame has no terrain".into()))?;
-        let key = ProgramKey::terrain(frame, &frame.vars[t.slot as usize], true);
+        let key = ProgramKey::terrain(frame, &frame.vars[t.slot as usize], true, None);
         let sizes = self.ensure_program(key)?.blocks;
         let layout = self.upload_blocks(frame, sizes);
         let level = self.limits.max_tess_gen_level as usize + 2;
@@ -232,7 +232,7 @@ impl Renderer {
         let _target = CaptureTarget::bind(&gl)?;
         // SAFETY: plain state.
         unsafe { gl.enable(glow::RASTERIZER_DISCARD) };
-        self.draw_terrain(frame, &t, &layout, Some(&f));
+        self.draw_terrain(frame, &t, &layout, Some(&f), None);
         // SAFETY: the query result is read after the draw that wrote it;
         // the buffer holds at least `primitives × 3` vertices.
         let (primitives, bytes) = unsafe {

@@ -7,7 +7,7 @@ use glow::HasContext;
 use lueur_core::extract::FrameData;
 
 use super::blocks::BlockLayout;
-use super::program::{MeshPass, ProgramKey};
+use super::program::{MeshPass, Output, ProgramKey};
 use super::{Renderer, set_camera};
 
 /// What the pass issued.
@@ -23,7 +23,7 @@ impl Renderer {
         &self,
         frame: &FrameData,
         layout: &BlockLayout,
-        aov: bool,
+        out: Output,
     ) -> MeshPassCounts {
         let mut counts = MeshPassCounts {
             draws: 0,
@@ -33,6 +33,7 @@ impl Renderer {
         let gl = &self.gl;
         let store = &self.store;
         let mut current: Option<ProgramKey> = None;
+        let srgb = out.srgb.is_some();
         for d in &frame.draws {
             let Some(mesh) = store.mesh(d.mesh) else {
                 continue;
@@ -40,12 +41,13 @@ impl Renderer {
             let vars = &frame.vars[d.slot as usize];
             // Only the units this draw samples, and only when they change:
             // a scene without textures binds none.
+            let colour = |id| store.color_texture_or(id, &store.white, srgb);
             let wanted = [
-                (vars.i_tex_coul != 0).then(|| store.texture_or(d.color_texture, &store.white)),
+                (vars.i_tex_coul != 0).then(|| colour(d.color_texture)),
                 (vars.i_tex_norm != 0)
                     .then(|| store.texture_or(d.normal_texture, &store.flat_normal)),
                 None,
-                (vars.i_tex_nuit != 0).then(|| store.texture_or(d.night_texture, &store.white)),
+                (vars.i_tex_nuit != 0).then(|| colour(d.night_texture)),
             ];
             for (unit, texture) in wanted.into_iter().enumerate() {
                 if texture.is_some() && texture != bound[unit] {
@@ -59,7 +61,7 @@ impl Renderer {
                 }
             }
             for &pass in MeshPass::of(vars) {
-                let key = ProgramKey::mesh(frame, vars, aov, pass);
+                let key = ProgramKey::mesh(frame, vars, out, pass);
                 let Some(linked) = self.programs.get(&key) else {
                     continue;
                 };

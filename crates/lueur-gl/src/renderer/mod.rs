@@ -2,7 +2,12 @@
 //! [`FrameData`] into pixels, with the options of the frame's
 //! [`RenderConfig`](lueur_core::RenderConfig). A frame builds the
 //! programs it lacks, writes each uniform buffer once, then draws the
-//! terrain, the lit meshes and the overlay.
+//! terrain, the lit meshes and the overlay. With sRGB-correct lighting
+//! the lit passes sample the colour textures' sRGB twins and write
+//! through `GL_FRAMEBUFFER_SRGB`, which encodes their linear results (or
+//! encode in the shader where the colour buffer cannot: a float target, a
+//! window without an sRGB framebuffer); the clear colour and the overlay
+//! are written as they are in both looks.
 //!
 //! One concern per file: `program` (keys, cache, reload), `blocks`
 //! (uniform block sizes, layout and upload), `store` (meshes and
@@ -23,18 +28,20 @@ mod timer;
 use std::sync::Arc;
 
 use glow::HasContext;
+use lueur_core::TextureId;
 use lueur_core::extract::FrameData;
+use lueur_core::settings::ColorSpace;
 
 pub use blocks::BlockSizes;
 pub use capture::TerrainVertex;
-pub use program::{Features, shader_mode_for_driver};
+pub use program::{Features, SrgbEncoding, shader_mode_for_driver};
 
 use crate::context::DriverInfo;
 use crate::shader::{Program, ShaderError, ShaderLibrary};
-use crate::target::{AOV_COUNT, Target};
+use crate::target::{AOV_COUNT, ColorFormat, Target};
 use blocks::UniformBuffers;
 use overlay::Overlay;
-use program::{ProgramCache, ProgramKey};
+use program::{Output, ProgramCache, ProgramKey};
 use store::Store;
 use terrain::TerrainPatches;
 use timer::GpuTimer;
@@ -98,6 +105,10 @@ pub struct Renderer {
     limits: Limits,
     stats: RenderStats,
     last_mesh_program: Option<u32>,
+    /// Whether the window's framebuffer encodes sRGB, asked once.
+    default_srgb: Option<bool>,
+    /// Where the last frame encoded sRGB-correct lighting.
+    last_srgb: Option<SrgbEncoding>,
 }
 
 fn gl_err(e: String) -> ShaderError {
@@ -134,6 +145,8 @@ impl Renderer {
             limits: Limits::query(&gl),
             stats: RenderStats::default(),
             last_mesh_program: None,
+            default_srgb: None,
+            last_srgb: None,
             gl,
         };
         r.ensure_program(ProgramKey::Unlit)?;
@@ -176,6 +189,24 @@ impl Renderer {
         self.last_mesh_program
     }
 
+    /// Where the last frame drawn with sRGB-correct lighting had its
+    /// results encoded (`None` after a frame in the course's look).
+    pub fn srgb_encoding(&self) -> Option<SrgbEncoding> {
+        self.last_srgb
+    }
+
+    /// Whether `target`'s colour buffer encodes sRGB itself (with
+    /// `GL_FRAMEBUFFER_SRGB`): the 8-bit offscreen targets do, float ones
+    /// do not, and the window's framebuffer is asked once.
+    fn target_encodes(&mut self, target: Target<'_>) -> bool {
+        match target {
+            Target::Offscreen(o) => o.spec.color == ColorFormat::Rgba8,
+            Target::Default { .. } => *self
+                .default_srgb
+                .get_or_insert_with(|| default_framebuffer_is_srgb(&self.gl)),
+        }
+    }
+
     /// Draws a frame. A zero-sized target draws nothing.
     pub fn render(&mut self, frame: &FrameData, target: Target<'_>) {
         let (tw, th) = target.size();
@@ -185,15 +216,24 @@ impl Renderer {
             return;
         }
         let aov = target.has_aov();
+        let srgb = frame.config.color_space == ColorSpace::Srgb;
+        let out = Output::of(frame, aov, srgb && self.target_encodes(target));
+        self.last_srgb = out.srgb;
         self.store.set_filter(frame.config.texture_filter);
+        if srgb {
+            if let Err(e) = self.store.ensure_srgb(colour_textures(frame)) {
+                // The textures as stored are still there to draw with.
+                log::error!("sRGB texture: {e}");
+            }
+        }
         // Build what this frame needs before touching the pipeline state.
-        if let Err(e) = self.prepare(frame, aov) {
+        if let Err(e) = self.prepare_for(frame, out) {
             log::error!("{e}");
             self.last_error = Some(e.to_string());
         }
         let sizes = self
             .programs
-            .get(&ProgramKey::for_block_sizes(frame, aov))
+            .get(&ProgramKey::for_block_sizes(frame, out))
             .map(|p| p.blocks)
             .unwrap_or_default();
         let gl = Arc::clone(&self.gl);
@@ -204,25 +244,33 @@ impl Renderer {
         } else {
             glow::FILL
         };
-        // SAFETY: polygon mode is plain state.
-        unsafe { gl.polygon_mode(glow::FRONT_AND_BACK, polygons) };
+        // SAFETY: polygon mode and sRGB encoding are plain state; the
+        // encoding is enabled after the clear, so the background is the
+        // same in both looks.
+        unsafe {
+            gl.polygon_mode(glow::FRONT_AND_BACK, polygons);
+            if out.srgb == Some(SrgbEncoding::Framebuffer) {
+                gl.enable(glow::FRAMEBUFFER_SRGB);
+            }
+        }
         let timing = self.timer.begin();
         if let Some(t) = &frame.terrain {
-            self.draw_terrain(frame, t, &layout, None);
+            self.draw_terrain(frame, t, &layout, None, out.srgb);
         }
         self.last_mesh_program = frame
             .draws
             .first()
             .and_then(|d| {
-                let key = ProgramKey::main(frame, &frame.vars[d.slot as usize], aov);
+                let key = ProgramKey::main(frame, &frame.vars[d.slot as usize], out);
                 self.programs.get(&key)
             })
             .map(|p| p.program.raw.0.get());
-        let counts = self.draw_meshes(frame, &layout, aov);
+        let counts = self.draw_meshes(frame, &layout, out);
         self.stats.draw_calls = counts.draws + u32::from(frame.terrain.is_some());
         self.stats.texture_binds = counts.texture_binds;
         // SAFETY: plain state; the overlay writes the colour buffer only.
         unsafe {
+            gl.disable(glow::FRAMEBUFFER_SRGB);
             gl.polygon_mode(glow::FRONT_AND_BACK, glow::FILL);
             if aov {
                 gl.draw_buffers(&[glow::COLOR_ATTACHMENT0]);
@@ -241,6 +289,38 @@ impl Renderer {
                 gl.bind_framebuffer(glow::FRAMEBUFFER, None);
             }
         }
+    }
+}
+
+/// The textures a frame samples as colours (colour and night textures,
+/// the terrain's): those that need an sRGB twin in sRGB-correct lighting.
+fn colour_textures(frame: &FrameData) -> impl Iterator<Item = TextureId> + '_ {
+    frame
+        .draws
+        .iter()
+        .flat_map(|d| [d.color_texture, d.night_texture])
+        .chain(frame.terrain.map(|t| t.color_texture))
+        .flatten()
+}
+
+/// Whether the window's framebuffer (bound as framebuffer 0) stores
+/// sRGB. A context without one (headless) answers no.
+fn default_framebuffer_is_srgb(gl: &glow::Context) -> bool {
+    // SAFETY: a query of the default framebuffer's back buffer; an error
+    // (no default framebuffer) leaves the answer 0, which is not SRGB.
+    unsafe {
+        gl.bind_framebuffer(glow::FRAMEBUFFER, None);
+        let encoding = gl.get_framebuffer_attachment_parameter_i32(
+            glow::FRAMEBUFFER,
+            glow::BACK_LEFT,
+            glow::FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING,
+        );
+        for _ in 0..8 {
+            if gl.get_error() == glow::NO_ERROR {
+                break;
+            }
+        }
+        encoding == glow::SRGB as i32
     }
 }
 

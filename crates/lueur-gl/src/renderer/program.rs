@@ -14,6 +14,7 @@ use std::sync::Arc;
 use lueur_core::extract::FrameData;
 use lueur_core::gpu::GpuVarsUnif;
 use lueur_core::render_config::ShaderMode;
+use lueur_core::settings::ColorSpace;
 
 use super::Renderer;
 use super::blocks::BlockSizes;
@@ -139,6 +140,7 @@ pub(crate) enum ProgramKey {
         features: Option<Features>,
         feedback: bool,
         pass: MeshPass,
+        srgb: Option<SrgbEncoding>,
     },
     /// The tessellated terrain.
     Terrain {
@@ -154,6 +156,7 @@ pub(crate) enum ProgramKey {
         // both sides of a branch on a uniform, so the unused lighting would
         // cost every fragment of the height-coloured terrain.
         lit: bool,
+        srgb: Option<SrgbEncoding>,
     },
     /// Axes, spot directions and light markers.
     Unlit,
@@ -163,22 +166,59 @@ fn features_for(frame: &FrameData, vars: &GpuVarsUnif) -> Option<Features> {
     (frame.config.shader_mode == ShaderMode::Specialized).then(|| Features::of(vars))
 }
 
+/// Where sRGB-correct lighting's linear results become sRGB.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum SrgbEncoding {
+    /// `GL_FRAMEBUFFER_SRGB` on an sRGB-capable colour buffer (the
+    /// offscreen 8-bit targets, a window that has one).
+    Framebuffer,
+    /// The fragment shaders encode (`LUEUR_ENCODE_SRGB`): a float target,
+    /// or a window whose framebuffer cannot be sRGB.
+    Shader,
+}
+
+/// What the lit programs of a frame write into: the AOV attachments or
+/// not, and, with sRGB-correct lighting, where the encoding happens.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub(crate) struct Output {
+    /// The target has the AOV attachments.
+    pub aov: bool,
+    /// `None` in the course's look. With sRGB-correct lighting the colour
+    /// texel arrives decoded and the TP's dark-texel rule re-encodes it
+    /// (`LUEUR_SRGB`).
+    pub srgb: Option<SrgbEncoding>,
+}
+
+impl Output {
+    /// `frame` into a target with AOVs or not, whose colour buffer
+    /// encodes sRGB itself or not.
+    pub(crate) fn of(frame: &FrameData, aov: bool, target_encodes: bool) -> Self {
+        let srgb = (frame.config.color_space == ColorSpace::Srgb).then_some(if target_encodes {
+            SrgbEncoding::Framebuffer
+        } else {
+            SrgbEncoding::Shader
+        });
+        Self { aov, srgb }
+    }
+}
+
 impl ProgramKey {
     /// The program of one pass of a lit mesh drawn with `vars`.
-    pub(crate) fn mesh(frame: &FrameData, vars: &GpuVarsUnif, aov: bool, pass: MeshPass) -> Self {
+    pub(crate) fn mesh(frame: &FrameData, vars: &GpuVarsUnif, out: Output, pass: MeshPass) -> Self {
         ProgramKey::Main {
             lights: frame.light_count.max(1),
             // The depth pass writes no colour, so no AOV either.
-            aov: aov && pass != MeshPass::Depth,
+            aov: out.aov && pass != MeshPass::Depth,
             features: features_for(frame, vars),
             feedback: false,
             pass,
+            srgb: out.srgb,
         }
     }
 
     /// The single-pass program of a lit mesh drawn with `vars`.
-    pub(crate) fn main(frame: &FrameData, vars: &GpuVarsUnif, aov: bool) -> Self {
-        Self::mesh(frame, vars, aov, MeshPass::Single)
+    pub(crate) fn main(frame: &FrameData, vars: &GpuVarsUnif, out: Output) -> Self {
+        Self::mesh(frame, vars, out, MeshPass::Single)
     }
 
     /// The spec's uniform-driven lit program for `lights` lights.
@@ -189,36 +229,49 @@ impl ProgramKey {
             features: None,
             feedback,
             pass: MeshPass::Single,
+            srgb: None,
         }
     }
 
-    /// The terrain's program for this frame.
-    pub(crate) fn terrain(frame: &FrameData, vars: &GpuVarsUnif, feedback: bool) -> Self {
+    /// The terrain's program for this frame (`srgb` as [`Output::srgb`]).
+    pub(crate) fn terrain(
+        frame: &FrameData,
+        vars: &GpuVarsUnif,
+        feedback: bool,
+        srgb: Option<SrgbEncoding>,
+    ) -> Self {
         ProgramKey::Terrain {
             lights: frame.light_count.max(1),
             features: features_for(frame, vars),
             feedback,
             wireframe: frame.wireframe,
             lit: frame.terrain.is_some_and(|t| t.lit),
+            srgb,
         }
     }
 
     /// The program whose block sizes the frame's uploads follow: the
     /// first mesh's (every lit program declares the same blocks), or the
     /// terrain's, or the uniform-driven one for an empty frame.
-    pub(crate) fn for_block_sizes(frame: &FrameData, aov: bool) -> Self {
+    pub(crate) fn for_block_sizes(frame: &FrameData, out: Output) -> Self {
         match (frame.draws.first(), &frame.terrain) {
-            (Some(d), _) => Self::main(frame, &frame.vars[d.slot as usize], aov),
-            (None, Some(t)) => Self::terrain(frame, &frame.vars[t.slot as usize], false),
-            (None, None) => Self::main(frame, &GpuVarsUnif::default(), aov),
+            (Some(d), _) => Self::main(frame, &frame.vars[d.slot as usize], out),
+            (None, Some(t)) => Self::terrain(frame, &frame.vars[t.slot as usize], false, out.srgb),
+            (None, None) => Self::main(frame, &GpuVarsUnif::default(), out),
         }
     }
 
     fn spec(&self) -> ProgramSpec {
         let stage = |kind, file| Stage { kind, file };
-        let common = |lights: usize, features: Option<Features>| {
+        let common = |lights: usize, features: Option<Features>, srgb: Option<SrgbEncoding>| {
             let mut defines = vec![("NB_LUMIERES".to_string(), lights.max(1).to_string())];
             defines.extend(features.iter().flat_map(Features::defines));
+            if srgb.is_some() {
+                defines.push(("LUEUR_SRGB".into(), "1".into()));
+            }
+            if srgb == Some(SrgbEncoding::Shader) {
+                defines.push(("LUEUR_ENCODE_SRGB".into(), "1".into()));
+            }
             defines
         };
         let varyings = |on: bool, names: &[&str]| {
@@ -235,6 +288,7 @@ impl ProgramKey {
                 features,
                 feedback,
                 pass,
+                srgb,
             } => {
                 let mut defines = match (pass, features) {
                     // The depth pass has discarded already: this one must not.
@@ -244,13 +298,14 @@ impl ProgramKey {
                             discard_dark: false,
                             ..f
                         }),
+                        srgb,
                     ),
                     (MeshPass::Shade, None) => {
-                        let mut d = common(lights, None);
+                        let mut d = common(lights, None, srgb);
                         d.push(("JETER_FONCES".into(), "false".into()));
                         d
                     }
-                    _ => common(lights, features),
+                    _ => common(lights, features, srgb),
                 };
                 if aov {
                     defines.push(("LUEUR_AOV".into(), "1".into()));
@@ -275,8 +330,9 @@ impl ProgramKey {
                 feedback,
                 wireframe: _,
                 lit,
+                srgb,
             } => {
-                let mut defines = common(lights, features);
+                let mut defines = common(lights, features, srgb);
                 defines.push(("ECLAIRE_TERRAIN".into(), lit.to_string()));
                 ProgramSpec {
                     name: "terrain",
@@ -388,9 +444,18 @@ impl Renderer {
         result
     }
 
-    /// Builds every program `frame` needs (into a target with AOVs or
-    /// not); the first error is returned, the programs that built are kept.
+    /// Builds every program `frame` needs (into an 8-bit target, with AOVs
+    /// or not); the first error is returned, the programs that built are kept.
     pub fn prepare(&mut self, frame: &FrameData, aov: bool) -> Result<(), ShaderError> {
+        self.prepare_for(frame, Output::of(frame, aov, true))
+    }
+
+    /// [`Self::prepare`] for the output `out`.
+    pub(crate) fn prepare_for(
+        &mut self,
+        frame: &FrameData,
+        out: Output,
+    ) -> Result<(), ShaderError> {
         // A handful of distinct programs, however many draws.
         let mut keys: Vec<ProgramKey> = Vec::new();
         let mut add = |k: ProgramKey| {
@@ -401,7 +466,7 @@ impl Renderer {
         for d in &frame.draws {
             let vars = &frame.vars[d.slot as usize];
             for &pass in MeshPass::of(vars) {
-                add(ProgramKey::mesh(frame, vars, aov, pass));
+                add(ProgramKey::mesh(frame, vars, out, pass));
             }
         }
         if let Some(t) = &frame.terrain {
@@ -409,9 +474,10 @@ impl Renderer {
                 frame,
                 &frame.vars[t.slot as usize],
                 false,
+                out.srgb,
             ));
         }
-        add(ProgramKey::for_block_sizes(frame, aov));
+        add(ProgramKey::for_block_sizes(frame, out));
         let mut first_error = None;
         for key in keys {
             if let Err(e) = self.ensure_program(key) {

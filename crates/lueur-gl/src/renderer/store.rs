@@ -1,6 +1,9 @@
 //! The meshes and textures a renderer holds, behind the handles lueur-core
 //! speaks of ([`Mesh`], [`TextureId`]), and the texture filter they are
-//! sampled with. Dropping the store frees them all.
+//! sampled with. A texture drawn as a colour (or night) texture in a
+//! frame with sRGB-correct lighting gets its `SRGB8_ALPHA8` twin then,
+//! once; normal maps and heightmaps never do. Dropping the store frees
+//! them all.
 
 use std::sync::Arc;
 
@@ -16,6 +19,8 @@ struct StoredTexture {
     texture: GpuTexture,
     /// Heightmaps keep their bilinear filtering whatever the frame asks.
     follows_filter: bool,
+    /// The same texels decoded from sRGB when sampled, made on first use.
+    srgb: Option<GpuTexture>,
 }
 
 /// The uploaded meshes and textures.
@@ -64,6 +69,39 @@ impl Store {
             .raw
     }
 
+    /// The colour texture behind `id`, or `fallback` (white, the same in
+    /// both colour spaces) without one: its sRGB twin when `srgb` asks
+    /// and [`Self::ensure_srgb`] made it, else the texture as stored.
+    pub(crate) fn color_texture_or(
+        &self,
+        id: Option<TextureId>,
+        fallback: &GpuTexture,
+        srgb: bool,
+    ) -> glow::Texture {
+        id.and_then(|t| self.textures.get(t.0 as usize))
+            .map_or(fallback, |t| match (&t.srgb, srgb) {
+                (Some(twin), true) => twin,
+                _ => &t.texture,
+            })
+            .raw
+    }
+
+    /// Makes the sRGB twins of the textures `ids` that lack one.
+    pub(crate) fn ensure_srgb(
+        &mut self,
+        ids: impl IntoIterator<Item = TextureId>,
+    ) -> Result<(), String> {
+        let filter = self.filter;
+        for id in ids {
+            if let Some(t) = self.textures.get_mut(id.0 as usize) {
+                if t.srgb.is_none() {
+                    t.srgb = Some(t.texture.srgb_twin(filter)?);
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Filters every colour, normal and night texture with `filter`, if
     /// they are not already.
     pub(crate) fn set_filter(&mut self, filter: TextureFilter) {
@@ -73,6 +111,9 @@ impl Store {
         self.filter = filter;
         for t in self.textures.iter().filter(|t| t.follows_filter) {
             t.texture.set_filter(filter);
+            if let Some(twin) = &t.srgb {
+                twin.set_filter(filter);
+            }
         }
     }
 
@@ -80,6 +121,7 @@ impl Store {
         self.textures.push(StoredTexture {
             texture,
             follows_filter,
+            srgb: None,
         });
         TextureId(self.textures.len() as u32 - 1)
     }

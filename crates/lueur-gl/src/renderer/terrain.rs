@@ -9,7 +9,7 @@ use lueur_core::extract::{FrameData, normal_matrix};
 
 use super::blocks::BlockLayout;
 use super::capture::Feedback;
-use super::program::ProgramKey;
+use super::program::{ProgramKey, SrgbEncoding};
 use super::{Renderer, set_camera};
 use crate::mesh::{FloatVertices, location};
 
@@ -80,16 +80,22 @@ impl TerrainPatches {
 
 impl Renderer {
     /// Draws the terrain, capturing what the evaluation shader emits
-    /// into `feedback` when given.
+    /// into `feedback` when given; `srgb` as [`super::program::Output::srgb`].
     pub(crate) fn draw_terrain(
         &mut self,
         frame: &FrameData,
         t: &TerrainDraw,
         layout: &BlockLayout,
         feedback: Option<&Feedback>,
+        srgb: Option<SrgbEncoding>,
     ) {
         let count = self.patches.ensure(t.terrain.half_size, t.terrain.patches);
-        let key = ProgramKey::terrain(frame, &frame.vars[t.slot as usize], feedback.is_some());
+        let key = ProgramKey::terrain(
+            frame,
+            &frame.vars[t.slot as usize],
+            feedback.is_some(),
+            srgb,
+        );
         let Some(linked) = self.programs.get(&key) else {
             return;
         };
@@ -123,7 +129,11 @@ impl Renderer {
             gl.active_texture(glow::TEXTURE0);
             gl.bind_texture(
                 glow::TEXTURE_2D,
-                Some(self.store.texture_or(t.color_texture, &self.store.white)),
+                Some(self.store.color_texture_or(
+                    t.color_texture,
+                    &self.store.white,
+                    srgb.is_some(),
+                )),
             );
             gl.bind_vertex_array(Some(self.patches.corners.vao));
             gl.patch_parameter_i32(glow::PATCH_VERTICES, 4);
