@@ -84,7 +84,6 @@ impl InputTranslator {
                 // A key released while another window has the keyboard
                 // never reports it: let go of them all.
                 self.camera_keys.clear();
-                self.held = None;
                 Some(InputEvent::Camera(CameraInput::ReleaseAll))
             }
             WindowEvent::KeyboardInput { event, .. } => {
