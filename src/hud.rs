@@ -7,10 +7,11 @@
 use std::sync::Arc;
 
 use egui::{Color32, ComboBox, RichText, Slider};
+use lueur_core::camera_control::CAMERA_KEYS;
 use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE, key_of};
 use lueur_core::settings::{
-    BumpMode, ColorTexture, Illumination, ModelKind, NormalTexture, Projection, Specular,
-    SpotStyle, TextureFilter,
+    BumpMode, ColorSpace, ColorTexture, Illumination, ModelKind, NormalTexture, Projection,
+    Specular, SpotStyle, TextureFilter,
 };
 use lueur_core::{Command, InputEvent, Material, SetValue, Spot, TextureSet};
 use winit::event::{ElementState, WindowEvent};
@@ -325,6 +326,19 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
             );
             choice(
                 ui,
+                s.color_space,
+                &[
+                    (ColorSpace::Course, "course look"),
+                    (ColorSpace::Srgb, "sRGB-correct"),
+                ],
+                Command::ToggleColorSpace,
+                events,
+            );
+            if app.renderer.srgb_encoding() == Some(lueur_gl::SrgbEncoding::Shader) {
+                ui.weak("(encoded by the shaders: this window has no sRGB framebuffer)");
+            }
+            choice(
+                ui,
                 s.bump_mode,
                 &[
                     (BumpMode::Simplified, "simplified bump"),
@@ -400,6 +414,12 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
                 Command::ToggleProjection,
                 events,
             );
+            let c = &app.res.camera;
+            ui.label(format!(
+                "camera θ {:.0}° φ {:.0}°, distance {:.1}, target ({:.1}, {:.1}, {:.1})",
+                c.theta_deg, c.phi_deg, c.distance, c.target.x, c.target.y, c.target.z
+            ));
+            ui.weak("arrows, + −, Shift+drag, Ctrl+wheel");
             ui.horizontal(|ui| {
                 toggle(
                     ui,
@@ -477,6 +497,11 @@ fn help(ctx: &egui::Context, events: &mut Vec<InputEvent>) {
                             };
                             ui.monospace(key);
                             ui.label(b.description);
+                            ui.end_row();
+                        }
+                        for k in CAMERA_KEYS {
+                            ui.monospace(k.key);
+                            ui.label(k.description);
                             ui.end_row();
                         }
                         for m in MOUSE_TABLE {
