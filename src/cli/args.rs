@@ -10,6 +10,7 @@ use lueur_core::ShaderMode;
 use lueur_core::camera_control::CAMERA_KEYS;
 use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE};
 use lueur_core::scene_file::MAX_SCENE_FILE_BYTES;
+use lueur_core::settings::TerrainMesh;
 use lueur_core::systems::is_mode_command;
 use lueur_mesh::MAX_OBJ_FILE_BYTES;
 use lueur_mesh::file::check_file;
@@ -86,6 +87,11 @@ pub struct Cli {
     /// software rasteriser, where branches cost, and for scene files.
     #[arg(long, value_enum)]
     pub shader_mode: Option<ShaderModeArg>,
+    /// What the terrain is drawn from at start (F7 switches): the
+    /// tessellation shaders, or the grid subdivided on the CPU that a
+    /// browser draws.
+    #[arg(long, value_enum)]
+    pub terrain_mesh: Option<TerrainMeshArg>,
     /// Hide the panel (for measuring, or for clean screenshots).
     #[arg(long)]
     pub no_hud: bool,
@@ -124,6 +130,24 @@ impl From<ShaderModeArg> for ShaderMode {
         match mode {
             ShaderModeArg::Uniform => Self::Uniform,
             ShaderModeArg::Specialized => Self::Specialized,
+        }
+    }
+}
+
+/// The values of `--terrain-mesh`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum TerrainMeshArg {
+    /// The tessellation control and evaluation shaders.
+    Tessellation,
+    /// A grid subdivided on the CPU at the same levels.
+    Grid,
+}
+
+impl From<TerrainMeshArg> for TerrainMesh {
+    fn from(mesh: TerrainMeshArg) -> Self {
+        match mesh {
+            TerrainMeshArg::Tessellation => Self::Tessellation,
+            TerrainMeshArg::Grid => Self::Grid,
         }
     }
 }
@@ -215,6 +239,7 @@ pub(crate) fn app_options(cli: &Cli) -> anyhow::Result<AppOptions> {
     }
     o.split = cli.split.clone();
     o.shader_mode = cli.shader_mode.map(ShaderMode::from);
+    o.terrain_mesh = cli.terrain_mesh.map(TerrainMesh::from);
     Ok(o)
 }
 

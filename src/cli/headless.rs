@@ -11,8 +11,8 @@ use lueur_gl::{Offscreen, OffscreenSpec, Target};
 use super::args::Cli;
 use super::print_messages;
 use super::screenshot::{save_screenshot, write_image};
-use super::script::{DEFAULT_DT_SECS, ScriptStep, play_script};
 use crate::app::{App, AppOptions};
+use crate::script::{DEFAULT_DT_SECS, ScriptStep, play_script};
 use crate::stats::FrameStats;
 
 pub(crate) fn run_headless(

@@ -3,23 +3,22 @@
 //! `--frames` frames of `--dt` seconds, writes `--out` and prints
 //! `--print-state`. Every user mistake is a one-line error, not a panic.
 //!
-//! `args` holds the flags and what they turn into, `script` the key
-//! scripts, `screenshot` the PNG files, `headless` and `windowed` the two
-//! runs.
+//! `args` holds the flags and what they turn into, `screenshot` the PNG
+//! files, `headless` and `windowed` the two runs; the key scripts are
+//! `crate::script`, shared with the browser's front door.
 
 mod args;
 mod headless;
 mod screenshot;
-mod script;
 mod windowed;
 
 use anyhow::bail;
 use clap::Parser;
 
-pub use args::{Cli, ShaderModeArg, key_table_markdown};
+pub use crate::script::MAX_STEPS;
+use crate::script::{DEFAULT_DT_SECS, parse_script, script_steps, secs};
+pub use args::{Cli, ShaderModeArg, TerrainMeshArg, key_table_markdown};
 use lueur_core::time::MAX_STEP_SECS;
-pub use script::MAX_STEPS;
-use script::{DEFAULT_DT_SECS, parse_script, script_steps, secs};
 
 use crate::app::App;
 

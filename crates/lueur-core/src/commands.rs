@@ -86,6 +86,9 @@ pub enum Command {
     /// Terrain as one patch with the uniform levels, or a grid of patches
     /// with distance-driven levels (beyond the spec).
     ToggleTerrainLod,
+    /// Terrain from the tessellation shaders, or from a grid subdivided
+    /// on the CPU (beyond the spec; a browser has only the grid).
+    ToggleTerrainMesh,
     /// Save a screenshot (beyond the spec).
     Screenshot,
 }
@@ -430,6 +433,11 @@ pub const KEY_TABLE: &[KeyBinding] = &[
         "f6",
         Command::ToggleColorSpace,
         "Colour: the course's look (8-bit values lit as stored) / sRGB-correct (textures decoded, lit in linear space, encoded)",
+    ),
+    extra(
+        "f7",
+        Command::ToggleTerrainMesh,
+        "Terrain: from the tessellation shaders / from a grid subdivided on the CPU (as in a browser)",
     ),
     extra(
         "f12",

@@ -189,6 +189,7 @@ pub fn toggle_mode(s: &mut Settings, command: Command) -> bool {
         Command::ToggleProjection => s.projection = s.projection.next(),
         Command::ToggleTerrainLighting => s.terrain_lit = !s.terrain_lit,
         Command::ToggleColorSpace => s.color_space = s.color_space.next(),
+        Command::ToggleTerrainMesh => s.terrain_mesh = s.terrain_mesh.next(),
         _ => return false,
     }
     true

@@ -4,9 +4,10 @@
 //!
 //! Decoding goes through the `image` crate (PNG and JPEG only). This module
 //! must not depend on GL; it reads files only in [`load_texture`], through
-//! the bounded reader of [`crate::file`]. Every failure is a
-//! [`TextureError`] naming the file and the reason, and the renderer shows
-//! [`fallback_texture`] instead.
+//! the bounded reader of [`crate::file`] (or the reader given to
+//! [`load_texture_with`]). Every failure is a [`TextureError`] naming the
+//! file and the reason, and the renderer shows [`fallback_texture`]
+//! instead.
 
 use std::io::Cursor;
 use std::path::Path;
@@ -106,8 +107,18 @@ pub const MAX_TEXTURE_FILE_BYTES: u64 = 256 << 20;
 /// Reads (at most [`MAX_TEXTURE_FILE_BYTES`] of a regular file) and
 /// decodes a PNG or JPEG file.
 pub fn load_texture(path: &Path) -> Result<TextureData, TextureError> {
+    load_texture_with(path, read_file)
+}
+
+/// Reads a PNG or JPEG file with `read`, given the path and the most
+/// bytes to accept (the disk's bounded reader, or a browser's fetched
+/// files), and decodes it, with the errors of [`load_texture`].
+pub fn load_texture_with(
+    path: &Path,
+    read: impl FnOnce(&Path, u64) -> Result<Vec<u8>, FileError>,
+) -> Result<TextureData, TextureError> {
     let name = path.display().to_string();
-    let bytes = read_file(path, MAX_TEXTURE_FILE_BYTES).map_err(|source| match source.problem {
+    let bytes = read(path, MAX_TEXTURE_FILE_BYTES).map_err(|source| match source.problem {
         FileProblem::NotFound => TextureError::Missing { name: name.clone() },
         _ => TextureError::File { source },
     })?;

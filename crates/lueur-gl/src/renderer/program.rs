@@ -15,7 +15,7 @@ use std::sync::Arc;
 use lueur_core::extract::FrameData;
 use lueur_core::gpu::{GpuVarsUnif, declared_lights};
 use lueur_core::render_config::ShaderMode;
-use lueur_core::settings::ColorSpace;
+use lueur_core::settings::{ColorSpace, TerrainMesh};
 
 use super::Renderer;
 use super::blocks::{BlockSizes, binding};
@@ -172,11 +172,12 @@ pub(crate) enum ProgramKey {
         pass: MeshPass,
         srgb: Option<SrgbEncoding>,
     },
-    /// The tessellated terrain.
+    /// The terrain: tessellated, or a grid built on the CPU (`grid`).
     Terrain {
         lights: usize,
         features: Option<Features>,
         feedback: bool,
+        grid: bool,
         // Mesa 22's llvmpipe keeps a tessellation program's polygon mode
         // from its first draws: after filled frames, a wireframe draw with
         // the same program emits garbage lines. A program per mode avoids it.
@@ -263,17 +264,21 @@ impl ProgramKey {
         }
     }
 
-    /// The terrain's program for this frame (`srgb` as [`Output::srgb`]).
+    /// The terrain's program for this frame (`srgb` as [`Output::srgb`]):
+    /// the grid's where the frame asks for it or the context has no
+    /// tessellation shaders.
     pub(crate) fn terrain(
         frame: &FrameData,
         vars: &GpuVarsUnif,
         feedback: bool,
         srgb: Option<SrgbEncoding>,
+        tessellation: bool,
     ) -> Self {
         ProgramKey::Terrain {
             lights: declared_lights(frame.light_count),
             features: features_for(frame, vars),
             feedback,
+            grid: !tessellation || frame.terrain.is_some_and(|t| t.mesh == TerrainMesh::Grid),
             wireframe: frame.wireframe,
             lit: frame.terrain.is_some_and(|t| t.lit),
             srgb,
@@ -283,10 +288,16 @@ impl ProgramKey {
     /// The program whose block sizes the frame's uploads follow: the
     /// first mesh's (every lit program declares the same blocks), or the
     /// terrain's, or the uniform-driven one for an empty frame.
-    pub(crate) fn for_block_sizes(frame: &FrameData, out: Output) -> Self {
+    pub(crate) fn for_block_sizes(frame: &FrameData, out: Output, tessellation: bool) -> Self {
         match (frame.draws.first(), &frame.terrain) {
             (Some(d), _) => Self::main(frame, &frame.vars[d.slot as usize], out),
-            (None, Some(t)) => Self::terrain(frame, &frame.vars[t.slot as usize], false, out.srgb),
+            (None, Some(t)) => Self::terrain(
+                frame,
+                &frame.vars[t.slot as usize],
+                false,
+                out.srgb,
+                tessellation,
+            ),
             (None, None) => Self::main(frame, &GpuVarsUnif::default(), out),
         }
     }
@@ -362,20 +373,29 @@ impl ProgramKey {
                 lights,
                 features,
                 feedback,
+                grid,
                 wireframe: _,
                 lit,
                 srgb,
             } => {
                 let mut defines = common(lights, features, srgb);
                 defines.push(("ECLAIRE_TERRAIN".into(), lit.to_string()));
-                ProgramSpec {
-                    name: "terrain",
-                    stages: vec![
+                let stages = if grid {
+                    vec![
+                        stage(glow::VERTEX_SHADER, "terrain_grid.vert"),
+                        stage(glow::FRAGMENT_SHADER, "terrain.frag"),
+                    ]
+                } else {
+                    vec![
                         stage(glow::VERTEX_SHADER, "terrain.vert"),
                         stage(glow::TESS_CONTROL_SHADER, "terrain.tesc"),
                         stage(glow::TESS_EVALUATION_SHADER, "terrain.tese"),
                         stage(glow::FRAGMENT_SHADER, "terrain.frag"),
-                    ],
+                    ]
+                };
+                ProgramSpec {
+                    name: "terrain",
+                    stages,
                     defines,
                     feedback: varyings(feedback, TERRAIN_FEEDBACK),
                     bindings: BINDINGS,
@@ -515,15 +535,17 @@ impl Renderer {
                 add(ProgramKey::mesh(frame, vars, out, pass));
             }
         }
+        let tessellation = self.limits.tessellation;
         if let Some(t) = &frame.terrain {
             add(ProgramKey::terrain(
                 frame,
                 &frame.vars[t.slot as usize],
                 false,
                 out.srgb,
+                tessellation,
             ));
         }
-        add(ProgramKey::for_block_sizes(frame, out));
+        add(ProgramKey::for_block_sizes(frame, out, tessellation));
         let mut first_error = None;
         for key in keys {
             if let Err(e) = self.ensure_program(key) {

@@ -173,7 +173,7 @@ impl CourseHost {
         1
     }
 
-    fn draw_meshes(&self, frame: &FrameData, store: &Store) -> (u32, Option<u32>) {
+    fn draw_meshes(&self, frame: &FrameData, store: &Store) -> (u32, Option<glow::Program>) {
         let gl = &self.gl;
         let mut draws = 0;
         let mut first = None;
@@ -186,7 +186,7 @@ impl CourseHost {
             let Some(linked) = self.programs.get(&(which, false)) else {
                 continue;
             };
-            first.get_or_insert(linked.raw.0.get());
+            first.get_or_insert(linked.raw);
             self.set_matrices(linked, frame, d.model);
             self.bind_blocks(linked, frame, d.slot as usize);
             let u = &linked.uniforms;
