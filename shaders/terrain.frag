@@ -15,7 +15,7 @@ void main()
 {
     if (!ECLAIRE_TERRAIN)
     {
-        FragColor = vec4(vec3(Attribs_hauteur), 1.0);
+        FragColor = sortie(vec4(vec3(Attribs_hauteur), 1.0));
         return;
     }
     vec3 N = normaliserOu(Attribs_normale, vec3(0.0, 0.0, 1.0));
@@ -37,5 +37,5 @@ void main()
             discard;
         coul *= texel;
     }
-    FragColor = AFFICHE_NORMALES ? couleurNormale(N) : coul;
+    FragColor = sortie(AFFICHE_NORMALES ? couleurNormale(N) : coul);
 }

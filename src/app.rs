@@ -13,7 +13,9 @@ use lueur_core::InputEvent;
 use lueur_core::extract::{FrameData, extract_frame};
 use lueur_core::render_config::ShaderMode;
 use lueur_core::scene::spawn_tp_scene;
-use lueur_core::scene_file::{LightDesc, MeshDesc, ObjectDesc, ScaleDesc, SceneDesc, parse_scene};
+use lueur_core::scene_file::{
+    MAX_SCENE_FILE_BYTES, MeshDesc, ObjectDesc, ScaleDesc, SceneDesc, parse_scene,
+};
 use lueur_core::settings::TerrainMesh;
 use lueur_core::systems::{Requests, split_command, toggle_mode};
 
@@ -43,6 +45,9 @@ pub struct AppOptions {
     /// Force the shaders' mode (default: the renderer's choice for the
     /// driver for the TP, specialised programs for a scene).
     pub shader_mode: Option<ShaderMode>,
+    /// A course shader folder to draw the lit models and the terrain with
+    /// (see [`crate::course`]).
+    pub course_shaders: Option<PathBuf>,
     /// What the terrain is drawn from at start, instead of the scene's
     /// choice (a context without tessellation shaders has only the grid).
     pub terrain_mesh: Option<TerrainMesh>,
@@ -62,6 +67,7 @@ impl Default for AppOptions {
             scene: None,
             split: None,
             shader_mode: None,
+            course_shaders: None,
             terrain_mesh: None,
             files: Files::disk(),
         }
@@ -80,23 +86,12 @@ pub enum SceneSource {
 /// Radius the `--obj` model is fitted to (the TP's model is about this big).
 const OBJ_FIT_RADIUS: f32 = 7.0;
 
-/// The scene of `--obj`: the model under the TP's three lights.
+/// The scene of `--obj`: the model under the TP's three lights (a
+/// scene's default).
 fn obj_scene(path: &std::path::Path) -> SceneDesc {
-    let lights = lueur_core::scene::tp_lights()
-        .iter()
-        .map(|(l, _)| LightDesc {
-            position: l.position.truncate().to_array(),
-            ambient: l.ambient.truncate().to_array(),
-            diffuse: l.diffuse.truncate().to_array(),
-            specular: l.specular.truncate().to_array(),
-            attenuation: [1.0, 0.0, 0.0],
-            spot: None,
-            orbit_rad_per_sec: lueur_core::scene::LIGHT_ORBIT_RAD_PER_SEC,
-        })
-        .collect();
     SceneDesc {
-        lights,
         objects: vec![ObjectDesc {
+            name: None,
             mesh: MeshDesc::Obj {
                 path: path.display().to_string(),
                 fit: Some(OBJ_FIT_RADIUS),
@@ -195,8 +190,10 @@ impl App {
             Some(source) => {
                 let (desc, path) = match source {
                     SceneSource::File(path) => {
-                        let text = read_text(&options.files, path)
-                            .map_err(|e| AppError::Scene(format!("{}: {e}", path.display())))?;
+                        let text = options
+                            .files
+                            .read_text(path, MAX_SCENE_FILE_BYTES)
+                            .map_err(|e| AppError::Scene(e.to_string()))?;
                         let desc = parse_scene(&text, &path.display().to_string())
                             .map_err(|e| AppError::Scene(e.to_string()))?;
                         (desc, path)
@@ -247,12 +244,22 @@ impl App {
             shader_reloads: 0,
             split,
         };
+        if let Some(dir) = &options.course_shaders {
+            app.set_course_shaders(Some(lueur_gl::CourseShaders::from_dir(dir)?))?;
+        }
         // Apply the selection and animation systems once so the first
-        // frame shows the scene's state, and build its programs now: a
-        // shader that does not compile is a start-up error.
+        // frame shows the scene's state, and build its programs now: one
+        // of lueur's shaders that does not compile is a start-up error; a
+        // course shader is the user's work in progress, reported while the
+        // viewer runs.
         app.step(0.0);
         app.extract();
-        app.renderer.prepare(&app.frame, false)?;
+        if let Err(e) = app.renderer.prepare(&app.frame, false) {
+            if app.renderer.course_shaders().is_none() {
+                return Err(e.into());
+            }
+            app.messages.push(format!("course shaders: {e}"));
+        }
         Ok(app)
     }
 
@@ -392,22 +399,17 @@ impl App {
                 reloads: self.shader_reloads,
                 last_error: self.renderer.last_error().map(str::to_string),
                 mode: self.shader_mode.label(),
+                set: if self.renderer.course_shaders().is_some() {
+                    "course"
+                } else {
+                    "lueur"
+                },
+                course: crate::course::CourseState::of(self),
             },
             driver: self.renderer.limits().driver.renderer.clone(),
             gl: GlState::of(&self.renderer.limits().driver),
         }
     }
-}
-
-/// A text file's contents through `files`, with `std::fs::read_to_string`'s
-/// errors.
-fn read_text(files: &Files, path: &std::path::Path) -> std::io::Result<String> {
-    String::from_utf8(files.read(path)?).map_err(|_| {
-        std::io::Error::new(
-            std::io::ErrorKind::InvalidData,
-            "stream did not contain valid UTF-8",
-        )
-    })
 }
 
 /// The context's side of the state report.
@@ -442,6 +444,11 @@ pub struct ShaderState {
     pub last_error: Option<String>,
     /// How the programs read their switches.
     pub mode: &'static str,
+    /// Which shaders draw the lit models and the terrain: `lueur` (its
+    /// own) or `course` (a course folder, `--course-shaders`).
+    pub set: &'static str,
+    /// The course folder and its programs, when `set` is `course`.
+    pub course: Option<crate::course::CourseState>,
 }
 
 /// Everything `--print-state` prints.

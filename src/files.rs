@@ -14,7 +14,8 @@ use std::io;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
-use lueur_mesh::{LoadedModel, MeshError, TextureData, TextureError};
+use lueur_mesh::file::{read_file, read_text};
+use lueur_mesh::{FileError, FileProblem, LoadedModel, MeshError, TextureData, TextureError};
 
 /// The files in memory: their bytes, or `None` for a file known to be
 /// missing.
@@ -85,6 +86,37 @@ impl Files {
         }
     }
 
+    /// A file's bytes if it has at most `limit` of them, with the disk's
+    /// bounded reader's errors (see `lueur_mesh::file`).
+    pub fn read_limited(&self, path: &Path, limit: u64) -> Result<Vec<u8>, FileError> {
+        let Some(m) = &self.memory else {
+            return read_file(path, limit);
+        };
+        let refuse = |problem| FileError {
+            path: path.to_owned(),
+            problem,
+        };
+        match self.lookup(m, path) {
+            Some(Some(bytes)) if bytes.len() as u64 > limit => Err(refuse(FileProblem::TooLarge {
+                size: bytes.len() as u64,
+                limit,
+            })),
+            Some(Some(bytes)) => Ok(bytes.to_vec()),
+            _ => Err(refuse(FileProblem::NotFound)),
+        }
+    }
+
+    /// [`Self::read_limited`] for UTF-8 text.
+    pub fn read_text(&self, path: &Path, limit: u64) -> Result<String, FileError> {
+        if self.memory.is_none() {
+            return read_text(path, limit);
+        }
+        String::from_utf8(self.read_limited(path, limit)?).map_err(|_| FileError {
+            path: path.to_owned(),
+            problem: FileProblem::NotText,
+        })
+    }
+
     /// Whether `path` is a file.
     pub fn is_file(&self, path: &Path) -> bool {
         match &self.memory {
@@ -120,19 +152,13 @@ impl Files {
 
     /// Reads and decodes a texture, with `lueur_mesh::load_texture`'s errors.
     pub fn texture(&self, path: &Path) -> Result<TextureData, TextureError> {
-        match &self.memory {
-            None => lueur_mesh::load_texture(path),
-            Some(_) => lueur_mesh::load_texture_with(path, |p| self.read(p)),
-        }
+        lueur_mesh::load_texture_with(path, |p, limit| self.read_limited(p, limit))
     }
 
     /// Loads an OBJ model and its MTL libraries, with
     /// `lueur_mesh::load_obj`'s errors.
     pub fn obj(&self, path: &Path) -> Result<LoadedModel, MeshError> {
-        match &self.memory {
-            None => lueur_mesh::load_obj(path),
-            Some(_) => lueur_mesh::load_obj_with(path, |p| self.read(p)),
-        }
+        lueur_mesh::load_obj_with(path, |p, limit| self.read_limited(p, limit))
     }
 
     /// The paths read since these files were made that memory has no

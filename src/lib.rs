@@ -10,14 +10,17 @@
 //! `cli` and the shader watcher builds for `wasm32`), [`script`] the key
 //! scripts every front door plays, [`files`] where the files are read,
 //! [`stats`] the frame-time statistics the viewer prints and the bench
-//! reads back, and [`picture`] the picture comparison the tests and the
-//! bench measure pictures with.
+//! reads back, [`picture`] the picture comparison the tests and the bench
+//! measure pictures with, [`course`] the viewer on a course shader folder
+//! and [`grade`] the grader of such a folder against the reference.
 
 pub mod app;
 pub mod assets;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
+pub mod course;
 pub mod files;
+pub mod grade;
 pub mod hud;
 pub mod key_notes;
 pub mod picture;

@@ -3,13 +3,17 @@
 
 use std::path::PathBuf;
 
-use anyhow::bail;
+use anyhow::{anyhow, bail};
 use clap::builder::PossibleValuesParser;
 use clap::{Parser, ValueEnum};
 use lueur_core::ShaderMode;
+use lueur_core::camera_control::CAMERA_KEYS;
 use lueur_core::commands::{KEY_TABLE, MOUSE_TABLE};
+use lueur_core::scene_file::MAX_SCENE_FILE_BYTES;
 use lueur_core::settings::TerrainMesh;
 use lueur_core::systems::is_mode_command;
+use lueur_mesh::MAX_OBJ_FILE_BYTES;
+use lueur_mesh::file::check_file;
 
 use crate::app::{AppOptions, SceneSource};
 
@@ -29,8 +33,11 @@ pub struct Cli {
     pub size: (u32, u32),
     /// Keys and mouse actions applied at start, as if typed: Appendix A
     /// names separated by spaces (`space`, `slash`), `lmb:DX,DY`,
-    /// `mmb:DX,DY`, `rmb:DX,DY` (optionally `@X,Y`), `wheel:N`, and
-    /// `wait:SECS` to let time pass (in `--dt` steps) between two keys.
+    /// `mmb:DX,DY`, `rmb:DX,DY` (optionally `@X,Y`), `wheel:N`, the camera's
+    /// `shift+lmb:DX,DY`, `shift+rmb:DX,DY`, `ctrl+wheel:N`, camera keys
+    /// (`left`, `shift+up`, `plus`…: held one step, or `KEY:SECS` held
+    /// SECS seconds while time passes), and `wait:SECS` to let time pass
+    /// (in `--dt` steps) between two keys.
     #[arg(long, default_value = "")]
     pub keys: String,
     /// Frames to step: headless, before the picture is written (default
@@ -40,7 +47,8 @@ pub struct Cli {
     /// Seconds per frame; in a window, fixes the step instead of the clock.
     #[arg(long)]
     pub dt: Option<f64>,
-    /// PNG to write (headless; default `shot.png`).
+    /// Picture to write, PNG or JPEG by its extension (headless; default
+    /// `shot.png`).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Print the final state as JSON (in a window, when it closes).
@@ -53,6 +61,10 @@ pub struct Cli {
     /// shaders built into the binary).
     #[arg(long)]
     pub shaders: Option<PathBuf>,
+    /// A course shader folder (the eight `*.glsl` files of the TP's C++
+    /// skeleton) to draw the lit models and the terrain with, unchanged.
+    #[arg(long, value_name = "DIR")]
+    pub course_shaders: Option<PathBuf>,
     /// Present without waiting for vsync (to measure).
     #[arg(long)]
     pub no_vsync: bool,
@@ -75,7 +87,7 @@ pub struct Cli {
     /// software rasteriser, where branches cost, and for scene files.
     #[arg(long, value_enum)]
     pub shader_mode: Option<ShaderModeArg>,
-    /// What the terrain is drawn from at start (F6 switches): the
+    /// What the terrain is drawn from at start (F7 switches): the
     /// tessellation shaders, or the grid subdivided on the CPU that a
     /// browser draws.
     #[arg(long, value_enum)]
@@ -92,6 +104,15 @@ pub struct Cli {
     /// Print the key table (Markdown) and exit.
     #[arg(long)]
     pub help_keys: bool,
+}
+
+impl Cli {
+    /// The picture a headless run writes.
+    pub fn out_path(&self) -> PathBuf {
+        self.out
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("shot.png"))
+    }
 }
 
 /// The values of `--shader-mode`.
@@ -168,10 +189,15 @@ pub fn key_table_markdown() -> String {
             b.spec.unwrap_or("(lueur)")
         ));
     }
+    for k in CAMERA_KEYS {
+        s.push_str(&format!("| `{}` | {} | (lueur) |\n", k.key, k.description));
+    }
     for m in MOUSE_TABLE {
         s.push_str(&format!(
             "| `{}` | {} | {} |\n",
-            m.syntax, m.description, m.spec
+            m.syntax,
+            m.description,
+            m.spec.unwrap_or("(lueur)")
         ));
     }
     s
@@ -191,16 +217,24 @@ pub(crate) fn app_options(cli: &Cli) -> anyhow::Result<AppOptions> {
         }
         o.shader_dir = Some(s.clone());
     }
-    if let Some(scene) = &cli.scene {
-        if !scene.is_file() {
-            bail!("--scene {}: no such file", scene.display());
+    // Checked before any window or context is made: a folder, a device or
+    // a file too large to read is refused here, in one line.
+    if let Some(dir) = &cli.course_shaders {
+        if !lueur_gl::renderer::course::is_course_folder(dir) {
+            bail!(
+                "--course-shaders {}: no course shader there (expected {})",
+                dir.display(),
+                lueur_gl::renderer::course::COURSE_FILES.join(", ")
+            );
         }
+        o.course_shaders = Some(dir.clone());
+    }
+    if let Some(scene) = &cli.scene {
+        check_file(scene, MAX_SCENE_FILE_BYTES).map_err(|e| anyhow!("--scene {e}"))?;
         o.scene = Some(SceneSource::File(scene.clone()));
     }
     if let Some(obj) = &cli.obj {
-        if !obj.is_file() {
-            bail!("--obj {}: no such file", obj.display());
-        }
+        check_file(obj, MAX_OBJ_FILE_BYTES).map_err(|e| anyhow!("--obj {e}"))?;
         o.scene = Some(SceneSource::Obj(obj.clone()));
     }
     o.split = cli.split.clone();
@@ -227,6 +261,12 @@ mod tests {
         let t = key_table_markdown();
         for b in KEY_TABLE {
             assert!(t.contains(b.description), "{}", b.key);
+        }
+        for k in CAMERA_KEYS {
+            assert!(t.contains(&format!("| `{}` | {} |", k.key, k.description)));
+        }
+        for m in MOUSE_TABLE {
+            assert!(t.contains(m.syntax) && t.contains(m.description));
         }
         assert!(t.contains("`/`") && t.contains("SPACE"));
     }

@@ -2,7 +2,6 @@
 //! the key script, steps `--frames` frames of `--dt` seconds, writes
 //! `--out` and prints `--print-state`.
 
-use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -11,9 +10,9 @@ use lueur_gl::{Offscreen, OffscreenSpec, Target};
 
 use super::args::Cli;
 use super::print_messages;
-use super::screenshot::{save_screenshot, write_png};
+use super::screenshot::{save_screenshot, write_image};
 use crate::app::{App, AppOptions};
-use crate::script::{ScriptStep, play_script};
+use crate::script::{DEFAULT_DT_SECS, ScriptStep, play_script};
 use crate::stats::FrameStats;
 
 pub(crate) fn run_headless(
@@ -30,7 +29,7 @@ pub(crate) fn run_headless(
     let mut app = App::new(Arc::clone(&ctx.gl), options)?;
     let (w, h) = cli.size;
     app.set_viewport(w, h);
-    let dt = cli.dt.unwrap_or(0.016);
+    let dt = cli.dt.unwrap_or(DEFAULT_DT_SECS);
     let mut requests = play_script(&mut app, script, dt);
     let target = Offscreen::new(&ctx.gl, OffscreenSpec::rgba8(w, h)).map_err(anyhow::Error::msg)?;
     let mut times = Vec::new();
@@ -52,14 +51,19 @@ pub(crate) fn run_headless(
     }
     app.render(Target::Offscreen(&target));
     let pixels = target.read_rgba8(&ctx.gl);
-    let out = cli.out.clone().unwrap_or_else(|| PathBuf::from("shot.png"));
-    write_png(&out, w, h, &pixels)?;
+    let out = cli.out_path();
+    write_image(&out, w, h, &pixels)?;
     print_messages(&app);
     if cli.print_state {
         println!("{}", serde_json::to_string_pretty(&app.state())?);
     }
     if let Some(s) = FrameStats::of(&times) {
         eprintln!("{s}");
+    }
+    // A course folder that does not build fails the run, once the picture
+    // and the state are out.
+    if let (Some(_), Some(e)) = (app.renderer.course_shaders(), app.renderer.last_error()) {
+        anyhow::bail!("the course shaders did not all build:\n{e}");
     }
     Ok(())
 }

@@ -12,7 +12,7 @@ use super::print_messages;
 use super::screenshot::save_screenshot;
 use crate::app::{App, AppOptions};
 use crate::hud::Hud;
-use crate::script::{ScriptStep, play_script};
+use crate::script::{DEFAULT_DT_SECS, ScriptStep, play_script};
 use crate::stats::FrameStats;
 use crate::watch::ShaderWatcher;
 
@@ -144,7 +144,12 @@ pub(crate) fn run_windowed(
             } else {
                 Some(Hud::new(window, gl)?)
             };
-            let watcher = match &options.shader_dir {
+            // The folder whose files draw the models: the course's, if any.
+            let watched = options
+                .course_shaders
+                .as_ref()
+                .or(options.shader_dir.as_ref());
+            let watcher = match watched {
                 Some(dir) => match ShaderWatcher::new(dir) {
                     Ok(w) => Some(w),
                     Err(e) => {
@@ -157,7 +162,7 @@ pub(crate) fn run_windowed(
             print_messages(&app);
             let size = window.inner_size();
             app.set_viewport(size.width, size.height);
-            let pending = play_script(&mut app, script, fixed_dt.unwrap_or(0.016));
+            let pending = play_script(&mut app, script, fixed_dt.unwrap_or(DEFAULT_DT_SECS));
             Ok(Box::new(Windowed {
                 app,
                 hud,

@@ -2,7 +2,12 @@
 //! engine was restructured: each state, rendered by the viewer's headless
 //! front door at 900 × 600 without the panel (as the bench's window runs
 //! show it), against `tests/references/budget/NAME.png`, rendered by the
-//! viewer as it was then and kept byte for byte.
+//! viewer as it was then and kept byte for byte. Two were redrawn since,
+//! for one deliberate change: the specular term now fades in over the last
+//! 0.02 of N·L instead of switching on at N·L = 0, which moved 20 and 11
+//! grazing pixels of the bump-mapped checker cube; the other lit states
+//! moved at most one step on a handful of pixels (lengths are now taken
+//! of the vector scaled by its largest component), within the slack.
 
 use std::process::{Command, Stdio};
 

@@ -10,13 +10,17 @@
 
 mod budget;
 mod bump_spots;
+mod course;
 mod docs;
 mod extremes;
+mod grader;
+mod hostile;
 mod illumination;
 mod layout;
 mod minimal;
 mod reload;
 mod scenes;
+mod srgb;
 mod support;
 mod terrain;
 mod terrain_grid;
@@ -24,3 +28,4 @@ mod textures;
 mod viewer_cli;
 mod window;
 mod window_context;
+mod xwindow;

@@ -5,7 +5,7 @@
 //! has no cracks, and pictures match stored references and, seen from
 //! above, the heightmap itself. The counts, heights, levels and cracks are
 //! checked on both meshes: the tessellation shaders' and the grid
-//! subdivided on the CPU (F6, and a browser's only one).
+//! subdivided on the CPU (F7, and a browser's only one).
 
 use glam::Vec3;
 use lueur::picture::{Limits, Picture, STEP};

@@ -1,5 +1,5 @@
 //! The terrain without tessellation shaders: the grid subdivided on the
-//! CPU (F6, `--terrain-mesh grid`, and a browser's only mesh) draws the
+//! CPU (F7, `--terrain-mesh grid`, and a browser's only mesh) draws the
 //! terrain the tessellation shaders draw, at every level and with
 //! distance LOD, lit or coloured by height, filled or in wireframe; and
 //! the state report says which mesh drew it. The two meshes have the same
@@ -79,10 +79,10 @@ fn the_grid_draws_the_terrain_the_tessellation_shaders_draw() {
 fn the_state_report_says_which_mesh_draws_the_terrain() {
     for (args, expected) in [
         (&["--keys", "9"][..], "Tessellation"),
-        (&["--keys", "9 f6"][..], "Grid"),
+        (&["--keys", "9 f7"][..], "Grid"),
         (&["--keys", "9", "--terrain-mesh", "grid"][..], "Grid"),
         (
-            &["--keys", "9 f6", "--terrain-mesh", "grid"][..],
+            &["--keys", "9 f7", "--terrain-mesh", "grid"][..],
             "Tessellation",
         ),
     ] {

@@ -9,42 +9,16 @@
 
 use std::fs::File;
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
-use std::time::{Duration, Instant};
+use std::process::Command;
+use std::time::Duration;
 
 use lueur::picture::{Expected, Limits, Picture};
 
 use crate::support::{TWO_STEPS, assert_picture};
 use crate::viewer_cli::viewer_binary;
+use crate::xwindow::{Killed, Xvfb, wait_exit};
 
 const ARGS: &[&str] = &["--size", "200x150", "--dt", "0.016", "--no-hud"];
-
-struct Killed(Child);
-
-impl Drop for Killed {
-    fn drop(&mut self) {
-        let _ = self.0.kill();
-        let _ = self.0.wait();
-    }
-}
-
-/// An Xvfb server on a free display, and that display's name.
-fn xvfb() -> (Killed, String) {
-    let mut child = Command::new("Xvfb")
-        .args(["-displayfd", "1", "-screen", "0", "640x480x24"])
-        // No reset between one viewer leaving and the next arriving.
-        .args(["-noreset", "-nolisten", "tcp"])
-        .stdout(Stdio::piped())
-        .stderr(Stdio::null())
-        .spawn()
-        .expect("Xvfb is installed (apt-get install xvfb)");
-    let stdout = child.stdout.take().expect("Xvfb's stdout");
-    let mut line = String::new();
-    std::io::BufRead::read_line(&mut std::io::BufReader::new(stdout), &mut line)
-        .expect("Xvfb reports its display");
-    assert!(!line.trim().is_empty(), "Xvfb did not start");
-    (Killed(child), format!(":{}", line.trim()))
-}
 
 /// Runs the viewer to completion in `dir`; returns its stdout and stderr.
 fn viewer(dir: &Path, display: Option<&str>, args: &[&str]) -> (String, String) {
@@ -61,17 +35,8 @@ fn viewer(dir: &Path, display: Option<&str>, args: &[&str]) -> (String, String) 
         command.env("DISPLAY", d);
     }
     let mut child = Killed(command.spawn().expect("the viewer starts"));
-    let start = Instant::now();
-    let status = loop {
-        if let Some(s) = child.0.try_wait().expect("wait") {
-            break s;
-        }
-        assert!(
-            start.elapsed() < Duration::from_secs(120),
-            "the viewer {args:?} did not finish"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    };
+    let status = wait_exit(&mut child, Duration::from_secs(120))
+        .unwrap_or_else(|| panic!("the viewer {args:?} did not finish"));
     let read = |p: &PathBuf| std::fs::read_to_string(p).unwrap_or_default();
     assert!(
         status.success(),
@@ -135,11 +100,11 @@ fn the_window_gets_a_4_1_core_context_through_glx_and_egl_and_draws_the_headless
     );
     let reference = Expected::all(&headless);
 
-    let (_xvfb, display) = xvfb();
+    let x = Xvfb::start("640x480x24");
     for (interface, flag) in [("GLX", None), ("EGL", Some("--egl"))] {
         let mut args = vec!["--frames", "3", "--keys", "f12", "--print-state"];
         args.extend(flag);
-        let (stdout, stderr) = viewer(&dir, Some(&display), &args);
+        let (stdout, stderr) = viewer(&dir, Some(&x.display), &args);
         assert!(
             stderr.contains(&format!("through {interface}")),
             "{interface}: the log does not say which interface opened the context:\n{stderr}"

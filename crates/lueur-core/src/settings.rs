@@ -192,7 +192,7 @@ cycling_enum! {
 }
 
 cycling_enum! {
-    /// What the terrain is drawn from (F6): the tessellation shaders, or,
+    /// What the terrain is drawn from (F7): the tessellation shaders, or,
     /// where there are none (WebGL2), the same patches subdivided on the
     /// CPU at the same levels and lifted in the vertex shader.
     TerrainMesh {
@@ -218,6 +218,27 @@ cycling_enum! {
         Simplified => "simplified",
         /// Proper tangent-space mapping with per-vertex tangents.
         TangentSpace => "tangent-space",
+    }
+}
+
+cycling_enum! {
+    /// What the stored 8-bit colours mean to the lighting (F6).
+    ColorSpace {
+        /// The course's look, the default: textures lit as stored, the
+        /// result written as computed.
+        Course => "course",
+        /// sRGB-correct: colour textures decoded from sRGB, lighting in
+        /// linear space (the light and material numbers taken as linear
+        /// values), the result encoded back to sRGB.
+        Srgb => "srgb",
+    }
+}
+
+// The cycling enums share one derive list, so the default is written out.
+#[allow(clippy::derivable_impls)]
+impl Default for ColorSpace {
+    fn default() -> Self {
+        Self::Course
     }
 }
 
@@ -267,12 +288,14 @@ pub struct Settings {
     pub bump_mode: BumpMode,
     /// Texture filtering (F5).
     pub texture_filter: TextureFilter,
+    /// The course's look or sRGB-correct lighting (F6).
+    pub color_space: ColorSpace,
     /// The terrain is drawn (`9`); the TP scene hides its model meanwhile.
     pub show_terrain: bool,
     /// Terrain lit and textured like the model, instead of coloured by
     /// its height as the spec asks (F3).
     pub terrain_lit: bool,
-    /// What the terrain is drawn from (F6).
+    /// What the terrain is drawn from (F7).
     pub terrain_mesh: TerrainMesh,
     /// Inner tessellation level (`i`/`k`, `u`/`j`).
     pub tess_inner: u32,
@@ -305,6 +328,7 @@ impl Default for Settings {
             normal_texture: NormalTexture::None,
             bump_mode: BumpMode::Simplified,
             texture_filter: TextureFilter::Linear,
+            color_space: ColorSpace::Course,
             show_terrain: false,
             terrain_lit: false,
             terrain_mesh: TerrainMesh::Tessellation,

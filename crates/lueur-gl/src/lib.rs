@@ -13,6 +13,7 @@
 pub mod context;
 pub mod dialect;
 pub mod mesh;
+pub mod probe;
 pub mod renderer;
 pub mod shader;
 pub mod target;
@@ -24,6 +25,10 @@ pub use context::{ContextProfile, DevicePreference, DriverInfo, GlVersion, MIN_G
 #[cfg(not(target_arch = "wasm32"))]
 pub use context::{Headless, WindowContext, create_headless};
 pub use dialect::Dialect;
-pub use renderer::{BlockSizes, Features, Limits, Renderer, TerrainVertex, shader_mode_for_driver};
-pub use shader::{Bindings, GLSL_VERSION, ShaderError, ShaderLibrary};
+pub use probe::{Faces, Probe, ProbePixel};
+pub use renderer::course::{CourseProgram, CourseReport, CourseShaders};
+pub use renderer::{
+    BlockSizes, Features, Limits, Renderer, SrgbEncoding, TerrainVertex, shader_mode_for_driver,
+};
+pub use shader::{Bindings, GLSL_VERSION, MAX_SHADER_FILE_BYTES, ShaderError, ShaderLibrary};
 pub use target::{Aov, ColorFormat, Offscreen, OffscreenSpec, Target, read_default_rgba8};

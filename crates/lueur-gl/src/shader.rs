@@ -21,6 +21,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use glow::HasContext;
+use lueur_mesh::file::read_text;
 
 use crate::dialect::Dialect;
 
@@ -59,6 +60,9 @@ shader_files!(
 /// newer) compiles, macOS's included. Nothing lueur's shaders do needs a
 /// newer one. WebGL2 gets `300 es` ([`Dialect`]).
 pub const GLSL_VERSION: &str = "410 core";
+
+/// Largest shader file read, in bytes; lueur's are a few kilobytes.
+pub const MAX_SHADER_FILE_BYTES: u64 = 1 << 20;
 
 /// A shader problem, with the file and line when known.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -137,7 +141,8 @@ impl ShaderLibrary {
         }
     }
 
-    /// Reads every shader file from `dir`.
+    /// Reads every shader file from `dir` (regular files of at most
+    /// [`MAX_SHADER_FILE_BYTES`]).
     pub fn from_dir(dir: &Path) -> Result<Self, ShaderError> {
         let mut lib = Self {
             dir: Some(dir.to_path_buf()),
@@ -160,9 +165,9 @@ impl ShaderLibrary {
         let mut files = HashMap::new();
         for name in SHADER_FILES {
             let path = dir.join(name);
-            let text = std::fs::read_to_string(&path).map_err(|e| ShaderError::Io {
+            let text = read_text(&path, MAX_SHADER_FILE_BYTES).map_err(|e| ShaderError::Io {
                 path: path.display().to_string(),
-                reason: e.to_string(),
+                reason: e.problem.to_string(),
             })?;
             files.insert(name.to_string(), text);
         }

@@ -1,9 +1,10 @@
 //! lueur's geometry and image data: procedural shapes (cube, sphere, torus,
 //! cylinder, cone, plane), Newell's teapot from its Bézier patches, Wavefront
-//! OBJ/MTL loading and PNG/JPEG texture decoding, and for contexts without
-//! tessellation shaders or polygon mode, quad patches subdivided as the
-//! tessellator does and triangle edges as lines, all as plain CPU-side data
-//! ready to be uploaded.
+//! OBJ/MTL loading and PNG/JPEG texture decoding, the bounded reader every
+//! file goes through, and for contexts without tessellation shaders or
+//! polygon mode, quad patches subdivided as the tessellator does and
+//! triangle edges as lines, all as plain CPU-side data ready to be
+//! uploaded.
 //!
 //! This crate is pure: it must not depend on OpenGL, a window or any other
 //! lueur crate, so everything in it is unit-tested without a context. Bad
@@ -12,6 +13,7 @@
 #![forbid(unsafe_code)]
 
 mod error;
+pub mod file;
 pub mod lines;
 mod mesh;
 pub mod obj;
@@ -21,6 +23,7 @@ pub mod teapot;
 pub mod texture;
 
 pub use error::MeshError;
+pub use file::{FileError, FileProblem};
 pub use lines::edge_lines;
 pub use mesh::{MeshData, ORTHOGONALITY_TOLERANCE, UNIT_TOLERANCE, WELD_TOLERANCE};
 pub use obj::*;

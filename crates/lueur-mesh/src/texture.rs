@@ -3,15 +3,18 @@
 //! GL_REPEAT, used as the reference in GPU tests.
 //!
 //! Decoding goes through the `image` crate (PNG and JPEG only). This module
-//! must not depend on GL; it reads files only in [`load_texture`] (and
-//! through the reader given to [`load_texture_with`]). Every
-//! failure is a [`TextureError`] naming the file and the reason, and the
-//! renderer shows [`fallback_texture`] instead.
+//! must not depend on GL; it reads files only in [`load_texture`], through
+//! the bounded reader of [`crate::file`] (or the reader given to
+//! [`load_texture_with`]). Every failure is a [`TextureError`] naming the
+//! file and the reason, and the renderer shows [`fallback_texture`]
+//! instead.
 
 use std::io::Cursor;
 use std::path::Path;
 
 use image::{ImageError, ImageFormat, ImageReader, Limits};
+
+use crate::file::{FileError, FileProblem, read_file};
 
 /// Largest accepted width or height, in pixels.
 pub const MAX_TEXTURE_SIDE: u32 = 16384;
@@ -42,14 +45,13 @@ pub enum TextureError {
         /// The file.
         name: String,
     },
-    /// The file exists but could not be read.
-    #[error("texture {name}: cannot read the file: {source}")]
-    Io {
-        /// The file.
-        name: String,
-        /// The I/O error.
+    /// The file exists but is not read: not a regular file, too large,
+    /// or refused by the system.
+    #[error("texture {source}")]
+    File {
+        /// What the reader said, with the file's name.
         #[source]
-        source: std::io::Error,
+        source: FileError,
     },
     /// The file has no bytes.
     #[error("texture {name}: the file is empty (0 bytes)")]
@@ -98,27 +100,27 @@ pub enum TextureError {
     },
 }
 
-/// Reads and decodes a PNG or JPEG file.
+/// Largest texture file read, in bytes: a PNG of the largest accepted
+/// image stored without compression is 256 MiB.
+pub const MAX_TEXTURE_FILE_BYTES: u64 = 256 << 20;
+
+/// Reads (at most [`MAX_TEXTURE_FILE_BYTES`] of a regular file) and
+/// decodes a PNG or JPEG file.
 pub fn load_texture(path: &Path) -> Result<TextureData, TextureError> {
-    load_texture_with(path, |p| std::fs::read(p))
+    load_texture_with(path, read_file)
 }
 
-/// Reads a PNG or JPEG file with `read` (a browser's fetched files, the
-/// disk) and decodes it, with the errors of [`load_texture`].
+/// Reads a PNG or JPEG file with `read`, given the path and the most
+/// bytes to accept (the disk's bounded reader, or a browser's fetched
+/// files), and decodes it, with the errors of [`load_texture`].
 pub fn load_texture_with(
     path: &Path,
-    read: impl FnOnce(&Path) -> std::io::Result<Vec<u8>>,
+    read: impl FnOnce(&Path, u64) -> Result<Vec<u8>, FileError>,
 ) -> Result<TextureData, TextureError> {
     let name = path.display().to_string();
-    let bytes = read(path).map_err(|source| {
-        if source.kind() == std::io::ErrorKind::NotFound {
-            TextureError::Missing { name: name.clone() }
-        } else {
-            TextureError::Io {
-                name: name.clone(),
-                source,
-            }
-        }
+    let bytes = read(path, MAX_TEXTURE_FILE_BYTES).map_err(|source| match source.problem {
+        FileProblem::NotFound => TextureError::Missing { name: name.clone() },
+        _ => TextureError::File { source },
     })?;
     decode_texture(&bytes, &name)
 }

@@ -1,18 +1,23 @@
 //! The CPU reference of every lighting formula lueur's shaders use:
 //! Phong and Blinn specular (Appendix D.1), the simplified and the
 //! tangent-space bump (D.2), the OpenGL and Direct3D spots (D.3), with
-//! the same guards against zero vectors, `pow(0, 0)` and equal
-//! `smoothstep` edges as `shaders/lighting.glsl`.
+//! the same guards as `shaders/lighting.glsl` against zero vectors,
+//! `pow(0, 0)`, equal `smoothstep` edges, squared lengths that overflow,
+//! and a specular term that would flip at grazing incidence.
 //!
 //! It mirrors the GLSL operation by operation in f32, so a rendered
 //! pixel can be compared with it at a tolerance of a couple of 8-bit
-//! steps. It depends on glam and on lueur-core's uniform-block mirrors
-//! only: no GL.
+//! steps. Both looks are here: the course's, which lights the stored
+//! 8-bit values, and sRGB-correct lighting, which decodes the colour
+//! texels from sRGB, lights in linear space and encodes the result as the
+//! sRGB framebuffer stores it ([`Lighting::shade_stored`]). It depends on
+//! glam and on lueur-core's uniform-block mirrors only: no GL.
 #![forbid(unsafe_code)]
 
 use glam::{Mat3, Mat4, Vec3, Vec4};
 use lueur_core::extract::FrameData;
 use lueur_core::gpu::{GpuLightModel, GpuLightSource, GpuMaterial, GpuVarsUnif};
+use lueur_core::settings::ColorSpace;
 
 /// Squared length under which a vector counts as zero
 /// (`LUEUR_ZERO2` in the shaders).
@@ -23,14 +28,49 @@ pub const ZERO_LENGTH2: f32 = 1e-12;
 /// equal edges is undefined.
 pub const MIN_SMOOTHSTEP_WIDTH: f32 = 1e-6;
 
-/// `normaliserOu`: `v / |v|`, or `fallback` when `v` is (nearly) zero.
-pub fn normalize_or(v: Vec3, fallback: Vec3) -> Vec3 {
-    let l2 = v.dot(v);
-    if l2 > ZERO_LENGTH2 {
-        v * (1.0 / l2.sqrt())
+/// Width of the band of N·L above 0 over which a light's specular term
+/// fades in (`LUEUR_RASANT` in the shaders): at grazing incidence N·L is
+/// zero give or take rounding, and a term that switched on at N·L > 0
+/// would flip from pixel to pixel.
+pub const GRAZING_FADE: f32 = 0.02;
+
+/// The largest absolute component of `v`.
+fn max_abs(v: Vec3) -> f32 {
+    v.x.abs().max(v.y.abs()).max(v.z.abs())
+}
+
+/// `longueur`: `|v|` computed on `v` divided by its largest component, so
+/// that a vector whose squared length overflows a float (a light 10²⁰
+/// away) still has a length.
+pub fn length_scaled(v: Vec3) -> f32 {
+    let m = max_abs(v);
+    if m > 0.0 {
+        let u = v / m;
+        m * u.dot(u).sqrt()
     } else {
-        fallback
+        0.0
     }
+}
+
+/// `normaliserOu`: `v / |v|`, or `fallback` when `v` is (nearly) zero,
+/// with `|v|` taken as [`length_scaled`] does.
+pub fn normalize_or(v: Vec3, fallback: Vec3) -> Vec3 {
+    let m = max_abs(v);
+    if m > 0.0 {
+        let u = v / m;
+        let u2 = u.dot(u);
+        // |v|² = m²·u², compared without forming m², which may overflow.
+        if u2 > ZERO_LENGTH2 / m / m {
+            return u * (1.0 / u2.sqrt());
+        }
+    }
+    fallback
+}
+
+/// The factor of a light's specular term at `n_dot_l`: 0 at or below
+/// grazing incidence, rising smoothly to 1 over [`GRAZING_FADE`].
+pub fn grazing_factor(n_dot_l: f32) -> f32 {
+    smoothstep(0.0, GRAZING_FADE, n_dot_l)
 }
 
 /// GLSL `reflect(i, n)`.
@@ -106,6 +146,30 @@ pub fn bump_tangent_space(n: Vec3, tangent: Vec3, sign: f32, texel: Vec3) -> Vec
     normalize_or(Mat3::from_cols(t, b, n) * d, n)
 }
 
+/// The sRGB transfer function's decoding (IEC 61966-2-1): a stored value
+/// in `[0, 1]` to linear light, what `SRGB8_ALPHA8` sampling returns.
+pub fn srgb_to_linear(c: f32) -> f32 {
+    let c = c.clamp(0.0, 1.0);
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// The sRGB transfer function's encoding: linear light in `[0, 1]` to the
+/// value an sRGB framebuffer stores (`GL_FRAMEBUFFER_SRGB`). Its slope is
+/// 12.92 near black, so a small error in linear light is a larger one
+/// once encoded there.
+pub fn linear_to_srgb(c: f32) -> f32 {
+    let c = c.clamp(0.0, 1.0);
+    if c <= 0.003_130_8 {
+        c * 12.92
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    }
+}
+
 /// One light as the shaders see it, in camera space.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CameraLight {
@@ -142,6 +206,9 @@ pub struct Lighting {
     pub spot_angle_deg: f32,
     /// Attenuation coefficients (constant, linear, quadratic).
     pub attenuation: [f32; 3],
+    /// The course's look, or sRGB-correct lighting (the frame's
+    /// `RenderConfig::color_space`).
+    pub color_space: ColorSpace,
 }
 
 impl Lighting {
@@ -181,20 +248,63 @@ impl Lighting {
                 ls.linear_attenuation,
                 ls.quadratic_attenuation,
             ],
+            color_space: ColorSpace::Course,
         }
     }
 
     /// The lighting of draw slot `slot` of an extracted frame: what its
-    /// program reads from the uniform blocks.
+    /// program reads from the uniform blocks, in the frame's colour space.
     pub fn from_frame(frame: &FrameData, slot: usize) -> Self {
-        Self::from_blocks(
-            &frame.light_source,
-            frame.light_count,
-            &frame.materials[slot],
-            &frame.light_model,
-            &frame.vars[slot],
-            frame.view,
-        )
+        Self {
+            color_space: frame.config.color_space,
+            ..Self::from_blocks(
+                &frame.light_source,
+                frame.light_count,
+                &frame.materials[slot],
+                &frame.light_model,
+                &frame.vars[slot],
+                frame.view,
+            )
+        }
+    }
+
+    /// A stored colour (a colour texel, or a pixel as an 8-bit target
+    /// holds it) as linear light: decoded from sRGB in sRGB-correct
+    /// lighting (alpha stays as stored), as stored in the course's look.
+    /// Normal texels are data and never decoded.
+    pub fn decode(&self, stored: Vec4) -> Vec4 {
+        match self.color_space {
+            ColorSpace::Course => stored,
+            ColorSpace::Srgb => Vec4::new(
+                srgb_to_linear(stored.x),
+                srgb_to_linear(stored.y),
+                srgb_to_linear(stored.z),
+                stored.w,
+            ),
+        }
+    }
+
+    /// A lit colour as the target stores it: encoded to sRGB in
+    /// sRGB-correct lighting (alpha stays linear), as computed in the
+    /// course's look.
+    pub fn encode(&self, lit: Vec4) -> Vec4 {
+        match self.color_space {
+            ColorSpace::Course => lit,
+            ColorSpace::Srgb => Vec4::new(
+                linear_to_srgb(lit.x),
+                linear_to_srgb(lit.y),
+                linear_to_srgb(lit.z),
+                lit.w,
+            ),
+        }
+    }
+
+    /// The stored colour of a lit, textured pixel: the texel (stored)
+    /// decoded, times the clamped lighting at `pos` with unit normal `n`,
+    /// encoded. Without a texture the texel is white.
+    pub fn shade_stored(&self, pos: Vec3, n: Vec3, stored_texel: Option<Vec4>) -> Vec4 {
+        let texel = stored_texel.map_or(Vec4::ONE, |t| self.decode(t));
+        self.encode(self.shade(pos, n) * texel)
     }
 
     /// The same lighting with only light `j` (for the additivity test).
@@ -219,16 +329,17 @@ impl Lighting {
         let l = normalize_or(light_vec, Vec3::ZERO);
         let mut color = Vec4::from(m.ambient) * light.ambient;
         let n_dot_l = n.dot(l);
-        if n_dot_l > 0.0 {
-            color += Vec4::from(m.diffuse) * light.diffuse * n_dot_l;
-            let s = if self.blinn {
-                normalize_or(l + o, n).dot(n)
-            } else {
-                reflect(-l, n).dot(o)
-            };
-            if s > 0.0 {
-                color += Vec4::from(m.specular) * light.specular * s.powf(m.shininess.max(0.0));
-            }
+        color += Vec4::from(m.diffuse) * light.diffuse * n_dot_l.max(0.0);
+        let s = if self.blinn {
+            normalize_or(l + o, n).dot(n)
+        } else {
+            reflect(-l, n).dot(o)
+        };
+        // s > 0 keeps pow away from pow(0, 0) and negative bases.
+        if s > 0.0 {
+            color += Vec4::from(m.specular)
+                * light.specular
+                * (s.powf(m.shininess.max(0.0)) * grazing_factor(n_dot_l));
         }
         let spot = if self.spot {
             spot_factor(
@@ -241,7 +352,7 @@ impl Lighting {
             1.0
         };
         let [kc, kl, kq] = self.attenuation;
-        color * (spot * attenuation(kc, kl, kq, light_vec.length()))
+        color * (spot * attenuation(kc, kl, kq, length_scaled(light_vec)))
     }
 
     /// `eclairage` before clamping, at camera-space `pos` with unit
@@ -289,7 +400,47 @@ mod tests {
             spot_exponent: 1.0,
             spot_angle_deg: 20.0,
             attenuation: [1.0, 0.0, 0.0],
+            color_space: ColorSpace::Course,
         }
+    }
+
+    #[test]
+    fn the_srgb_curve_decodes_and_encodes_both_ways() {
+        assert!((srgb_to_linear(0.5) - 0.214_041).abs() < 1e-5);
+        assert!((linear_to_srgb(0.5) - 0.735_357).abs() < 1e-5);
+        assert_eq!(srgb_to_linear(0.0), 0.0);
+        assert_eq!(linear_to_srgb(0.0), 0.0);
+        assert!((srgb_to_linear(1.0) - 1.0).abs() < 1e-6);
+        assert!((linear_to_srgb(1.0) - 1.0).abs() < 1e-6);
+        let mut last = -1.0;
+        for i in 0..=255 {
+            let v = i as f32 / 255.0;
+            let back = linear_to_srgb(srgb_to_linear(v));
+            assert!((back - v).abs() < 1e-5, "{i}: {back}");
+            assert!(srgb_to_linear(v) > last, "{i}: not increasing");
+            last = srgb_to_linear(v);
+        }
+        // The two pieces meet: no jump where the curve changes formula.
+        let (lo, hi) = (srgb_to_linear(0.04045), srgb_to_linear(0.040_451));
+        assert!((hi - lo).abs() < 1e-6);
+    }
+
+    #[test]
+    fn the_course_look_lights_the_stored_texel_and_srgb_the_decoded_one() {
+        let mut l = setup();
+        let (p, n) = (Vec3::new(1.0, 0.0, -20.0), Vec3::new(0.0, 0.6, 0.8));
+        let texel = Vec4::new(0.5, 0.25, 1.0, 1.0);
+        let lit = l.shade(p, n);
+        assert!(lit.x < 0.99, "unclamped, so the test sees the texel: {lit}");
+        assert_eq!(l.shade_stored(p, n, Some(texel)), lit * texel);
+        assert_eq!(l.shade_stored(p, n, None), lit);
+        l.color_space = ColorSpace::Srgb;
+        let srgb = l.shade_stored(p, n, Some(texel));
+        let expected = linear_to_srgb(lit.x * srgb_to_linear(0.5));
+        assert!((srgb.x - expected).abs() < 1e-6);
+        // Lighting in linear space and encoding brightens the mid-tones.
+        assert!(srgb.x > lit.x * 0.5 && srgb.y > lit.y * 0.25);
+        assert_eq!(srgb.w, lit.w * texel.w, "alpha is not encoded");
     }
 
     #[test]
@@ -379,6 +530,65 @@ mod tests {
             l.material.shininess = s;
             let c = l.shade_unclamped(Vec3::new(1.0, 2.0, -20.0), Vec3::new(0.0, 0.6, 0.8));
             assert!(c.is_finite(), "{s}: {c}");
+        }
+    }
+
+    #[test]
+    fn a_light_in_the_plane_of_the_surface_adds_only_its_ambient_whatever_the_rounding() {
+        let mut l = setup();
+        l.material.shininess = 2.0;
+        let p = Vec3::new(0.0, 0.0, -20.0);
+        let ambient = l.base() + Vec4::from(l.material.ambient) * l.lights[0].ambient;
+        for blinn in [false, true] {
+            l.blinn = blinn;
+            // N·L of ±1e-7: the light exactly in the plane, after rounding.
+            for z in [-2e-6, -1e-6, 0.0, 1e-6, 2e-6] {
+                l.lights[0].position = Vec3::new(10.0, 0.0, -20.0 + z);
+                let c = l.shade_unclamped(p, Vec3::Z);
+                assert!((c - ambient).abs().max_element() < 1e-4, "{blinn} {z}: {c}");
+            }
+            // Moving the light out of the plane fades the highlight in
+            // without a jump: no step between neighbours exceeds the slope.
+            let mut last = ambient;
+            for k in 1..=400 {
+                let z = k as f32 * 0.001;
+                l.lights[0].position = Vec3::new(10.0, 0.0, -20.0 + z);
+                let c = l.shade_unclamped(p, Vec3::Z);
+                assert!(
+                    (c - last).abs().max_element() < 0.05,
+                    "{blinn} {z}: {last} → {c}"
+                );
+                last = c;
+            }
+        }
+        assert_eq!(grazing_factor(-1e-7), 0.0);
+        assert_eq!(grazing_factor(GRAZING_FADE), 1.0);
+        assert!(grazing_factor(1e-7) < 1e-9);
+    }
+
+    #[test]
+    fn lengths_and_directions_survive_vectors_whose_square_overflows() {
+        let huge = Vec3::new(0.0, 2e19, 0.0);
+        assert!(huge.dot(huge).is_infinite(), "the case this guards against");
+        assert_eq!(normalize_or(huge, Vec3::ZERO), Vec3::Y);
+        assert!((length_scaled(Vec3::new(3e30, 4e30, 0.0)) / 5e30 - 1.0).abs() < 1e-6);
+        assert_eq!(length_scaled(Vec3::ZERO), 0.0);
+        assert_eq!(normalize_or(Vec3::splat(1e-7), Vec3::X), Vec3::X);
+        assert_eq!(normalize_or(Vec3::new(1e-30, 0.0, 0.0), Vec3::X), Vec3::X);
+        let just = normalize_or(Vec3::new(2e-6, 0.0, 0.0), Vec3::X * 7.0);
+        assert!((just - Vec3::X).length() < 1e-6);
+        // A light far above lights a face towards it as a light near above.
+        let mut l = setup();
+        let p = Vec3::new(0.0, 0.0, -20.0);
+        l.lights[0].position = Vec3::new(0.0, 1e3, -20.0);
+        let near = l.shade_unclamped(p, Vec3::Y);
+        for y in [1e18, 2e19, 1e30] {
+            l.lights[0].position = Vec3::new(0.0, y, -20.0);
+            let far = l.shade_unclamped(p, Vec3::Y);
+            assert!(
+                (far - near).abs().max_element() < 1e-3,
+                "{y}: {far} vs {near}"
+            );
         }
     }
 

@@ -320,7 +320,7 @@ fn grid(rows: &[Row], tessellated: &[&Row], s: &mut String) {
     };
     let _ = write!(
         s,
-        "Without tessellation shaders (the grid a browser draws, F6 here), the same levels give {} triangles and \
+        "Without tessellation shaders (the grid a browser draws, F7 here), the same levels give {} triangles and \
          a height error within {worst_gap:.4} world units RMSE of the tessellated one, for {lo:.2}× to {hi:.2}× the frame time \
          ({example}): {verdict}. ",
         if same_triangles {
@@ -418,6 +418,44 @@ fn msaa(rows: &[Row], s: &mut String) {
         };
         let _ = write!(s, "MSAA 4×: {}; {verdict}. ", parts.join("; "));
     }
+}
+
+fn srgb(rows: &[Row], s: &mut String) {
+    let pairs: Vec<(&Row, &Row)> = of(rows, Section::Srgb)
+        .filter(|r| r.variant == "course")
+        .filter_map(|c| {
+            let x = of(rows, Section::Srgb).find(|r| r.scene == c.scene && r.variant == "srgb")?;
+            Some((c, x))
+        })
+        .collect();
+    if pairs.is_empty() {
+        return;
+    }
+    let costs: Vec<f64> = pairs.iter().map(|(c, x)| pct(x.ms(), c.ms())).collect();
+    let fold = |v: &[f64], f: fn(f64, f64) -> f64, init| v.iter().copied().fold(init, f);
+    let (lo, hi) = (
+        fold(&costs, f64::min, f64::INFINITY),
+        fold(&costs, f64::max, f64::NEG_INFINITY),
+    );
+    let (least, most) = pairs
+        .iter()
+        .fold((pairs[0].1, pairs[0].1), |(a, b), (_, x)| {
+            (
+                if x.rmse() < a.rmse() { x } else { a },
+                if x.rmse() > b.rmse() { x } else { b },
+            )
+        });
+    let _ = write!(
+        s,
+        "sRGB-correct lighting costs {lo:+.0} to {hi:+.0} % of the frame against the course's \
+         look, and moves the picture by an RMSE of {:.4} ({}) to {:.4} ({}) over the pixels \
+         drawn: the mid-tones of a partly lit surface come out lighter once encoded, which \
+         is the look a student's numbers give on a display that expects sRGB. ",
+        least.rmse(),
+        least.scene,
+        most.rmse(),
+        most.scene
+    );
 }
 
 fn shaders(rows: &[Row], s: &mut String) {
@@ -583,6 +621,7 @@ pub fn paragraph(
     tessellation(rows, &mut s);
     filtering(rows, &mut s);
     msaa(rows, &mut s);
+    srgb(rows, &mut s);
     shaders(rows, &mut s);
     budgets(rows, floor, per_entity, specialised_default, &mut s);
     s

@@ -1,6 +1,6 @@
 //! Terrain tessellation: uniform levels and distance LOD with the
 //! tessellation shaders, and the uniform levels again on the grid
-//! subdivided on the CPU (F6, and a browser's only terrain), with the cost
+//! subdivided on the CPU (F7, and a browser's only terrain), with the cost
 //! of rebuilding that grid when the levels change.
 
 use anyhow::Context as _;
@@ -94,7 +94,7 @@ pub fn tessellation(b: &mut Bench) -> anyhow::Result<()> {
                 ));
             }
             let keys = match mesh {
-                TerrainMesh::Grid => "9 x f6",
+                TerrainMesh::Grid => "9 x f7",
                 TerrainMesh::Tessellation => "9 x",
             };
             b.rows.push(Row {

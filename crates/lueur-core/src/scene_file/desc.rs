@@ -3,12 +3,14 @@
 //! only; what the values must respect is checked in `check.rs`.
 
 use std::collections::BTreeMap;
+use std::fmt;
 
 use serde::Deserialize;
+use serde::de::{self, Deserializer, SeqAccess, Visitor};
 
 use crate::scene;
 use crate::settings::{
-    BumpMode, Illumination, Projection, Settings, Specular, SpotStyle, TerrainMesh,
+    BumpMode, ColorSpace, Illumination, Projection, Settings, Specular, SpotStyle, TerrainMesh,
 };
 
 /// The camera (defaults: the course's).
@@ -21,8 +23,8 @@ pub struct CameraDesc {
     pub phi_deg: f32,
     /// Distance to the target.
     pub distance: f32,
-    /// The point looked at.
-    pub target: [f32; 3],
+    /// What is looked at: a point, or a named object.
+    pub target: TargetDesc,
     /// Vertical field of view, degrees.
     pub fovy_deg: f32,
     /// Near plane.
@@ -38,11 +40,62 @@ impl Default for CameraDesc {
             theta_deg: c.theta_deg,
             phi_deg: c.phi_deg,
             distance: c.distance,
-            target: c.target.to_array(),
+            target: TargetDesc::Point(c.target.to_array()),
             fovy_deg: c.fovy_deg,
             near: c.near,
             far: c.far,
         }
+    }
+}
+
+/// What the camera looks at: a point `(x, y, z)`, or an object's name
+/// (`"teapot"`), which stands for that object's position.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TargetDesc {
+    /// A point in world space.
+    Point([f32; 3]),
+    /// The position of the object of this `name`.
+    Object(String),
+}
+
+impl Default for TargetDesc {
+    /// The origin.
+    fn default() -> Self {
+        Self::Point([0.0; 3])
+    }
+}
+
+/// Reads a target from a tuple of three numbers or a string.
+struct TargetVisitor;
+
+impl<'de> Visitor<'de> for TargetVisitor {
+    type Value = TargetDesc;
+
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a point (x, y, z) or an object's name")
+    }
+
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<TargetDesc, E> {
+        Ok(TargetDesc::Object(v.to_string()))
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<TargetDesc, A::Error> {
+        let mut p = [0.0f32; 3];
+        for (i, v) in p.iter_mut().enumerate() {
+            *v = seq
+                .next_element()?
+                .ok_or_else(|| de::Error::invalid_length(i, &self))?;
+        }
+        if seq.next_element::<de::IgnoredAny>()?.is_some() {
+            return Err(de::Error::invalid_length(4, &self));
+        }
+        Ok(TargetDesc::Point(p))
+    }
+}
+
+impl<'de> Deserialize<'de> for TargetDesc {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        deserializer.deserialize_any(TargetVisitor)
     }
 }
 
@@ -111,6 +164,29 @@ pub struct LightDesc {
     /// Orbit speed about the vertical axis while SPACE is on.
     #[serde(default)]
     pub orbit_rad_per_sec: f64,
+}
+
+impl LightDesc {
+    /// The course's three coloured lights, as point lights orbiting at the
+    /// TP's speed under SPACE.
+    pub fn tp_lights() -> Vec<LightDesc> {
+        scene::tp_lights()
+            .iter()
+            .map(|(l, _)| LightDesc {
+                position: l.position.truncate().to_array(),
+                ambient: l.ambient.truncate().to_array(),
+                diffuse: l.diffuse.truncate().to_array(),
+                specular: l.specular.truncate().to_array(),
+                attenuation: [
+                    l.constant_attenuation,
+                    l.linear_attenuation,
+                    l.quadratic_attenuation,
+                ],
+                spot: None,
+                orbit_rad_per_sec: scene::LIGHT_ORBIT_RAD_PER_SEC,
+            })
+            .collect()
+    }
 }
 
 /// White light at full strength.
@@ -266,8 +342,7 @@ impl Default for TexturesDesc {
 }
 
 /// A scale: one number for every axis, or three.
-#[derive(Clone, Copy, Debug, Deserialize, PartialEq)]
-#[serde(untagged)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ScaleDesc {
     /// The same on every axis.
     Uniform(f32),
@@ -278,6 +353,53 @@ pub enum ScaleDesc {
 impl Default for ScaleDesc {
     fn default() -> Self {
         ScaleDesc::Uniform(1.0)
+    }
+}
+
+/// Reads a number or a sequence of exactly three, and otherwise says
+/// which forms a scale takes.
+struct ScaleVisitor;
+
+impl<'de> serde::de::Visitor<'de> for ScaleVisitor {
+    type Value = ScaleDesc;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("a scale: one number for every axis (`scale: 2`) or three (`scale: (1, 2, 3)`)")
+    }
+
+    fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<ScaleDesc, E> {
+        Ok(ScaleDesc::Uniform(v as f32))
+    }
+
+    fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<ScaleDesc, E> {
+        Ok(ScaleDesc::Uniform(v as f32))
+    }
+
+    fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<ScaleDesc, E> {
+        Ok(ScaleDesc::Uniform(v as f32))
+    }
+
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<ScaleDesc, A::Error> {
+        let mut axes = [0.0f32; 3];
+        for (i, axis) in axes.iter_mut().enumerate() {
+            *axis = seq
+                .next_element()?
+                .ok_or_else(|| serde::de::Error::invalid_length(i, &self))?;
+        }
+        let mut extra = 0;
+        while seq.next_element::<serde::de::IgnoredAny>()?.is_some() {
+            extra += 1;
+        }
+        if extra > 0 {
+            return Err(serde::de::Error::invalid_length(3 + extra, &self));
+        }
+        Ok(ScaleDesc::Axes(axes))
+    }
+}
+
+impl<'de> Deserialize<'de> for ScaleDesc {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(ScaleVisitor)
     }
 }
 
@@ -295,6 +417,9 @@ impl ScaleDesc {
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct ObjectDesc {
+    /// A name, unique in the scene, for the camera's `target`.
+    #[serde(default)]
+    pub name: Option<String>,
     /// Its mesh.
     pub mesh: MeshDesc,
     /// A name from `materials`; the course's material when absent.
@@ -390,6 +515,8 @@ pub struct ModesDesc {
     pub bump_mode: Option<BumpMode>,
     /// `"perspective"` or `"orthographic"`.
     pub projection: Option<Projection>,
+    /// `"course"` (the course's look) or `"srgb"` (sRGB-correct lighting).
+    pub color_space: Option<ColorSpace>,
     /// Axes and light markers.
     pub show_axes: Option<bool>,
     /// Terrain shown.
@@ -420,6 +547,7 @@ impl ModesDesc {
         set(self.spot_style, &mut s.spot_style);
         set(self.bump_mode, &mut s.bump_mode);
         set(self.projection, &mut s.projection);
+        set(self.color_space, &mut s.color_space);
         set(self.terrain_mesh, &mut s.terrain_mesh);
         for (value, flag) in [
             (self.spots, &mut s.spots),
@@ -439,7 +567,7 @@ impl ModesDesc {
 }
 
 /// A whole scene.
-#[derive(Clone, Debug, Default, Deserialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct SceneDesc {
     /// The camera.
@@ -448,7 +576,9 @@ pub struct SceneDesc {
     pub light_model: LightModelDesc,
     /// Modes at start.
     pub modes: ModesDesc,
-    /// Lights, at most [`crate::gpu::MAX_LIGHTS`].
+    /// Lights, at most [`crate::gpu::MAX_LIGHTS`]; the TP's three
+    /// ([`LightDesc::tp_lights`]) when the file leaves them out, none for
+    /// `lights: []`.
     pub lights: Vec<LightDesc>,
     /// Named materials.
     pub materials: BTreeMap<String, MaterialDesc>,
@@ -463,7 +593,38 @@ pub struct SceneDesc {
     pub split: Option<String>,
 }
 
+impl Default for SceneDesc {
+    /// Nothing to see, under the TP's three lights.
+    fn default() -> Self {
+        Self {
+            camera: CameraDesc::default(),
+            light_model: LightModelDesc::default(),
+            modes: ModesDesc::default(),
+            lights: LightDesc::tp_lights(),
+            materials: BTreeMap::new(),
+            objects: Vec::new(),
+            grids: Vec::new(),
+            terrain: None,
+            split: None,
+        }
+    }
+}
+
 impl SceneDesc {
+    /// The point the camera looks at: its `target` point, or the position
+    /// of the object it names (the origin if none has the name, which
+    /// the checks refuse).
+    pub fn camera_target(&self) -> [f32; 3] {
+        match &self.camera.target {
+            TargetDesc::Point(p) => *p,
+            TargetDesc::Object(name) => self
+                .objects
+                .iter()
+                .find(|o| o.name.as_deref() == Some(name.as_str()))
+                .map_or([0.0; 3], |o| o.position),
+        }
+    }
+
     /// Objects and grid cells the scene asks for.
     pub fn entity_count(&self) -> usize {
         let cells = self.grids.iter().map(|g| {

@@ -226,6 +226,7 @@ impl Renderer {
             frame,
             &frame.vars[t.slot as usize],
             true,
+            None,
             self.limits.tessellation,
         );
         let sizes = self.ensure_program(key)?.blocks;
@@ -242,7 +243,7 @@ impl Renderer {
         let _target = CaptureTarget::bind(&gl)?;
         // SAFETY: plain state.
         unsafe { gl.enable(glow::RASTERIZER_DISCARD) };
-        self.draw_terrain(frame, &t, &layout, Some(&f));
+        self.draw_terrain(frame, &t, &layout, Some(&f), None);
         // SAFETY: the query result is read after the draw that wrote it;
         // the buffer holds at least `primitives × 3` vertices.
         let (primitives, bytes) = unsafe {

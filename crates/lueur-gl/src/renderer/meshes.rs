@@ -1,13 +1,14 @@
 //! The lit meshes' pass: for each draw, the texture units it samples
-//! (bound only when they change), then one program per pass — one pass,
-//! or a depth pass and a shading pass for a mesh whose dark texels are
-//! discarded (see [`MeshPass`]).
+//! (bound only when they change), the front faces' winding (clockwise for
+//! a mirrored transform), then one program per pass — one pass, or a depth
+//! pass and a shading pass for a mesh whose dark texels are discarded (see
+//! [`MeshPass`]).
 
 use glow::HasContext;
 use lueur_core::extract::FrameData;
 
 use super::blocks::BlockLayout;
-use super::program::{MeshPass, ProgramKey};
+use super::program::{MeshPass, Output, ProgramKey};
 use super::{Renderer, set_camera};
 
 /// What the pass issued.
@@ -23,7 +24,7 @@ impl Renderer {
         &self,
         frame: &FrameData,
         layout: &BlockLayout,
-        aov: bool,
+        out: Output,
     ) -> MeshPassCounts {
         let mut counts = MeshPassCounts {
             draws: 0,
@@ -33,6 +34,10 @@ impl Renderer {
         let gl = &self.gl;
         let store = &self.store;
         let mut current: Option<ProgramKey> = None;
+        // A mirrored draw's triangles wind the other way on screen; its
+        // front faces must stay front faces for two-sided lighting.
+        let mut clockwise = false;
+        let srgb = out.srgb.is_some();
         for d in &frame.draws {
             let Some(mesh) = store.mesh(d.mesh) else {
                 continue;
@@ -40,12 +45,13 @@ impl Renderer {
             let vars = &frame.vars[d.slot as usize];
             // Only the units this draw samples, and only when they change:
             // a scene without textures binds none.
+            let colour = |id| store.color_texture_or(id, &store.white, srgb);
             let wanted = [
-                (vars.i_tex_coul != 0).then(|| store.texture_or(d.color_texture, &store.white)),
+                (vars.i_tex_coul != 0).then(|| colour(d.color_texture)),
                 (vars.i_tex_norm != 0)
                     .then(|| store.texture_or(d.normal_texture, &store.flat_normal)),
                 None,
-                (vars.i_tex_nuit != 0).then(|| store.texture_or(d.night_texture, &store.white)),
+                (vars.i_tex_nuit != 0).then(|| colour(d.night_texture)),
             ];
             for (unit, texture) in wanted.into_iter().enumerate() {
                 if texture.is_some() && texture != bound[unit] {
@@ -59,7 +65,7 @@ impl Renderer {
                 }
             }
             for &pass in MeshPass::of(vars) {
-                let key = ProgramKey::mesh(frame, vars, aov, pass);
+                let key = ProgramKey::mesh(frame, vars, out, pass);
                 let Some(linked) = self.programs.get(&key) else {
                     continue;
                 };
@@ -71,6 +77,10 @@ impl Renderer {
                 self.blocks.bind_slot(d.slot, layout);
                 // SAFETY: uniforms of the program in use and plain state.
                 unsafe {
+                    if d.mirrored != clockwise {
+                        clockwise = d.mirrored;
+                        gl.front_face(if clockwise { glow::CW } else { glow::CCW });
+                    }
                     gl.uniform_matrix_4_f32_slice(
                         p.matr_model.as_ref(),
                         false,
@@ -105,6 +115,10 @@ impl Renderer {
                     }
                 }
             }
+        }
+        if clockwise {
+            // SAFETY: plain state, back to GL's default for the next passes.
+            unsafe { gl.front_face(glow::CCW) };
         }
         counts
     }

@@ -11,7 +11,7 @@ use lueur_core::settings::TerrainMesh;
 
 use super::blocks::BlockLayout;
 use super::capture::Feedback;
-use super::program::{ProgramKey, unit};
+use super::program::{ProgramKey, SrgbEncoding, unit};
 use super::terrain_grid::patch_levels;
 use super::{Renderer, set_camera};
 use crate::mesh::{FloatVertices, location};
@@ -105,13 +105,15 @@ impl Renderer {
     }
 
     /// Draws the terrain, capturing what the evaluation shader (or the
-    /// grid's vertex shader) emits into `feedback` when given.
+    /// grid's vertex shader) emits into `feedback` when given; `srgb` as
+    /// [`super::program::Output::srgb`].
     pub(crate) fn draw_terrain(
         &mut self,
         frame: &FrameData,
         t: &TerrainDraw,
         layout: &BlockLayout,
         feedback: Option<&Feedback>,
+        srgb: Option<SrgbEncoding>,
     ) {
         let grid = self.terrain_on_grid(t);
         let count = if grid {
@@ -128,6 +130,7 @@ impl Renderer {
             frame,
             &frame.vars[t.slot as usize],
             feedback.is_some(),
+            srgb,
             self.limits.tessellation,
         );
         let Some(linked) = self.programs.get(&key) else {
@@ -165,7 +168,11 @@ impl Renderer {
             gl.active_texture(glow::TEXTURE0 + unit::COLOR);
             gl.bind_texture(
                 glow::TEXTURE_2D,
-                Some(self.store.texture_or(t.color_texture, &self.store.white)),
+                Some(self.store.color_texture_or(
+                    t.color_texture,
+                    &self.store.white,
+                    srgb.is_some(),
+                )),
             );
             if let (true, Some(mesh)) = (grid, self.grid.mesh()) {
                 match feedback {
