@@ -14,7 +14,7 @@ use std::sync::Arc;
 
 use lueur::app::App;
 use lueur::hud::Hud;
-use lueur::script::{ScriptStep, parse_script, play_script};
+use lueur::script::{DEFAULT_DT_SECS, ScriptStep, parse_script, play_script};
 use lueur_core::{Command, Requests};
 use lueur_gl::Target;
 use lueur_platform::InputTranslator;
@@ -31,9 +31,6 @@ use crate::fetch;
 use crate::load::{self, FileCache, Source};
 use crate::page::{self, Inbox};
 use crate::query::PageOptions;
-
-/// The step a key script's waits take without `dt=`, as `--keys` does.
-const SCRIPT_DT: f64 = 0.016;
 
 /// Frames drawn after the key script's first before the page says it is
 /// ready: the panel lays itself out over its first frames.
@@ -84,7 +81,8 @@ pub struct Viewer {
 impl Viewer {
     /// A viewer for the page's options; the key script is checked now.
     pub fn new(options: PageOptions) -> Result<Self, String> {
-        let script = parse_script(&options.keys).map_err(|e| format!("keys=: {e:#}"))?;
+        let script = parse_script(&options.keys, options.dt.unwrap_or(DEFAULT_DT_SECS))
+            .map_err(|e| format!("keys=: {e:#}"))?;
         Ok(Self {
             options,
             script,
@@ -267,7 +265,7 @@ impl Viewer {
             }
             app.set_viewport(w, h);
             let script = std::mem::take(&mut self.script);
-            self.pending |= play_script(app, script, self.options.dt.unwrap_or(SCRIPT_DT));
+            self.pending |= play_script(app, script, self.options.dt.unwrap_or(DEFAULT_DT_SECS));
             self.phase = Phase::Settling(0);
         }
         if let Some(hud) = &mut self.hud {

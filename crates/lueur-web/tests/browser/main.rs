@@ -105,7 +105,7 @@ fn native(gl: &Arc<glow::Context>, keys: &str) -> Picture {
     let mut app = App::new(Arc::clone(gl), &AppOptions::default()).expect("the TP app starts");
     let (w, h) = SIZE;
     app.set_viewport(w, h);
-    let script = parse_script(keys).expect("the key script");
+    let script = parse_script(keys, DT).expect("the key script");
     play_script(&mut app, script, DT);
     app.step(DT);
     let target = Offscreen::new(gl, OffscreenSpec::rgba8(w, h)).expect("an offscreen target");
@@ -142,8 +142,10 @@ const LIMITS: Limits = Limits {
 /// The states of the issue, by the keys that reach them from the TP's
 /// start: the default cube, Gouraud, Blinn, the Earth slid (time runs
 /// half a second, then stops so that the frames after the script do
-/// not slide it further), bump mapping, both spot styles, and the
-/// terrain at levels 8 (its start) and 32.
+/// not slide it further), bump mapping, both spot styles, the terrain at
+/// levels 8 (its start) and 32 (the browser's from the grid, the native
+/// one from the tessellation shaders), sRGB-correct lighting, and the
+/// camera moved by held keys.
 fn cases() -> Vec<(&'static str, String)> {
     let up_to_32 = vec!["u"; 24].join(" ");
     vec![
@@ -156,6 +158,8 @@ fn cases() -> Vec<(&'static str, String)> {
         ("spots-direct3d", "y d".into()),
         ("terrain-8", "9".into()),
         ("terrain-32", format!("9 {up_to_32}")),
+        ("srgb-bump", "f6 e".into()),
+        ("camera", "left:0.25 up:0.1 plus:0.2".into()),
     ]
 }
 
