@@ -18,7 +18,7 @@ mod serve;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use lueur::app::{App, AppOptions};
+use lueur::app::{App, AppOptions, SceneSource};
 use lueur::picture::{Expected, Limits, Picture, STEP, write_pngs};
 use lueur::script::{parse_script, play_script};
 use lueur_gl::{DevicePreference, Offscreen, OffscreenSpec, Target};
@@ -64,12 +64,14 @@ fn serve() -> Server {
 }
 
 /// The page at `size`, without the panel, stepping `DT` per frame, with
-/// `keys` (in the query string, spaces as `+`), drawing the frames it
-/// needs to say it is ready and no more.
-fn page_query(keys: &str) -> String {
+/// `keys` (in the query string, spaces as `+`) on `scene` (a path relative
+/// to the page, the TP scene without), drawing the frames it needs to say
+/// it is ready and no more.
+fn page_query(keys: &str, scene: Option<&str>) -> String {
     let (w, h) = SIZE;
+    let scene = scene.map(|s| format!("&scene={s}")).unwrap_or_default();
     format!(
-        "index.html?size={w}x{h}&hud=0&dt={DT}&frames=3&keys={}",
+        "index.html?size={w}x{h}&hud=0&dt={DT}&frames=3{scene}&keys={}",
         keys.replace(' ', "+")
     )
 }
@@ -99,10 +101,16 @@ fn load_ready(server: &Server, name: &str, query: &str) -> Picture {
         .unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 
-/// What the native headless viewer draws after `keys`, as
-/// `lueur --headless --size 320x240 --dt 0.016 --keys KEYS` does.
-fn native(gl: &Arc<glow::Context>, keys: &str) -> Picture {
-    let mut app = App::new(Arc::clone(gl), &AppOptions::default()).expect("the TP app starts");
+/// What the native headless viewer draws after `keys` on `scene` (a path
+/// under the source tree, as the page has it under its folder), as
+/// `lueur --headless --size 320x240 --dt 0.016 [--scene SCENE] --keys KEYS`
+/// does.
+fn native(gl: &Arc<glow::Context>, keys: &str, scene: Option<&str>) -> Picture {
+    let options = AppOptions {
+        scene: scene.map(|s| SceneSource::File(workspace().join(s))),
+        ..AppOptions::default()
+    };
+    let mut app = App::new(Arc::clone(gl), &options).expect("the app starts");
     let (w, h) = SIZE;
     app.set_viewport(w, h);
     let script = parse_script(keys, DT).expect("the key script");
@@ -163,6 +171,14 @@ fn cases() -> Vec<(&'static str, String)> {
     ]
 }
 
+/// A comparison's failure line, with the PNGs written for it.
+fn failure(name: &str, broken: &[String], actual: &Picture, expected: &Expected) -> String {
+    let written = write_pngs(&output_dir(), name, actual, expected)
+        .map(|w| format!("{}", w.diff.display()))
+        .unwrap_or_else(|e| format!("cannot write the PNGs: {e}"));
+    format!("{name}: {} ({written})", broken.join("; "))
+}
+
 #[test]
 #[ignore = "needs the web build (web/build.sh) and Chromium; .ci/run runs it"]
 fn the_page_draws_what_the_native_viewer_draws() {
@@ -170,12 +186,12 @@ fn the_page_draws_what_the_native_viewer_draws() {
     let limits = LIMITS;
     let ctx = lueur_gl::create_headless(DevicePreference::Software)
         .expect("a headless OpenGL context (Mesa llvmpipe)");
-    let start = Expected::all(&native(&ctx.gl, ""));
+    let start = Expected::all(&native(&ctx.gl, "", None));
     let mut failures = Vec::new();
     for (name, keys) in cases() {
-        let native = native(&ctx.gl, &keys);
+        let native = native(&ctx.gl, &keys, None);
         let expected = Expected::all(&native);
-        let actual = load_ready(&server, name, &page_query(&keys));
+        let actual = load_ready(&server, name, &page_query(&keys, None));
         let c = limits
             .compare(&actual, &expected)
             .unwrap_or_else(|e| panic!("{name}: {e}"));
@@ -193,10 +209,34 @@ fn the_page_draws_what_the_native_viewer_draws() {
         }
         let broken = limits.violations(&c);
         if !broken.is_empty() {
-            let written = write_pngs(&output_dir(), name, &actual, &expected)
-                .map(|w| format!("{}", w.diff.display()))
-                .unwrap_or_else(|e| format!("cannot write the PNGs: {e}"));
-            failures.push(format!("{name}: {} ({written})", broken.join("; ")));
+            failures.push(failure(name, &broken, &actual, &expected));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+#[ignore = "needs the web build (web/build.sh) and Chromium; .ci/run runs it"]
+fn scene_files_from_the_server_draw_what_they_draw_natively() {
+    let server = serve();
+    let ctx = lueur_gl::create_headless(DevicePreference::Software)
+        .expect("a headless OpenGL context (Mesa llvmpipe)");
+    let mut failures = Vec::new();
+    // The Earth's two textures blended by the sun; the gallery's OBJ, its
+    // MTL and their textures, which the page fetches round after round.
+    for (name, scene) in [
+        ("scene-earth", "assets/scenes/earth.ron"),
+        ("scene-gallery", "assets/scenes/gallery.ron"),
+    ] {
+        let expected = Expected::all(&native(&ctx.gl, "", Some(scene)));
+        let actual = load_ready(&server, name, &page_query("", Some(scene)));
+        let c = LIMITS
+            .compare(&actual, &expected)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        println!("{name} ({scene}): {c}");
+        let broken = LIMITS.violations(&c);
+        if !broken.is_empty() {
+            failures.push(failure(name, &broken, &actual, &expected));
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
@@ -207,7 +247,7 @@ fn the_page_draws_what_the_native_viewer_draws() {
 fn a_page_that_cannot_start_says_why() {
     let server = serve();
     let (w, h) = SIZE;
-    let url = server.url(&page_query("m zz"));
+    let url = server.url(&page_query("m zz", None));
     let report = chromium::load(&url, w + 40, h + 40, BUDGET_MS).unwrap_or_else(|e| panic!("{e}"));
     println!("{url}: {report:?}");
     assert_eq!(report.status, "error", "{report:?}");
@@ -229,4 +269,20 @@ fn a_missing_scene_is_named_and_the_tp_scene_shown() {
         report.messages
     );
     assert!(report.picture.is_some());
+}
+
+#[test]
+#[ignore = "needs the web build (web/build.sh) and Chromium; .ci/run runs it"]
+fn v_fetches_the_shaders_from_the_server_again() {
+    let server = serve();
+    // The fetch lands a few frames after the script: the page draws 30.
+    let url = server.url("index.html?size=160x120&hud=0&frames=30&keys=v");
+    let report = chromium::load(&url, 200, 160, BUDGET_MS).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(report.status, "ready", "{report:?}");
+    assert!(
+        report.messages.contains("shaders reloaded"),
+        "{:?}\n{}",
+        report.messages,
+        report.console
+    );
 }
