@@ -45,6 +45,9 @@ pub struct AppOptions {
     /// A course shader folder to draw the lit models and the terrain with
     /// (see [`crate::course`]).
     pub course_shaders: Option<PathBuf>,
+    /// Samples per pixel to start with (`--msaa`; default: see
+    /// [`default_msaa_samples`]).
+    pub msaa: Option<u32>,
 }
 
 impl Default for AppOptions {
@@ -58,8 +61,24 @@ impl Default for AppOptions {
             split: None,
             shader_mode: None,
             course_shaders: None,
+            msaa: None,
         }
     }
+}
+
+/// The multisampling a driver starts with: none on a software rasteriser,
+/// where 4× costs two to nine times the frame (the bench measures it),
+/// 4× (or the driver's most, if fewer) on a GPU, where it is cheap.
+pub fn default_msaa_samples(settings: &lueur_core::Settings, driver: &lueur_gl::DriverInfo) -> u32 {
+    if driver.is_software() {
+        return 1;
+    }
+    settings
+        .msaa_choices()
+        .into_iter()
+        .filter(|&n| n <= 4)
+        .max()
+        .unwrap_or(1)
 }
 
 /// Where a scene comes from.
@@ -109,6 +128,9 @@ pub enum AppError {
     /// The scene file could not be read or is wrong.
     #[error("{0}")]
     Scene(String),
+    /// The driver does not take the samples asked for.
+    #[error("--msaa: {0}")]
+    Msaa(String),
 }
 
 /// The running viewer.
@@ -151,6 +173,11 @@ impl App {
         let mut res = Resources::default();
         res.settings.max_tess_level = renderer.limits().max_tess_gen_level;
         res.settings.clamp_tess_levels();
+        res.settings.max_samples = renderer.limits().max_samples;
+        res.settings.msaa_samples = match options.msaa {
+            Some(n) => res.settings.check_msaa(n).map_err(AppError::Msaa)?,
+            None => default_msaa_samples(&res.settings, &renderer.limits().driver),
+        };
         let mut split = None;
         let scene = match &options.scene {
             None => {

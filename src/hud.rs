@@ -12,7 +12,7 @@ use lueur_core::settings::{
     BumpMode, ColorTexture, Illumination, ModelKind, NormalTexture, Projection, Specular,
     SpotStyle, TextureFilter,
 };
-use lueur_core::{Command, InputEvent, Material, SetValue, Spot, TextureSet};
+use lueur_core::{Command, InputEvent, Material, SetValue, Settings, Spot, TextureSet};
 use winit::event::{ElementState, WindowEvent};
 use winit::window::Window;
 
@@ -184,6 +184,28 @@ fn list<T: PartialEq + Copy>(
     }
 }
 
+/// The multisampling list: off, then each sample count the driver takes.
+fn msaa(ui: &mut egui::Ui, s: &Settings, events: &mut Vec<InputEvent>) {
+    let name = |n: u32| {
+        if n <= 1 {
+            "off".to_string()
+        } else {
+            format!("{n}×")
+        }
+    };
+    let mut chosen = s.msaa_samples;
+    ComboBox::from_label("multisampling (F8)")
+        .selected_text(name(chosen))
+        .show_ui(ui, |ui| {
+            for n in s.msaa_choices() {
+                ui.selectable_value(&mut chosen, n, name(n));
+            }
+        });
+    if chosen != s.msaa_samples {
+        events.push(InputEvent::Set(SetValue::MsaaSamples(chosen)));
+    }
+}
+
 fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEvent>) {
     let s = &app.res.settings;
     egui::Window::new("lueur")
@@ -323,6 +345,7 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
                 SetValue::TextureFilter,
                 events,
             );
+            msaa(ui, s, events);
             choice(
                 ui,
                 s.bump_mode,

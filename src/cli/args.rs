@@ -82,6 +82,11 @@ pub struct Cli {
     /// software rasteriser, where branches cost, and for scene files.
     #[arg(long, value_enum)]
     pub shader_mode: Option<ShaderModeArg>,
+    /// Multisampling: samples per pixel, 1 (off), 2, 4 … up to the
+    /// driver's maximum; F8 cycles it. Default: off on a software
+    /// rasteriser, where 4× costs two to nine times the frame, 4× on a GPU.
+    #[arg(long, value_name = "N")]
+    pub msaa: Option<u32>,
     /// Hide the panel (for measuring, or for clean screenshots).
     #[arg(long)]
     pub no_hud: bool,
@@ -206,6 +211,7 @@ pub(crate) fn app_options(cli: &Cli) -> anyhow::Result<AppOptions> {
     }
     o.split = cli.split.clone();
     o.shader_mode = cli.shader_mode.map(ShaderMode::from);
+    o.msaa = cli.msaa;
     Ok(o)
 }
 

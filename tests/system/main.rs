@@ -18,6 +18,7 @@ mod hostile;
 mod illumination;
 mod layout;
 mod minimal;
+mod msaa;
 mod reload;
 mod scenes;
 mod support;

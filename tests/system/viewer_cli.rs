@@ -119,7 +119,7 @@ fn state_after(keys: &str) -> serde_json::Value {
 
 /// The value at a JSON pointer (`/settings/model`) of a state, which
 /// must have it.
-fn at<'a>(state: &'a serde_json::Value, pointer: &str) -> &'a serde_json::Value {
+pub fn at<'a>(state: &'a serde_json::Value, pointer: &str) -> &'a serde_json::Value {
     state
         .pointer(pointer)
         .unwrap_or_else(|| panic!("the state has no {pointer}: {state}"))

@@ -78,3 +78,79 @@ fn keys_typed_in_a_real_window_change_the_picture() {
     assert!(status.success(), "exit status {status}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+#[ignore = "needs Xvfb and xdotool: cargo test --test system -- --ignored"]
+fn msaa_in_a_real_window_smooths_the_outline_and_f8_turns_it_off() {
+    let x = Xvfb::start("800x600x24");
+    let dir = std::env::temp_dir().join(format!("lueur-window-msaa-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let args = [
+        "--size", "400x300", "--keys", "x", "--no-hud", "--msaa", "4",
+    ];
+    let (mut viewer, _window) = x.open_viewer(&dir, &args, (390, 290));
+
+    let smooth = press_and_capture(&x, &dir, &[]);
+    // 4× → off.
+    let plain = press_and_capture(&x, &dir, &["F8"]);
+    let background = |p: &image::Rgba<u8>| p.0[..3].iter().all(|&c| c.abs_diff(51) <= 2);
+    let covered = plain.pixels().filter(|p| !background(p)).count();
+    assert!(covered > 10_000, "the cube covers {covered} pixels");
+    // Only pixels the outline or a face's edge crosses change, and they
+    // do: a thin band, not the faces.
+    let changed = smooth
+        .pixels()
+        .zip(plain.pixels())
+        .filter(|(a, b)| (0..3).any(|i| a.0[i].abs_diff(b.0[i]) > 8))
+        .count();
+    assert!(
+        changed > 200 && changed < covered / 10,
+        "MSAA changed {changed} of {covered} covered pixels"
+    );
+    // Every pixel that changed lies on an edge of the single-sampled
+    // picture: a neighbour differs from it by more than the change.
+    let (w, h) = plain.dimensions();
+    let on_edge = |x: u32, y: u32| {
+        let p = plain.get_pixel(x, y);
+        (y.saturating_sub(1)..=(y + 1).min(h - 1)).any(|j| {
+            (x.saturating_sub(1)..=(x + 1).min(w - 1)).any(|i| {
+                let q = plain.get_pixel(i, j);
+                (0..3).any(|c| p.0[c].abs_diff(q.0[c]) > 8)
+            })
+        })
+    };
+    let off_edge = (0..h)
+        .flat_map(|y| (0..w).map(move |x| (x, y)))
+        .filter(|&(x, y)| {
+            let (a, b) = (smooth.get_pixel(x, y), plain.get_pixel(x, y));
+            (0..3).any(|i| a.0[i].abs_diff(b.0[i]) > 8) && !on_edge(x, y)
+        })
+        .count();
+    assert_eq!(off_edge, 0, "MSAA changed pixels away from every edge");
+    // And it is the 4× shot that is smooth: an aliased outline jumps from
+    // the background to the face in one pixel, a resolved one in steps,
+    // so the squared differences between neighbours add up to less.
+    let roughness = |img: &image::RgbaImage| -> u64 {
+        (0..h)
+            .flat_map(|y| (1..w).map(move |x| (x, y)))
+            .map(|(x, y)| {
+                let (a, b) = (img.get_pixel(x - 1, y), img.get_pixel(x, y));
+                (0..3)
+                    .map(|c| u64::from(a.0[c].abs_diff(b.0[c])).pow(2))
+                    .sum::<u64>()
+            })
+            .sum()
+    };
+    assert!(
+        10 * roughness(&smooth) < 9 * roughness(&plain),
+        "4×: {}, off: {}",
+        roughness(&smooth),
+        roughness(&plain)
+    );
+
+    x.xdotool(&["key", "q"]);
+    let status = wait_exit(&mut viewer, Duration::from_secs(60)).expect("`q` quits");
+    assert!(status.success(), "exit status {status}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

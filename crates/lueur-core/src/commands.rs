@@ -83,6 +83,9 @@ pub enum Command {
     ToggleTerrainLod,
     /// Save a screenshot (beyond the spec).
     Screenshot,
+    /// Multisampling: none, 2×, 4× … up to the driver's maximum (beyond
+    /// the spec).
+    CycleMsaa,
 }
 
 /// A mouse button that drags.
@@ -141,6 +144,9 @@ pub enum SetValue {
     NormalTexture(NormalTexture),
     /// Texture filtering.
     TextureFilter(TextureFilter),
+    /// Multisampling samples per pixel (ignored unless the driver takes
+    /// them).
+    MsaaSamples(u32),
 }
 
 /// A key, the command it sends and what it does.
@@ -377,6 +383,11 @@ pub const KEY_TABLE: &[KeyBinding] = &[
         "f5",
         Command::CycleTextureFilter,
         "Texture filtering: nearest, linear (the default), trilinear",
+    ),
+    extra(
+        "f8",
+        Command::CycleMsaa,
+        "Multisampling (MSAA): off, 2×, 4× … up to the driver's maximum",
     ),
     extra(
         "f12",

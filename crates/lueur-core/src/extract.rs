@@ -223,6 +223,7 @@ pub fn extract_frame(
     out.wireframe = settings.wireframe;
     out.clear_color = CLEAR_COLOR;
     out.config.texture_filter = settings.texture_filter;
+    out.config.msaa_samples = settings.msaa_samples;
     out.light_model = GpuLightModel {
         ambient: vec4(light_model.ambient),
         two_side: light_model.two_side as u32,

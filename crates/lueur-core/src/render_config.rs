@@ -30,13 +30,28 @@ impl ShaderMode {
 /// a default that draws what lueur drew before it existed, so code that
 /// fills the fields it knows, from `RenderConfig::default()`, keeps
 /// working.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct RenderConfig {
     /// How the lit programs read their switches.
     pub shader_mode: ShaderMode,
     /// How colour, normal and night textures are filtered (heightmaps are
     /// always bilinear).
     pub texture_filter: TextureFilter,
+    /// Samples per pixel (1: no multisampling). The renderer draws such a
+    /// frame multisampled and resolves it into the target, up to the
+    /// driver's maximum; a target that is multisampled already or holds
+    /// the tests' AOVs is drawn into as it is.
+    pub msaa_samples: u32,
+}
+
+impl Default for RenderConfig {
+    fn default() -> Self {
+        Self {
+            shader_mode: ShaderMode::default(),
+            texture_filter: TextureFilter::default(),
+            msaa_samples: 1,
+        }
+    }
 }
 
 #[cfg(test)]
@@ -44,10 +59,11 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_default_config_is_the_spec_s_uniform_programs_with_linear_filtering() {
+    fn the_default_config_is_the_spec_s_uniform_programs_with_linear_filtering_and_no_msaa() {
         let c = RenderConfig::default();
         assert_eq!(c.shader_mode, ShaderMode::Uniform);
         assert_eq!(c.texture_filter, TextureFilter::Linear);
+        assert_eq!(c.msaa_samples, 1);
         assert_eq!(ShaderMode::Specialized.label(), "specialized");
     }
 }

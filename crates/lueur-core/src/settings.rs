@@ -272,6 +272,10 @@ pub struct Settings {
     pub time_running: bool,
     /// Key help overlay (F1).
     pub show_help: bool,
+    /// Samples per pixel, 1 for none (F8, `--msaa`).
+    pub msaa_samples: u32,
+    /// The driver's `GL_MAX_SAMPLES`; F8 cycles up to it.
+    pub max_samples: u32,
 }
 
 impl Default for Settings {
@@ -298,6 +302,8 @@ impl Default for Settings {
             auto_rotate: false,
             time_running: false,
             show_help: false,
+            msaa_samples: 1,
+            max_samples: 4,
         }
     }
 }
@@ -308,6 +314,44 @@ impl Settings {
     pub fn step_tess_level(&self, level: u32, delta: i32) -> u32 {
         let max = self.max_tess_level.max(1) as i64;
         (level as i64 + delta as i64).clamp(1, max) as u32
+    }
+
+    /// The sample counts F8 cycles through: 1 (none), then the powers of
+    /// two up to the driver's maximum.
+    pub fn msaa_choices(&self) -> Vec<u32> {
+        std::iter::successors(Some(1u32), |n| n.checked_mul(2))
+            .take_while(|&n| n == 1 || n <= self.max_samples)
+            .collect()
+    }
+
+    /// The sample count after `msaa_samples` in [`Self::msaa_choices`],
+    /// wrapping to none after the largest.
+    pub fn next_msaa_samples(&self) -> u32 {
+        let choices = self.msaa_choices();
+        choices
+            .iter()
+            .copied()
+            .find(|&n| n > self.msaa_samples)
+            .unwrap_or(1)
+    }
+
+    /// `samples` if the driver takes it (one of [`Self::msaa_choices`]);
+    /// otherwise why not, naming the maximum.
+    pub fn check_msaa(&self, samples: u32) -> Result<u32, String> {
+        let choices = self.msaa_choices();
+        if choices.contains(&samples) {
+            return Ok(samples);
+        }
+        let list: Vec<String> = choices.iter().map(u32::to_string).collect();
+        let why = if samples > self.max_samples {
+            format!("the driver allows at most {} samples", self.max_samples)
+        } else {
+            "the sample count is a power of two".to_string()
+        };
+        Err(format!(
+            "{samples} samples: {why} (expected {}; 1 turns multisampling off)",
+            list.join(", ")
+        ))
     }
 
     /// Re-applies the tessellation bounds, e.g. after the driver's limit is known.
@@ -348,6 +392,32 @@ mod tests {
         assert!(e.contains("`direct`") && e.contains("SpotStyle"), "{e}");
         assert!(e.contains("opengl, direct3d"), "{e}");
         assert!(ron::from_str::<SpotStyle>("Direct3D").is_err());
+    }
+
+    #[test]
+    fn msaa_cycles_to_the_driver_s_maximum_and_refuses_past_it() {
+        let mut s = Settings {
+            max_samples: 4,
+            ..Settings::default()
+        };
+        assert_eq!(s.msaa_choices(), [1, 2, 4]);
+        let mut seen = vec![s.msaa_samples];
+        for _ in 0..3 {
+            s.msaa_samples = s.next_msaa_samples();
+            seen.push(s.msaa_samples);
+        }
+        assert_eq!(seen, [1, 2, 4, 1]);
+        assert_eq!(s.check_msaa(4), Ok(4));
+        let e = s.check_msaa(8).unwrap_err();
+        assert!(e.contains("at most 4") && e.contains("1, 2, 4"), "{e}");
+        assert!(s.check_msaa(3).unwrap_err().contains("power of two"));
+        assert!(s.check_msaa(0).is_err());
+        let none = Settings {
+            max_samples: 0,
+            ..Settings::default()
+        };
+        assert_eq!(none.msaa_choices(), [1]);
+        assert_eq!(none.next_msaa_samples(), 1);
     }
 
     #[test]

@@ -170,6 +170,7 @@ pub fn toggle_mode(s: &mut Settings, command: Command) -> bool {
         Command::ToggleBumpMode => s.bump_mode = s.bump_mode.next(),
         Command::ToggleProjection => s.projection = s.projection.next(),
         Command::ToggleTerrainLighting => s.terrain_lit = !s.terrain_lit,
+        Command::CycleMsaa => s.msaa_samples = s.next_msaa_samples(),
         _ => return false,
     }
     true
@@ -283,6 +284,11 @@ fn set_value(world: &mut World, s: &mut Settings, value: SetValue) {
         SetValue::ColorTexture(t) => s.color_texture = t,
         SetValue::NormalTexture(t) => s.normal_texture = t,
         SetValue::TextureFilter(f) => s.texture_filter = f,
+        SetValue::MsaaSamples(n) => {
+            if let Ok(n) = s.check_msaa(n) {
+                s.msaa_samples = n;
+            }
+        }
     }
 }
 

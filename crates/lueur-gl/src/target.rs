@@ -114,6 +114,30 @@ fn internal_format(c: ColorFormat) -> u32 {
 impl Offscreen {
     /// Creates the target. Sizes of 0 are raised to 1.
     pub fn new(gl: &glow::Context, spec: OffscreenSpec) -> Result<Self, String> {
+        Self::build(gl, spec, true)
+    }
+
+    /// A multisampled target without the single-sampled copy that
+    /// [`Self::resolve`] fills: the renderer resolves its own
+    /// multisampled frames straight into the frame's target.
+    pub(crate) fn multisampled(
+        gl: &glow::Context,
+        width: u32,
+        height: u32,
+        color: ColorFormat,
+        samples: u32,
+    ) -> Result<Self, String> {
+        let spec = OffscreenSpec {
+            width,
+            height,
+            color,
+            aov: false,
+            samples,
+        };
+        Self::build(gl, spec, false)
+    }
+
+    fn build(gl: &glow::Context, spec: OffscreenSpec, with_copy: bool) -> Result<Self, String> {
         if spec.aov && spec.samples > 1 {
             return Err("AOV attachments need a single-sampled target".into());
         }
@@ -181,7 +205,7 @@ impl Offscreen {
                 }
             }
             let status = gl.check_framebuffer_status(glow::FRAMEBUFFER);
-            let resolve = if samples > 1 {
+            let resolve = if samples > 1 && with_copy {
                 let rfbo = gl.create_framebuffer()?;
                 gl.bind_framebuffer(glow::FRAMEBUFFER, Some(rfbo));
                 let rb = gl.create_renderbuffer()?;

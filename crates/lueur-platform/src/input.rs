@@ -17,6 +17,7 @@ pub fn key_name(key: &Key) -> Option<String> {
         Key::Named(NamedKey::F3) => Some("f3".into()),
         Key::Named(NamedKey::F4) => Some("f4".into()),
         Key::Named(NamedKey::F5) => Some("f5".into()),
+        Key::Named(NamedKey::F8) => Some("f8".into()),
         Key::Named(NamedKey::F12) => Some("f12".into()),
         Key::Character(c) if c.as_str() == "/" => Some("slash".into()),
         Key::Character(c) => Some(c.to_lowercase()),
@@ -109,6 +110,7 @@ mod tests {
             NamedKey::F3,
             NamedKey::F4,
             NamedKey::F5,
+            NamedKey::F8,
             NamedKey::F12,
         ] {
             let name = key_name(&Key::Named(f)).unwrap();

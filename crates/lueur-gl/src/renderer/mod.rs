@@ -16,6 +16,7 @@ mod blocks;
 mod capture;
 pub mod course;
 mod meshes;
+mod msaa;
 mod overlay;
 mod program;
 mod store;
@@ -35,6 +36,7 @@ use crate::context::DriverInfo;
 use crate::shader::{Program, ShaderError, ShaderLibrary};
 use crate::target::{AOV_COUNT, Target};
 use blocks::UniformBuffers;
+use msaa::MsaaBuffer;
 use overlay::Overlay;
 use program::{ProgramCache, ProgramKey};
 use store::Store;
@@ -101,6 +103,7 @@ pub struct Renderer {
     stats: RenderStats,
     last_mesh_program: Option<u32>,
     course: Option<course::CourseHost>,
+    msaa: MsaaBuffer,
 }
 
 fn gl_err(e: String) -> ShaderError {
@@ -138,6 +141,7 @@ impl Renderer {
             stats: RenderStats::default(),
             last_mesh_program: None,
             course: None,
+            msaa: MsaaBuffer::new(&gl),
             gl,
         };
         r.ensure_program(ProgramKey::Unlit)?;
@@ -180,7 +184,9 @@ impl Renderer {
         self.last_mesh_program
     }
 
-    /// Draws a frame. A zero-sized target draws nothing.
+    /// Draws a frame. A zero-sized target draws nothing. A frame whose
+    /// config asks for multisampling is drawn into the renderer's
+    /// multisampled buffer and resolved into `target` (see `msaa`).
     pub fn render(&mut self, frame: &FrameData, target: Target<'_>) {
         let (tw, th) = target.size();
         let w = frame.viewport.x.min(tw.saturating_sub(frame.origin.x));
@@ -188,6 +194,26 @@ impl Renderer {
         if w == 0 || h == 0 {
             return;
         }
+        let Some(samples) = msaa::samples_for(frame, target, self.limits.max_samples) else {
+            self.render_into(frame, target, w, h);
+            return;
+        };
+        match self.msaa.take(target, samples) {
+            Ok(buffer) => {
+                self.render_into(frame, Target::Offscreen(&buffer), w, h);
+                msaa::resolve(&self.gl, &buffer, target, frame, w, h);
+                self.msaa.put(buffer);
+            }
+            Err(e) => {
+                self.msaa
+                    .report(format!("{samples}× multisampling: {e}; drawing without it"));
+                self.render_into(frame, target, w, h);
+            }
+        }
+    }
+
+    /// Draws a frame's `w`×`h` rectangle into `target` itself.
+    fn render_into(&mut self, frame: &FrameData, target: Target<'_>, w: u32, h: u32) {
         self.store.set_filter(frame.config.texture_filter);
         if self.course.is_some() {
             self.render_course(frame, target, w, h);

@@ -1,0 +1,130 @@
+//! Multisampling for any target: a frame whose config asks for samples is
+//! drawn into a multisampled colour and depth buffer of the target's size,
+//! kept from frame to frame, and its rectangle is then resolved into the
+//! target with `glBlitFramebuffer` — the window's framebuffer or a plain
+//! offscreen one alike, so a key can change the samples while the viewer
+//! runs (a window's own framebuffer is multisampled or not for good when
+//! its context is made).
+
+use std::sync::Arc;
+
+use glow::HasContext;
+use lueur_core::extract::FrameData;
+
+use crate::target::{ColorFormat, Offscreen, Target};
+
+/// The samples a frame is drawn with into `target`, or `None` to draw
+/// into the target itself: without a request, on a target that is
+/// multisampled already or has AOVs (the tests' per-pixel inputs, which
+/// samples would blur), or on a driver without multisampling.
+pub(crate) fn samples_for(frame: &FrameData, target: Target<'_>, max_samples: u32) -> Option<u32> {
+    let asked = frame.config.msaa_samples.min(max_samples);
+    let plain = match target {
+        Target::Default { .. } => true,
+        Target::Offscreen(o) => o.spec.samples <= 1 && !o.spec.aov,
+    };
+    (asked > 1 && plain).then_some(asked)
+}
+
+/// The colour format a target's frames are resolved into.
+fn color_of(target: Target<'_>) -> ColorFormat {
+    match target {
+        Target::Default { .. } => ColorFormat::Rgba8,
+        Target::Offscreen(o) => o.spec.color,
+    }
+}
+
+/// The multisampled buffer, made when a frame first needs it, remade
+/// when the target's size or format or the samples change, and freed
+/// with the renderer.
+pub(crate) struct MsaaBuffer {
+    gl: Arc<glow::Context>,
+    buffer: Option<Offscreen>,
+    /// The last failure logged, so a frame that keeps failing logs once.
+    failed: Option<String>,
+}
+
+impl MsaaBuffer {
+    pub(crate) fn new(gl: &Arc<glow::Context>) -> Self {
+        Self {
+            gl: Arc::clone(gl),
+            buffer: None,
+            failed: None,
+        }
+    }
+
+    /// Logs why a buffer could not be made, once per distinct reason.
+    pub(crate) fn report(&mut self, error: String) {
+        if self.failed.as_ref() != Some(&error) {
+            log::error!("{error}");
+            self.failed = Some(error);
+        }
+    }
+
+    /// Takes out a buffer for `samples` samples that fits `target`,
+    /// making it if the one held does not; give it back with [`Self::put`].
+    pub(crate) fn take(&mut self, target: Target<'_>, samples: u32) -> Result<Offscreen, String> {
+        let (w, h) = target.size();
+        let color = color_of(target);
+        if let Some(b) = self.buffer.take() {
+            let s = b.spec;
+            if (s.width, s.height, s.color, s.samples) == (w, h, color, samples) {
+                return Ok(b);
+            }
+            b.delete(&self.gl);
+        }
+        Offscreen::multisampled(&self.gl, w, h, color, samples)
+    }
+
+    /// Keeps `buffer` for the next frame.
+    pub(crate) fn put(&mut self, buffer: Offscreen) {
+        self.buffer = Some(buffer);
+    }
+}
+
+impl Drop for MsaaBuffer {
+    fn drop(&mut self) {
+        if let Some(b) = self.buffer.take() {
+            b.delete(&self.gl);
+        }
+    }
+}
+
+/// Resolves the frame's rectangle of `buffer` into the same rectangle of
+/// `target` (the scissor test, which a blit obeys, is off after a frame).
+pub(crate) fn resolve(
+    gl: &glow::Context,
+    buffer: &Offscreen,
+    target: Target<'_>,
+    frame: &FrameData,
+    w: u32,
+    h: u32,
+) {
+    let (x0, y0) = (frame.origin.x as i32, frame.origin.y as i32);
+    let (x1, y1) = (x0 + w as i32, y0 + h as i32);
+    // SAFETY: both framebuffers are complete, of the same size and of
+    // the same colour format; the rectangle lies inside both.
+    unsafe {
+        gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(buffer.fbo));
+        match target {
+            Target::Default { .. } => gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, None),
+            Target::Offscreen(o) => {
+                gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, Some(o.fbo));
+                gl.draw_buffers(&o.draw_buffers());
+            }
+        }
+        gl.blit_framebuffer(
+            x0,
+            y0,
+            x1,
+            y1,
+            x0,
+            y0,
+            x1,
+            y1,
+            glow::COLOR_BUFFER_BIT,
+            glow::NEAREST,
+        );
+        gl.bind_framebuffer(glow::FRAMEBUFFER, None);
+    }
+}
