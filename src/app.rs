@@ -98,6 +98,7 @@ const OBJ_FIT_RADIUS: f32 = 7.0;
 fn obj_scene(path: &std::path::Path) -> SceneDesc {
     SceneDesc {
         objects: vec![ObjectDesc {
+            name: None,
             mesh: MeshDesc::Obj {
                 path: path.display().to_string(),
                 fit: Some(OBJ_FIT_RADIUS),

@@ -1,9 +1,11 @@
 //! Key scripts: the `--keys` words, applied at start as if typed, with
-//! `wait:SECS` letting time pass between them in steps of `--dt`. A run
-//! takes at most [`MAX_STEPS`] steps, waits and frames together, and
-//! stops reading the script at `q` (or Escape), as the viewer stops there.
+//! `wait:SECS` letting time pass between them in steps of `--dt`, and
+//! `KEY:SECS` holding a camera key down meanwhile. A run takes at most
+//! [`MAX_STEPS`] steps, waits, holds and frames together, and stops reading
+//! the script at `q` (or Escape), as the viewer stops there.
 
 use anyhow::bail;
+use lueur_core::camera_control::{CameraInput, CameraMotion, camera_motion};
 use lueur_core::commands::parse_input_word;
 use lueur_core::time::MAX_STEP_SECS;
 use lueur_core::{Command, InputEvent, Requests};
@@ -26,6 +28,8 @@ pub(crate) enum ScriptStep {
     Input(InputEvent),
     /// Let this many seconds pass.
     Wait(f64),
+    /// Hold a camera key down while this many seconds pass.
+    Hold(CameraMotion, f64),
 }
 
 /// Seconds as a person writes them: `0.016`, `1e12`.
@@ -46,37 +50,49 @@ fn wait_steps(secs: f64, dt: f64) -> f64 {
     }
 }
 
-/// Parses `--keys`: input words and `wait:SECS`, each wait at most
-/// [`MAX_STEPS`] steps of `dt`. Words after the first `q` or Escape are
-/// checked but dropped: the user has left by then.
+/// The seconds of `wait:SECS` or `KEY:SECS` in `word`, refused when they
+/// would take more than [`MAX_STEPS`] steps of `dt`.
+fn duration(word: &str, text: &str, what: &str, dt: f64) -> anyhow::Result<f64> {
+    let secs = match text.parse::<f64>() {
+        Ok(s) if s.is_finite() && s >= 0.0 => s,
+        _ => bail!("--keys: `{word}`: expected `{what}:SECS` with SECS ≥ 0"),
+    };
+    let steps = wait_steps(secs, dt);
+    if steps > MAX_STEPS as f64 {
+        let fit = secs / MAX_STEPS as f64;
+        let advice = if fit <= MAX_STEP_SECS {
+            format!("pass --dt {} or more", self::secs(fit))
+        } else {
+            format!(
+                "the longest wait is {MAX_STEPS} steps of --dt {}",
+                self::secs(MAX_STEP_SECS)
+            )
+        };
+        bail!(
+            "--keys: `{word}` at --dt {} is {steps:.2e} steps; at most {MAX_STEPS} are run: {advice}",
+            self::secs(dt),
+        );
+    }
+    Ok(secs)
+}
+
+/// Parses `--keys`: input words, `wait:SECS` and `KEY:SECS` for a camera
+/// key, each at most [`MAX_STEPS`] steps of `dt`. Words after the first `q`
+/// or Escape are checked but dropped: the user has left by then.
 pub(crate) fn parse_script(text: &str, dt: f64) -> anyhow::Result<Vec<ScriptStep>> {
     let mut script = Vec::new();
     let mut quit = false;
     for word in text.split_whitespace() {
-        let step = match word.strip_prefix("wait:") {
-            Some(s) => match s.parse::<f64>() {
-                Ok(secs) if secs.is_finite() && secs >= 0.0 => {
-                    let steps = wait_steps(secs, dt);
-                    if steps > MAX_STEPS as f64 {
-                        let fit = secs / MAX_STEPS as f64;
-                        let advice = if fit <= MAX_STEP_SECS {
-                            format!("pass --dt {} or more", self::secs(fit))
-                        } else {
-                            format!(
-                                "the longest wait is {MAX_STEPS} steps of --dt {}",
-                                self::secs(MAX_STEP_SECS)
-                            )
-                        };
-                        bail!(
-                            "--keys: `{word}` at --dt {} is {steps:.2e} steps; at most {MAX_STEPS} are run: {advice}",
-                            self::secs(dt),
-                        );
-                    }
-                    ScriptStep::Wait(secs)
-                }
-                _ => bail!("--keys: `{word}`: expected `wait:SECS` with SECS ≥ 0"),
-            },
-            None => ScriptStep::Input(parse_input_word(word)?),
+        let lower = word.to_ascii_lowercase();
+        let hold = lower
+            .rsplit_once(':')
+            .and_then(|(key, s)| camera_motion(key).map(|m| (key, m, s)));
+        let step = if let Some(s) = word.strip_prefix("wait:") {
+            ScriptStep::Wait(duration(word, s, "wait", dt)?)
+        } else if let Some((key, motion, s)) = hold {
+            ScriptStep::Hold(motion, duration(word, s, key, dt)?)
+        } else {
+            ScriptStep::Input(parse_input_word(word)?)
         };
         if !quit {
             quit = step == ScriptStep::Input(InputEvent::Command(Command::Quit));
@@ -86,31 +102,42 @@ pub(crate) fn parse_script(text: &str, dt: f64) -> anyhow::Result<Vec<ScriptStep
     Ok(script)
 }
 
-/// The steps a script's waits take at `dt`.
+/// The steps a script's waits and holds take at `dt`.
 pub(crate) fn script_steps(script: &[ScriptStep], dt: f64) -> u64 {
     script
         .iter()
         .map(|s| match s {
-            ScriptStep::Wait(secs) => wait_steps(*secs, dt) as u64,
+            ScriptStep::Wait(secs) | ScriptStep::Hold(_, secs) => wait_steps(*secs, dt) as u64,
             ScriptStep::Input(_) => 0,
         })
         .sum()
 }
 
-/// Applies a script: input is queued, waits step the app by `dt`.
+/// Steps the app through `secs` seconds in steps of `dt` (one step if `dt` is 0).
+fn pass_time(app: &mut App, secs: f64, dt: f64) -> Requests {
+    let mut requests = Requests::default();
+    let dt = if dt > 0.0 { dt } else { secs };
+    let mut left = secs;
+    while left > 1e-9 {
+        let d = dt.min(left);
+        requests |= app.step(d);
+        left -= d;
+    }
+    requests
+}
+
+/// Applies a script: input is queued, waits and holds step the app by `dt`.
 pub(crate) fn play_script(app: &mut App, script: Vec<ScriptStep>, dt: f64) -> Requests {
     let mut requests = Requests::default();
     for step in script {
         match step {
             ScriptStep::Input(e) => app.push_input(e),
-            ScriptStep::Wait(secs) => {
-                let dt = if dt > 0.0 { dt } else { secs };
-                let mut left = secs;
-                while left > 1e-9 {
-                    let d = dt.min(left);
-                    requests |= app.step(d);
-                    left -= d;
-                }
+            ScriptStep::Wait(secs) => requests |= pass_time(app, secs, dt),
+            ScriptStep::Hold(motion, secs) => {
+                let key = |down| InputEvent::Camera(CameraInput::Hold { motion, down });
+                app.push_input(key(true));
+                requests |= pass_time(app, secs, dt);
+                app.push_input(key(false));
             }
         }
     }
@@ -134,7 +161,17 @@ mod tests {
             ]
         );
         assert!(parse_script("", 0.016).unwrap().is_empty());
-        for bad in ["wait:-1", "wait:x", "wait:inf", "m zz"] {
+        assert_eq!(
+            parse_script("left:0.25 shift+up:1 plus", 0.016).unwrap(),
+            [
+                ScriptStep::Hold(CameraMotion::OrbitLeft, 0.25),
+                ScriptStep::Hold(CameraMotion::PanUp, 1.0),
+                ScriptStep::Input(parse_input_word("plus").unwrap()),
+            ]
+        );
+        for bad in [
+            "wait:-1", "wait:x", "wait:inf", "m zz", "left:-1", "pageup:x",
+        ] {
             let e = parse_script(bad, 0.016).unwrap_err().to_string();
             assert!(e.contains(bad.rsplit(' ').next().unwrap()), "{bad}: {e}");
         }

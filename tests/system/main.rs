@@ -21,6 +21,7 @@ mod minimal;
 mod msaa;
 mod reload;
 mod scenes;
+mod srgb;
 mod support;
 mod terrain;
 mod textures;

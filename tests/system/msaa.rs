@@ -2,10 +2,13 @@
 //! cube's outline and leaves every pixel inside a face as the
 //! single-sampled frame has it (the shaders run once per pixel, at its
 //! centre, either way; only a pixel whose samples fall on two faces, or
-//! on a face and the background, blends); the viewer refuses more samples than the driver has, naming its
-//! maximum, and reports the samples in `--print-state`, F8 cycling them.
+//! on a face and the background, blends), in the course's look and with
+//! sRGB-correct lighting; the viewer refuses more samples than the driver
+//! has, naming its maximum, and reports the samples in `--print-state`,
+//! F8 cycling them.
 
 use lueur::picture::{Expected, Limits, Picture, STEP};
+use lueur_core::settings::ColorSpace;
 use lueur_gl::ColorFormat;
 
 use crate::support::*;
@@ -22,8 +25,22 @@ fn cube(app: &mut lueur::App, samples: u32) -> Picture {
 
 #[test]
 fn msaa_smooths_the_outline_and_leaves_the_faces_alone() {
+    smooths_the_outline_only(ColorSpace::Course);
+}
+
+#[test]
+fn msaa_with_srgb_correct_lighting_resolves_into_the_encoding_target() {
+    smooths_the_outline_only(ColorSpace::Srgb);
+}
+
+/// The 4× cube against the 1× cube in `space`: the same inside every
+/// face (in sRGB-correct lighting, encoded once, by the multisampled
+/// buffer, and resolved in linear light into the 8-bit target), between
+/// the face and the background on the outline.
+fn smooths_the_outline_only(space: ColorSpace) {
     let ctx = context();
     let mut app = tp_app(&ctx);
+    app.res.settings.color_space = space;
     assert!(app.renderer.limits().max_samples >= 4, "llvmpipe has 4×");
     // The face under each pixel, by its normal (None: the background).
     let face: Vec<Option<[i32; 3]>> = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba8)
@@ -34,6 +51,12 @@ fn msaa_smooths_the_outline_and_leaves_the_faces_alone() {
     let plain = cube(&mut app, 1);
     let smooth = cube(&mut app, 4);
     assert_eq!(app.frame.config.msaa_samples, 4);
+    if space == ColorSpace::Srgb {
+        assert_eq!(
+            app.renderer.srgb_encoding(),
+            Some(lueur_gl::SrgbEncoding::Framebuffer)
+        );
+    }
 
     let n = SIZE as usize;
     let neighbours = |x: usize, y: usize| {

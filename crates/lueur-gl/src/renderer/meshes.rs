@@ -8,7 +8,7 @@ use glow::HasContext;
 use lueur_core::extract::FrameData;
 
 use super::blocks::BlockLayout;
-use super::program::{MeshPass, ProgramKey};
+use super::program::{MeshPass, Output, ProgramKey};
 use super::{Renderer, set_camera};
 
 /// What the pass issued.
@@ -24,7 +24,7 @@ impl Renderer {
         &self,
         frame: &FrameData,
         layout: &BlockLayout,
-        aov: bool,
+        out: Output,
     ) -> MeshPassCounts {
         let mut counts = MeshPassCounts {
             draws: 0,
@@ -37,6 +37,7 @@ impl Renderer {
         // A mirrored draw's triangles wind the other way on screen; its
         // front faces must stay front faces for two-sided lighting.
         let mut clockwise = false;
+        let srgb = out.srgb.is_some();
         for d in &frame.draws {
             let Some(mesh) = store.mesh(d.mesh) else {
                 continue;
@@ -44,12 +45,13 @@ impl Renderer {
             let vars = &frame.vars[d.slot as usize];
             // Only the units this draw samples, and only when they change:
             // a scene without textures binds none.
+            let colour = |id| store.color_texture_or(id, &store.white, srgb);
             let wanted = [
-                (vars.i_tex_coul != 0).then(|| store.texture_or(d.color_texture, &store.white)),
+                (vars.i_tex_coul != 0).then(|| colour(d.color_texture)),
                 (vars.i_tex_norm != 0)
                     .then(|| store.texture_or(d.normal_texture, &store.flat_normal)),
                 None,
-                (vars.i_tex_nuit != 0).then(|| store.texture_or(d.night_texture, &store.white)),
+                (vars.i_tex_nuit != 0).then(|| colour(d.night_texture)),
             ];
             for (unit, texture) in wanted.into_iter().enumerate() {
                 if texture.is_some() && texture != bound[unit] {
@@ -63,7 +65,7 @@ impl Renderer {
                 }
             }
             for &pass in MeshPass::of(vars) {
-                let key = ProgramKey::mesh(frame, vars, aov, pass);
+                let key = ProgramKey::mesh(frame, vars, out, pass);
                 let Some(linked) = self.programs.get(&key) else {
                     continue;
                 };

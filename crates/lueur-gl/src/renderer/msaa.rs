@@ -90,20 +90,25 @@ impl Drop for MsaaBuffer {
     }
 }
 
-/// Resolves the frame's rectangle of `buffer` into the same rectangle of
-/// `target` (the scissor test, which a blit obeys, is off after a frame).
+/// Resolves the frame's `w`×`h` rectangle of `buffer` into the same
+/// rectangle of `target` (the scissor test, which a blit obeys, is off
+/// after a frame). With `linear`, `GL_FRAMEBUFFER_SRGB` is on for the
+/// blit: the sRGB samples are decoded, averaged and encoded again into
+/// the target, so an edge blends light, not encoded values; without it
+/// the stored values are averaged as they are.
 pub(crate) fn resolve(
     gl: &glow::Context,
     buffer: &Offscreen,
     target: Target<'_>,
     frame: &FrameData,
-    w: u32,
-    h: u32,
+    (w, h): (u32, u32),
+    linear: bool,
 ) {
     let (x0, y0) = (frame.origin.x as i32, frame.origin.y as i32);
     let (x1, y1) = (x0 + w as i32, y0 + h as i32);
-    // SAFETY: both framebuffers are complete, of the same size and of
-    // the same colour format; the rectangle lies inside both.
+    // SAFETY: both framebuffers are complete and of the same size, with
+    // 8-bit or float colour alike (sRGB or not); the rectangle lies inside both; the sRGB
+    // switch is plain state, left off as every frame leaves it.
     unsafe {
         gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(buffer.fbo));
         match target {
@@ -112,6 +117,9 @@ pub(crate) fn resolve(
                 gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, Some(o.fbo));
                 gl.draw_buffers(&o.draw_buffers());
             }
+        }
+        if linear {
+            gl.enable(glow::FRAMEBUFFER_SRGB);
         }
         gl.blit_framebuffer(
             x0,
@@ -125,6 +133,7 @@ pub(crate) fn resolve(
             glow::COLOR_BUFFER_BIT,
             glow::NEAREST,
         );
+        gl.disable(glow::FRAMEBUFFER_SRGB);
         gl.bind_framebuffer(glow::FRAMEBUFFER, None);
     }
 }
