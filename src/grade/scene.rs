@@ -20,6 +20,7 @@ use crate::assets::{
     HEIGHTMAP_FILE, MeshDetail, color_texture_file, load_or_fallback, model_mesh,
     normal_texture_file,
 };
+use crate::files::Files;
 use crate::picture::Picture;
 
 /// The textures as the CPU samples them.
@@ -35,7 +36,9 @@ impl Assets {
     pub(crate) fn load(dir: &Path) -> Self {
         // The app loading the same files has reported any that is missing.
         let mut ignored = Vec::new();
-        let mut read = |file: Option<&str>| file.map(|f| load_or_fallback(dir, f, &mut ignored));
+        let disk = Files::disk();
+        let mut read =
+            |file: Option<&str>| file.map(|f| load_or_fallback(&disk, dir, f, &mut ignored));
         Self {
             colors: ColorTexture::ALL
                 .iter()
@@ -45,7 +48,7 @@ impl Assets {
                 .iter()
                 .map(|t| read(normal_texture_file(*t)))
                 .collect(),
-            heightmap: load_or_fallback(dir, HEIGHTMAP_FILE, &mut ignored),
+            heightmap: load_or_fallback(&disk, dir, HEIGHTMAP_FILE, &mut ignored),
         }
     }
 

@@ -24,6 +24,7 @@ mod scenes;
 mod srgb;
 mod support;
 mod terrain;
+mod terrain_grid;
 mod textures;
 mod viewer_cli;
 mod window;

@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 
 use glam::Vec3;
 
-use crate::file::read_file;
+use crate::file::{FileError, read_file};
 use crate::{MeshData, MeshError};
 
 /// What a default material looks like: OpenGL's glMaterial defaults, used
@@ -87,11 +87,20 @@ pub const MAX_MTL_FILE_BYTES: u64 = 16 << 20;
 /// Only regular files are read, of at most [`MAX_OBJ_FILE_BYTES`] and
 /// [`MAX_MTL_FILE_BYTES`].
 pub fn load_obj(path: &Path) -> Result<LoadedModel, MeshError> {
-    let bytes =
-        read_file(path, MAX_OBJ_FILE_BYTES).map_err(|source| MeshError::ObjRead { source })?;
+    load_obj_with(path, read_file)
+}
+
+/// [`load_obj`] with the OBJ and its MTL libraries read by `read`, given
+/// a path and the most bytes to accept (the disk's bounded reader, or a
+/// browser's fetched files), with the same errors.
+pub fn load_obj_with(
+    path: &Path,
+    read: impl Fn(&Path, u64) -> Result<Vec<u8>, FileError>,
+) -> Result<LoadedModel, MeshError> {
+    let bytes = read(path, MAX_OBJ_FILE_BYTES).map_err(|source| MeshError::ObjRead { source })?;
     let folder = path.parent().unwrap_or(Path::new(""));
     load(&bytes, path, Some(folder), |mtl| {
-        read_file(mtl, MAX_MTL_FILE_BYTES).map_err(|e| e.problem.to_string())
+        read(mtl, MAX_MTL_FILE_BYTES).map_err(|e| e.problem.to_string())
     })
 }
 

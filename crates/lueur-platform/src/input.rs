@@ -21,6 +21,7 @@ pub fn key_name(key: &Key) -> Option<String> {
         Key::Named(NamedKey::F4) => Some("f4".into()),
         Key::Named(NamedKey::F5) => Some("f5".into()),
         Key::Named(NamedKey::F6) => Some("f6".into()),
+        Key::Named(NamedKey::F7) => Some("f7".into()),
         Key::Named(NamedKey::F8) => Some("f8".into()),
         Key::Named(NamedKey::F12) => Some("f12".into()),
         Key::Character(c) if c.as_str() == "/" => Some("slash".into()),
@@ -177,6 +178,7 @@ mod tests {
             NamedKey::F4,
             NamedKey::F5,
             NamedKey::F6,
+            NamedKey::F7,
             NamedKey::F8,
             NamedKey::F12,
         ] {

@@ -10,7 +10,7 @@ use serde::de::{self, Deserializer, SeqAccess, Visitor};
 
 use crate::scene;
 use crate::settings::{
-    BumpMode, ColorSpace, Illumination, Projection, Settings, Specular, SpotStyle,
+    BumpMode, ColorSpace, Illumination, Projection, Settings, Specular, SpotStyle, TerrainMesh,
 };
 
 /// The camera (defaults: the course's).
@@ -523,6 +523,8 @@ pub struct ModesDesc {
     pub show_terrain: Option<bool>,
     /// Terrain lit.
     pub terrain_lit: Option<bool>,
+    /// `"tessellation"` or `"grid"`.
+    pub terrain_mesh: Option<TerrainMesh>,
     /// Tessellation levels (inner, outer).
     pub tess_levels: Option<[u32; 2]>,
     /// Textures slide from the start.
@@ -546,6 +548,7 @@ impl ModesDesc {
         set(self.bump_mode, &mut s.bump_mode);
         set(self.projection, &mut s.projection);
         set(self.color_space, &mut s.color_space);
+        set(self.terrain_mesh, &mut s.terrain_mesh);
         for (value, flag) in [
             (self.spots, &mut s.spots),
             (self.show_axes, &mut s.show_axes),

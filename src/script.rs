@@ -1,8 +1,10 @@
-//! Key scripts: the `--keys` words, applied at start as if typed, with
-//! `wait:SECS` letting time pass between them in steps of `--dt`, and
-//! `KEY:SECS` holding a camera key down meanwhile. A run takes at most
-//! [`MAX_STEPS`] steps, waits, holds and frames together, and stops reading
-//! the script at `q` (or Escape), as the viewer stops there.
+//! Key scripts: the `--keys` words (in a browser, the page's `?keys=`),
+//! applied at start as if typed, with `wait:SECS` letting time pass
+//! between them in steps of `--dt`, and `KEY:SECS` holding a camera key
+//! down meanwhile. A run takes at most [`MAX_STEPS`] steps, waits, holds
+//! and frames together, and stops reading the script at `q` (or Escape),
+//! as the viewer stops there. Every front door plays them with this
+//! module.
 
 use anyhow::bail;
 use lueur_core::camera_control::{CameraInput, CameraMotion, camera_motion};
@@ -19,11 +21,11 @@ pub const MAX_STEPS: u64 = 1_000_000;
 
 /// The step of `--keys` waits and headless frames without `--dt`: a
 /// 60 Hz frame.
-pub(crate) const DEFAULT_DT_SECS: f64 = 0.016;
+pub const DEFAULT_DT_SECS: f64 = 0.016;
 
 /// One step of a `--keys` script.
 #[derive(Clone, Debug, PartialEq)]
-pub(crate) enum ScriptStep {
+pub enum ScriptStep {
     /// Input, as if typed.
     Input(InputEvent),
     /// Let this many seconds pass.
@@ -33,7 +35,7 @@ pub(crate) enum ScriptStep {
 }
 
 /// Seconds as a person writes them: `0.016`, `1e12`.
-pub(crate) fn secs(v: f64) -> String {
+pub fn secs(v: f64) -> String {
     if v != 0.0 && !(1e-3..1e6).contains(&v.abs()) {
         format!("{v:e}")
     } else {
@@ -79,7 +81,7 @@ fn duration(word: &str, text: &str, what: &str, dt: f64) -> anyhow::Result<f64> 
 /// Parses `--keys`: input words, `wait:SECS` and `KEY:SECS` for a camera
 /// key, each at most [`MAX_STEPS`] steps of `dt`. Words after the first `q`
 /// or Escape are checked but dropped: the user has left by then.
-pub(crate) fn parse_script(text: &str, dt: f64) -> anyhow::Result<Vec<ScriptStep>> {
+pub fn parse_script(text: &str, dt: f64) -> anyhow::Result<Vec<ScriptStep>> {
     let mut script = Vec::new();
     let mut quit = false;
     for word in text.split_whitespace() {
@@ -103,7 +105,7 @@ pub(crate) fn parse_script(text: &str, dt: f64) -> anyhow::Result<Vec<ScriptStep
 }
 
 /// The steps a script's waits and holds take at `dt`.
-pub(crate) fn script_steps(script: &[ScriptStep], dt: f64) -> u64 {
+pub fn script_steps(script: &[ScriptStep], dt: f64) -> u64 {
     script
         .iter()
         .map(|s| match s {
@@ -127,7 +129,7 @@ fn pass_time(app: &mut App, secs: f64, dt: f64) -> Requests {
 }
 
 /// Applies a script: input is queued, waits and holds step the app by `dt`.
-pub(crate) fn play_script(app: &mut App, script: Vec<ScriptStep>, dt: f64) -> Requests {
+pub fn play_script(app: &mut App, script: Vec<ScriptStep>, dt: f64) -> Requests {
     let mut requests = Requests::default();
     for step in script {
         match step {
