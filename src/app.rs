@@ -58,6 +58,9 @@ pub struct AppOptions {
     /// Samples per pixel to start with (`--msaa`; default: see
     /// [`default_msaa_samples`]).
     pub msaa: Option<u32>,
+    /// Draw the lit meshes with the texel-only program (`--floor`; see
+    /// [`lueur_core::RenderConfig::floor`]).
+    pub floor: bool,
 }
 
 impl Default for AppOptions {
@@ -74,6 +77,7 @@ impl Default for AppOptions {
             terrain_mesh: None,
             files: Files::disk(),
             msaa: None,
+            floor: false,
         }
     }
 }
@@ -167,6 +171,9 @@ pub struct App {
     /// What commands do differently here, shown beside their keys.
     pub key_notes: KeyNotes,
     reloads_shaders: bool,
+    /// Written into each frame's config: the lit meshes drawn by the
+    /// texel-only program (the bench's floor).
+    pub floor: bool,
     viewport: UVec2,
     shader_reloads: u32,
     split: Option<Command>,
@@ -267,6 +274,7 @@ impl App {
             shader_mode,
             key_notes,
             reloads_shaders: !options.files.is_memory(),
+            floor: options.floor,
             viewport: UVec2::new(1, 1),
             shader_reloads: 0,
             split,
@@ -379,6 +387,7 @@ impl App {
             &mut self.frame,
         );
         self.frame.config.shader_mode = self.shader_mode;
+        self.frame.config.floor = self.floor;
     }
 
     /// Extracts and draws the frame into `target`. With a split view, the
@@ -409,6 +418,7 @@ impl App {
             );
             self.frame.origin = origin;
             self.frame.config.shader_mode = self.shader_mode;
+            self.frame.config.floor = self.floor;
             self.renderer.render(&self.frame, target);
         }
     }
@@ -426,6 +436,7 @@ impl App {
                 reloads: self.shader_reloads,
                 last_error: self.renderer.last_error().map(str::to_string),
                 mode: self.shader_mode.label(),
+                floor: self.floor,
                 set: if self.renderer.course_shaders().is_some() {
                     "course"
                 } else {
@@ -471,6 +482,8 @@ pub struct ShaderState {
     pub last_error: Option<String>,
     /// How the programs read their switches.
     pub mode: &'static str,
+    /// The lit meshes are drawn by the texel-only program (`--floor`).
+    pub floor: bool,
     /// Which shaders draw the lit models and the terrain: `lueur` (its
     /// own) or `course` (a course folder, `--course-shaders`).
     pub set: &'static str,

@@ -97,6 +97,10 @@ pub struct Cli {
     /// rasteriser, where 4× costs two to nine times the frame, 4× on a GPU.
     #[arg(long, value_name = "N")]
     pub msaa: Option<u32>,
+    /// Draw every lit object with a program that writes only its colour
+    /// texel: the cost floor under the lighting, for measuring.
+    #[arg(long)]
+    pub floor: bool,
     /// Hide the panel (for measuring, or for clean screenshots).
     #[arg(long)]
     pub no_hud: bool,
@@ -246,6 +250,7 @@ pub(crate) fn app_options(cli: &Cli) -> anyhow::Result<AppOptions> {
     o.shader_mode = cli.shader_mode.map(ShaderMode::from);
     o.terrain_mesh = cli.terrain_mesh.map(TerrainMesh::from);
     o.msaa = cli.msaa;
+    o.floor = cli.floor;
     Ok(o)
 }
 

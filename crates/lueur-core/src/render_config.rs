@@ -46,6 +46,10 @@ pub struct RenderConfig {
     /// driver's maximum; a target that is multisampled already or holds
     /// the tests' AOVs is drawn into as it is.
     pub msaa_samples: u32,
+    /// The cost floor: every lit mesh drawn with the same vertices and
+    /// colour texture by a program that writes only the texel (no
+    /// lighting, no discard), to measure what the lighting costs above it.
+    pub floor: bool,
 }
 
 impl Default for RenderConfig {
@@ -55,6 +59,7 @@ impl Default for RenderConfig {
             texture_filter: TextureFilter::default(),
             color_space: ColorSpace::default(),
             msaa_samples: 1,
+            floor: false,
         }
     }
 }
@@ -71,6 +76,7 @@ mod tests {
         assert_eq!(c.texture_filter, TextureFilter::Linear);
         assert_eq!(c.color_space, ColorSpace::Course);
         assert_eq!(c.msaa_samples, 1);
+        assert!(!c.floor);
         assert_eq!(ShaderMode::Specialized.label(), "specialized");
     }
 }

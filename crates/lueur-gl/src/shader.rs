@@ -46,6 +46,7 @@ shader_files!(
     "main.vert",
     "main.frag",
     "depth.frag",
+    "floor.frag",
     "unlit.vert",
     "unlit.frag",
     "terrain.vert",

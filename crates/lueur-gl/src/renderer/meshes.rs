@@ -46,8 +46,9 @@ impl Renderer {
             // Only the units this draw samples, and only when they change:
             // a scene without textures binds none.
             let colour = |id| store.color_texture_or(id, &store.white, srgb);
+            // The floor's program samples its colour unit, textured or not.
             let wanted = [
-                (vars.i_tex_coul != 0).then(|| colour(d.color_texture)),
+                (vars.i_tex_coul != 0 || frame.config.floor).then(|| colour(d.color_texture)),
                 (vars.i_tex_norm != 0)
                     .then(|| store.texture_or(d.normal_texture, &store.flat_normal)),
                 None,
@@ -64,7 +65,7 @@ impl Renderer {
                     counts.texture_binds += 1;
                 }
             }
-            for &pass in MeshPass::of(vars) {
+            for &pass in MeshPass::of(frame, vars) {
                 let key = ProgramKey::mesh(frame, vars, out, pass);
                 let Some(linked) = self.programs.get(&key) else {
                     continue;

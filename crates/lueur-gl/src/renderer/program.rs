@@ -150,9 +150,10 @@ pub(crate) enum MeshPass {
 }
 
 impl MeshPass {
-    /// The passes a draw takes: two when its shader may discard.
-    pub(crate) fn of(vars: &GpuVarsUnif) -> &'static [MeshPass] {
-        if vars.i_tex_coul != 0 && vars.jeter_fonces != 0 {
+    /// The passes a draw takes: two when its shader may discard (the
+    /// floor's never does).
+    pub(crate) fn of(frame: &FrameData, vars: &GpuVarsUnif) -> &'static [MeshPass] {
+        if vars.i_tex_coul != 0 && vars.jeter_fonces != 0 && !frame.config.floor {
             &[MeshPass::Depth, MeshPass::Shade]
         } else {
             &[MeshPass::Single]
@@ -187,6 +188,13 @@ pub(crate) enum ProgramKey {
         // both sides of a branch on a uniform, so the unused lighting would
         // cost every fragment of the height-coloured terrain.
         lit: bool,
+        srgb: Option<SrgbEncoding>,
+    },
+    /// A lit mesh in the cost floor ([`lueur_core::RenderConfig::floor`]):
+    /// main.vert as `Main` builds it, then the colour texel, nothing else.
+    Floor {
+        lights: usize,
+        features: Option<Features>,
         srgb: Option<SrgbEncoding>,
     },
     /// Axes, spot directions and light markers.
@@ -236,6 +244,13 @@ impl Output {
 impl ProgramKey {
     /// The program of one pass of a lit mesh drawn with `vars`.
     pub(crate) fn mesh(frame: &FrameData, vars: &GpuVarsUnif, out: Output, pass: MeshPass) -> Self {
+        if frame.config.floor {
+            return ProgramKey::Floor {
+                lights: declared_lights(frame.light_count),
+                features: features_for(frame, vars),
+                srgb: out.srgb,
+            };
+        }
         ProgramKey::Main {
             lights: declared_lights(frame.light_count),
             // The depth pass writes no colour, so no AOV either.
@@ -401,6 +416,20 @@ impl ProgramKey {
                     bindings: BINDINGS,
                 }
             }
+            ProgramKey::Floor {
+                lights,
+                features,
+                srgb,
+            } => ProgramSpec {
+                name: "floor",
+                stages: vec![
+                    stage(glow::VERTEX_SHADER, "main.vert"),
+                    stage(glow::FRAGMENT_SHADER, "floor.frag"),
+                ],
+                defines: common(lights, features, srgb),
+                feedback: Vec::new(),
+                bindings: BINDINGS,
+            },
             ProgramKey::Unlit => ProgramSpec {
                 name: "unlit",
                 stages: vec![
@@ -531,7 +560,7 @@ impl Renderer {
         };
         for d in &frame.draws {
             let vars = &frame.vars[d.slot as usize];
-            for &pass in MeshPass::of(vars) {
+            for &pass in MeshPass::of(frame, vars) {
                 add(ProgramKey::mesh(frame, vars, out, pass));
             }
         }
