@@ -64,9 +64,13 @@ impl Bench {
 
 /// Puts the app back to the viewer's start and types `keys`.
 pub fn set_state(app: &mut App, keys: &str) -> anyhow::Result<()> {
-    let max_tess_level = app.res.settings.max_tess_level;
+    let (max_tess_level, max_samples) = (
+        app.res.settings.max_tess_level,
+        app.res.settings.max_samples,
+    );
     app.res.settings = Settings {
         max_tess_level,
+        max_samples,
         ..Settings::default()
     };
     app.res.camera = Camera::default();

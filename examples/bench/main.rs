@@ -1,7 +1,9 @@
 //! The bench: for each quality knob of lueur, what it costs and how far
 //! its picture is from a computed ground truth, measured on the same
 //! frames; the budget states of the TP against their budgets, headless and
-//! in a window, and what sRGB-correct lighting costs them and changes in
+//! in a window, against their floor (the same geometry and textures with
+//! a fragment shader that writes only the texel) without and with 4×
+//! multisampling, and what sRGB-correct lighting costs them and changes in
 //! their pictures; and how the frame cost scales with entities,
 //! resolution and lights.
 //!

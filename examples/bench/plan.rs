@@ -22,46 +22,65 @@ pub const DENSE: MeshDetail = MeshDetail {
 };
 
 /// A TP state with a budget, reached by keys from the viewer's start.
+/// The budgets are set against the course's own program (a C++ solution
+/// of the TP on the course's skeleton, measured beside lueur in a
+/// 900×600 window under Xvfb on llvmpipe): without multisampling, at most
+/// the larger of half its frame and 1.1 × lueur's floor for the state
+/// (for the meshes that floor was measured with the budgets; for the
+/// terrain the bench measures it, as the same triangles from the CPU grid);
+/// with 4× multisampling, at most half its frame as it ships (4×).
 pub struct BudgetState {
     pub name: &'static str,
     pub keys: String,
+    /// Without multisampling, ms (for the terrain, the half of the course
+    /// program's frame only: see [`BudgetState::budget_with_floor`]).
     pub budget_ms: f64,
+    /// With 4× multisampling, ms.
+    pub msaa_budget_ms: f64,
 }
+
+impl BudgetState {
+    /// Whether the budget rises to 1.1 × the floor the bench measures.
+    pub fn floor_sets_budget(&self) -> bool {
+        self.name.starts_with("terrain")
+    }
+
+    /// The budget without multisampling, given the floor measured in the
+    /// same place (headless or window).
+    pub fn budget_with_floor(&self, floor_ms: Option<f64>) -> f64 {
+        match floor_ms {
+            Some(f) if self.floor_sets_budget() => self.budget_ms.max(FLOOR_MARGIN * f),
+            _ => self.budget_ms,
+        }
+    }
+}
+
+/// How far above its floor a state may be and still meet its budget.
+pub const FLOOR_MARGIN: f64 = 1.1;
 
 pub fn budget_states() -> Vec<BudgetState> {
     let level = |n: u32| {
         let ups = vec!["u"; (n - 8) as usize].join(" ");
         format!("9 {ups}").trim().to_string()
     };
-    let s = |name, keys: &str, budget_ms| BudgetState {
+    let s = |name, keys: &str, budget_ms, msaa_budget_ms| BudgetState {
         name,
         keys: keys.to_string(),
         budget_ms,
+        msaa_budget_ms,
     };
     vec![
-        s("Gouraud cube", "p", 3.0),
-        s("Phong cube", "", 6.2),
-        s("Phong cube + Earth", "t", 7.1),
-        s("Phong checker + bubbles", "t t e e", 6.5),
-        s("Phong checker + bubbles + spots", "t t e e y", 6.8),
-        s("sphere + spots", "m m y", 9.5),
-        s("torus Phong + spots", "m y", 14.4),
-        s("torus Gouraud + spots", "m p y", 4.7),
-        BudgetState {
-            name: "terrain level 8",
-            keys: level(8),
-            budget_ms: 2.9,
-        },
-        BudgetState {
-            name: "terrain level 16",
-            keys: level(16),
-            budget_ms: 3.3,
-        },
-        BudgetState {
-            name: "terrain level 32",
-            keys: level(32),
-            budget_ms: 4.7,
-        },
+        s("Gouraud cube", "p", 1.3, 3.36),
+        s("Phong cube", "", 4.0, 6.85),
+        s("Phong cube + Earth", "t", 4.0, 7.48),
+        s("Phong checker + bubbles", "t t e e", 4.3, 6.86),
+        s("Phong checker + bubbles + spots", "t t e e y", 4.3, 7.06),
+        s("sphere + spots", "m m y", 3.3, 9.14),
+        s("torus Phong + spots", "m y", 4.5, 12.41),
+        s("torus Gouraud + spots", "m p y", 1.9, 4.14),
+        s("terrain level 8", &level(8), 0.54, 2.38),
+        s("terrain level 16", &level(16), 0.69, 2.88),
+        s("terrain level 32", &level(32), 1.07, 3.45),
     ]
 }
 
@@ -193,6 +212,7 @@ impl Plan {
             .map(|&part| match part {
                 Part::Budgets => 2 * states + 1 + 2 * textured,
                 Part::Window => states,
+                Part::Floor => states,
                 Part::Density => density,
                 Part::Specular => specular,
                 Part::Bump => bump,
@@ -224,5 +244,9 @@ mod tests {
             24
         );
         assert_eq!(model_keys(ModelKind::Teapot), "m m m");
+        let t8 = &states[8];
+        assert_eq!(t8.budget_with_floor(Some(1.0)), 1.1);
+        assert_eq!(t8.budget_with_floor(Some(0.1)), 0.54);
+        assert_eq!(states[0].budget_with_floor(Some(9.0)), 1.3);
     }
 }

@@ -15,6 +15,9 @@ pub enum Section {
     Budget,
     /// The budget states with specialised shaders, against the uniform picture.
     ShaderMode,
+    /// A budget state by lueur or by its floor, without or with 4×
+    /// multisampling.
+    Floor,
     /// A textured budget state with one texture cost taken away, to see
     /// where its time goes.
     Cause,
@@ -48,6 +51,7 @@ impl Section {
         match self {
             Self::Budget => "budget",
             Self::ShaderMode => "shader-mode",
+            Self::Floor => "floor",
             Self::Cause => "cause",
             Self::Density => "density",
             Self::Specular => "specular",

@@ -13,6 +13,7 @@ use std::path::Path;
 
 use anyhow::Context as _;
 
+use crate::plan::{FLOOR_MARGIN, budget_states};
 use crate::profile::Profile;
 use crate::row::{Row, Section};
 use lueur::stats::FrameStats;
@@ -153,6 +154,115 @@ impl Report<'_> {
                 same
             );
         }
+        s
+    }
+
+    /// lueur's row and its floor's of a budget state in the floor section.
+    fn floor_pair(&self, scene: &str, samples: u32) -> Option<(&Row, &Row)> {
+        let suffix = if samples > 1 { " 4×" } else { "" };
+        Some((
+            self.find(Section::Floor, scene, &format!("lueur{suffix}"))?,
+            self.find(Section::Floor, scene, &format!("floor{suffix}"))?,
+        ))
+    }
+
+    /// Each budget state's verdicts against the floor: `(state, samples,
+    /// window, frame ms, floor ms, budget ms)`, headless and window, 1×
+    /// and 4×, where measured.
+    fn floor_verdicts(&self) -> Vec<(&'static str, u32, bool, f64, f64, f64)> {
+        let mut v = Vec::new();
+        for state in budget_states() {
+            for samples in [1, 4] {
+                let Some((lueur, floor)) = self.floor_pair(state.name, samples) else {
+                    continue;
+                };
+                let in_window = |r: &Row| r.window.map(|w| w.median_ms);
+                for (window, frame, under) in [
+                    (false, Some(lueur.ms()), Some(floor.ms())),
+                    (true, in_window(lueur), in_window(floor)),
+                ] {
+                    let (Some(frame), Some(under)) = (frame, under) else {
+                        continue;
+                    };
+                    let budget = if samples > 1 {
+                        state.msaa_budget_ms
+                    } else {
+                        state.budget_with_floor(Some(under))
+                    };
+                    v.push((state.name, samples, window, frame, under, budget));
+                }
+            }
+        }
+        v
+    }
+
+    /// The budget states against their floor and their budgets.
+    fn floor_table(&self) -> String {
+        let verdicts = self.floor_verdicts();
+        if verdicts.is_empty() {
+            return String::new();
+        }
+        let mut s = format!(
+            "Each state is drawn by lueur and by its floor: the same meshes and colour textures \
+             with a fragment shader that writes only the texel (`--floor`), and for the terrain \
+             the same triangles from the CPU grid, without tessellation shaders (`--terrain-mesh \
+             grid`). Cells: lueur / floor, ms (median), the ratio, the verdict. Budgets without \
+             multisampling: the larger of half the course program's frame without multisampling \
+             and {FLOOR_MARGIN} × lueur's floor (for the terrain, the floor measured in the same \
+             place); with 4×, half the course program's frame as it ships (4×). The CPU column is \
+             systems + extract + upload per frame, headless.\n\n\
+             | State | Budget, ms | Headless | Window (Xvfb, `--no-hud`) | Budget 4×, ms | Headless 4× | Window 4× | CPU, µs |\n\
+             |---|---|---|---|---|---|---|---|\n"
+        );
+        let cell = |name: &str, samples: u32, window: bool| {
+            verdicts
+                .iter()
+                .find(|x| x.0 == name && x.1 == samples && x.2 == window)
+                .map_or("–".into(), |&(_, _, _, frame, under, budget)| {
+                    format!(
+                        "{frame:.2} / {under:.2} ({:.1}×) {}",
+                        frame / under,
+                        verdict(frame, budget)
+                    )
+                })
+        };
+        for state in budget_states() {
+            let Some((lueur, _)) = self.floor_pair(state.name, 1) else {
+                continue;
+            };
+            let budget = if state.floor_sets_budget() {
+                format!("{:.2} or {FLOOR_MARGIN} × floor", state.budget_ms)
+            } else {
+                format!("{:.1}", state.budget_ms)
+            };
+            let _ = writeln!(
+                s,
+                "| {} | {budget} | {} | {} | {:.2} | {} | {} | {:.1} |",
+                state.name,
+                cell(state.name, 1, false),
+                cell(state.name, 1, true),
+                state.msaa_budget_ms,
+                cell(state.name, 4, false),
+                cell(state.name, 4, true),
+                lueur.cost.map_or(f64::NAN, |c| c.cpu_us)
+            );
+        }
+        let count = |samples: u32, window: bool| {
+            let of: Vec<_> = verdicts
+                .iter()
+                .filter(|x| x.1 == samples && x.2 == window)
+                .collect();
+            let met = of.iter().filter(|x| x.3 <= x.5).count();
+            format!("{met} of {}", of.len())
+        };
+        let _ = writeln!(
+            s,
+            "\nWithin budget: headless {}, window {}; with 4× multisampling headless {}, window {}.",
+            count(1, false),
+            count(1, true),
+            count(4, false),
+            count(4, true)
+        );
         s
     }
 
@@ -306,7 +416,14 @@ impl Report<'_> {
         );
         s.push_str(&self.notes_md());
         let sections = [
-            ("Budgets (900×600, vsync off)", self.budget_table()),
+            (
+                "Budgets against the floor (900×600, vsync off)",
+                self.floor_table(),
+            ),
+            (
+                "Budgets by shader mode (900×600, vsync off)",
+                self.budget_table(),
+            ),
             ("Where the time goes (headless)", self.breakdown_table()),
             (
                 "What the textured states owe to their textures",
@@ -374,7 +491,8 @@ impl Report<'_> {
         s.push_str(&self.notes_md());
         let _ = write!(
             s,
-            "\n{}\n{}\n![Cost against error, one panel per knob; filled points are on the Pareto front]({dir}/pareto.svg)\n\n{}\n",
+            "\n{}\n{}\n{}\n![Cost against error, one panel per knob; filled points are on the Pareto front]({dir}/pareto.svg)\n\n{}\n",
+            self.floor_table(),
             self.budget_table(),
             self.cpu_lines(),
             self.findings()
@@ -382,8 +500,25 @@ impl Report<'_> {
         s
     }
 
-    /// One line per budget state, for the terminal.
+    /// One line per budget state, for the terminal: against the floor
+    /// when the floor section ran.
     pub fn budget_lines(&self) -> String {
+        let verdicts = self.floor_verdicts();
+        if !verdicts.is_empty() {
+            let mut s = String::from(
+                "state                             samples  where      ms   floor  ratio  budget\n",
+            );
+            for (name, samples, window, frame, under, budget) in verdicts {
+                let _ = writeln!(
+                    s,
+                    "{name:<34} {samples}×  {:<8} {frame:6.2} {under:6.2} {:5.1}× {budget:6.2}  {}",
+                    if window { "window" } else { "headless" },
+                    frame / under,
+                    if frame <= budget { "ok" } else { "over" }
+                );
+            }
+            return s;
+        }
         let mut s = format!(
             "state                               budget   window  headless ({})\n",
             if self.specialised_default {

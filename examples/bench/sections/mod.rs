@@ -4,12 +4,13 @@ mod budgets;
 mod bump;
 mod density;
 mod filtering;
+mod floor;
 mod msaa;
 mod scaling;
 mod specular;
 mod srgb;
 mod tessellation;
-mod window;
+pub mod window;
 
 use clap::ValueEnum;
 
@@ -24,6 +25,9 @@ pub enum Part {
     Budgets,
     /// The budget states in the viewer's window under Xvfb.
     Window,
+    /// The budget states against their floor, without and with 4×
+    /// multisampling, headless and in the window.
+    Floor,
     /// Gouraud vs Phong across mesh density.
     Density,
     /// Phong vs Blinn specular.
@@ -57,6 +61,7 @@ impl Part {
         match self {
             Self::Budgets => budgets::budgets(b),
             Self::Window => window::window(b),
+            Self::Floor => floor::floor(b),
             Self::Density => density::density(b),
             Self::Specular => specular::specular(b),
             Self::Bump => bump::bump(b),
@@ -86,6 +91,7 @@ mod tests {
             [
                 "budgets",
                 "window",
+                "floor",
                 "density",
                 "specular",
                 "bump",

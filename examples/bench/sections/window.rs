@@ -1,6 +1,6 @@
 //! The budget states in the viewer's window under Xvfb.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use anyhow::Context as _;
@@ -14,11 +14,7 @@ use crate::row::Section;
 /// interval between frames, which includes the swap.
 pub fn window(b: &mut Bench) -> anyhow::Result<()> {
     let states = budget_states();
-    let viewer = std::env::current_exe()
-        .ok()
-        .and_then(|p| p.parent().map(|d| d.join("viewer")))
-        .filter(|p| p.is_file());
-    let Some(viewer) = viewer else {
+    let Some(viewer) = viewer_binary() else {
         b.notes.push(
             "Window numbers skipped: no viewer binary next to the bench \
              (build it with `cargo build --release --examples`)."
@@ -27,7 +23,7 @@ pub fn window(b: &mut Bench) -> anyhow::Result<()> {
         b.progress.inc(states.len() as u64);
         return Ok(());
     };
-    if Command::new("xvfb-run").arg("--help").output().is_err() {
+    if !xvfb_available() {
         b.notes.push(
             "Window numbers skipped: `xvfb-run` is not installed (apt-get install xvfb).".into(),
         );
@@ -49,26 +45,9 @@ pub fn window(b: &mut Bench) -> anyhow::Result<()> {
         }
     }
     let frames = b.plan.runs.warmup + b.plan.runs.frames + 1;
-    let (w, h) = SIZE;
-    let run_viewer = |keys: &str, hud: bool| -> anyhow::Result<Result<FrameStats, String>> {
-        let mut cmd = Command::new("xvfb-run");
-        cmd.args(["-a", "-s", "-screen 0 1280x1024x24"])
-            .arg(&viewer)
-            .args(["--keys", keys, "--no-vsync", "--stats"])
-            .args([
-                "--frames",
-                &frames.to_string(),
-                "--size",
-                &format!("{w}x{h}"),
-            ]);
-        if !hud {
-            cmd.arg("--no-hud");
-        }
-        let out = cmd
-            .output()
-            .with_context(|| format!("cannot run {}", viewer.display()))?;
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        Ok(viewer_stats(&stderr))
+    let run_viewer = |keys: &str, hud: bool| {
+        let args: &[&str] = if hud { &[] } else { &["--no-hud"] };
+        run_in_window(&viewer, keys, args, frames)
     };
     for state in &states {
         // The TP's picture alone (the panel is lueur's, not the TP's),
@@ -103,6 +82,46 @@ pub fn window(b: &mut Bench) -> anyhow::Result<()> {
         b.tick(state.name);
     }
     Ok(())
+}
+
+/// The viewer next to the bench's binary (`cargo build --release
+/// --examples` builds both), if it is there.
+pub fn viewer_binary() -> Option<PathBuf> {
+    std::env::current_exe()
+        .ok()
+        .and_then(|p| p.parent().map(|d| d.join("viewer")))
+        .filter(|p| p.is_file())
+}
+
+/// Whether `xvfb-run` can be started.
+pub fn xvfb_available() -> bool {
+    Command::new("xvfb-run").arg("--help").output().is_ok()
+}
+
+/// The viewer in a 900×600 window on a fresh Xvfb display, vsync off,
+/// `keys` typed, with `args` added, for `frames` frames: its interval
+/// statistics, or why it printed none.
+pub fn run_in_window(
+    viewer: &Path,
+    keys: &str,
+    args: &[&str],
+    frames: usize,
+) -> anyhow::Result<Result<FrameStats, String>> {
+    let (w, h) = SIZE;
+    let out = Command::new("xvfb-run")
+        .args(["-a", "-s", "-screen 0 1280x1024x24"])
+        .arg(viewer)
+        .args(["--keys", keys, "--no-vsync", "--stats"])
+        .args([
+            "--frames",
+            &frames.to_string(),
+            "--size",
+            &format!("{w}x{h}"),
+        ])
+        .args(args)
+        .output()
+        .with_context(|| format!("cannot run {}", viewer.display()))?;
+    Ok(viewer_stats(&String::from_utf8_lossy(&out.stderr)))
 }
 
 /// The newest modification time of the Rust files under `path`, tests
