@@ -7,7 +7,6 @@
 ATTRIBS vec3 Attribs_pos;                   // camera space
 ATTRIBS vec3 Attribs_normale;               // camera space
 ATTRIBS vec3 Attribs_lumiDir[NB_LUMIERES];  // towards each light, not normalised
-ATTRIBS vec3 Attribs_obsVec;                // towards the eye
 ATTRIBS vec2 Attribs_texCoord;
 ATTRIBS vec4 Attribs_tangente;              // camera space, w = handedness
 ATTRIBS vec4 Attribs_couleur;               // Gouraud, front face

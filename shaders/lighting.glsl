@@ -185,7 +185,10 @@ vec3 directionSpot(int j)
 // cone is cosinusCone().
 vec4 calculerReflexion(int j, vec3 lumiDir, vec3 N, vec3 O, vec3 D, vec2 cone)
 {
-    vec3 L = normaliserOu(lumiDir, vec3(0.0));
+    // One length for both the direction and the attenuation; a light
+    // closer than 1e-6 gives no direction, as normaliserOu would.
+    float d = longueur(lumiDir);
+    vec3 L = d > 1e-6 ? lumiDir * (1.0 / d) : vec3(0.0);
     vec4 coul = FrontMaterial.ambient * LightSource.ambient[j];
     float NdotL = dot(N, L);
     coul += FrontMaterial.diffuse * LightSource.diffuse[j] * max(NdotL, 0.0);
@@ -198,7 +201,7 @@ vec4 calculerReflexion(int j, vec3 lumiDir, vec3 N, vec3 O, vec3 D, vec2 cone)
                 * (pow(s, max(FrontMaterial.shininess, 0.0))
                    * smoothstep(0.0, LUEUR_RASANT, NdotL));
     float spot = UTILISE_SPOT ? facteurSpot(dot(L, D), cone) : 1.0;
-    return coul * (spot * attenuation(longueur(lumiDir)));
+    return coul * (spot * attenuation(d));
 }
 
 // The lit colour at camera-space pos; lumiDir[j] = light j - pos,

@@ -70,7 +70,9 @@ void main()
             texelNorm = texture(laTextureNorm, tc).rgb;
             N = modifierNormale(N, texelNorm);
         }
-        vec3 O = normaliserOu(Attribs_obsVec, vec3(0.0, 0.0, 1.0));
+        // Towards the eye: -pos, interpolated once (negation commutes
+        // with interpolation exactly).
+        vec3 O = normaliserOu(-Attribs_pos, vec3(0.0, 0.0, 1.0));
         coul = eclairage(N, O, Attribs_lumiDir, Attribs_spotDir, Attribs_cone);
     }
     coul *= texelCoul;

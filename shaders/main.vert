@@ -23,7 +23,6 @@ void main()
 
     Attribs_pos = pos;
     Attribs_normale = matrNormale * Normal;
-    Attribs_obsVec = -pos;
     for (int j = 0; j < NB_LUMIERES; j++)
         Attribs_lumiDir[j] = (matrVisu * LightSource.position[j]).xyz - pos;
     Attribs_texCoord = TexCoord.st;
