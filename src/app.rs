@@ -504,3 +504,30 @@ pub struct AppState {
     /// The context's version and profile.
     pub gl: GlState,
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn multisampling_starts_off_on_a_software_rasteriser_and_at_4x_on_a_gpu() {
+        let driver = |renderer: &str| lueur_gl::DriverInfo {
+            vendor: "v".into(),
+            renderer: renderer.into(),
+            version: "4.6".into(),
+            gl: lueur_gl::GlVersion { major: 4, minor: 6 },
+            profile: lueur_gl::ContextProfile::Core,
+            glsl: "4.60".into(),
+        };
+        let with_max = |max_samples| lueur_core::Settings {
+            max_samples,
+            ..lueur_core::Settings::default()
+        };
+        let llvmpipe = driver("llvmpipe (LLVM 15.0.6, 256 bits)");
+        let gpu = driver("NVIDIA GeForce RTX 3060");
+        assert_eq!(default_msaa_samples(&with_max(4), &llvmpipe), 1);
+        assert_eq!(default_msaa_samples(&with_max(32), &gpu), 4);
+        assert_eq!(default_msaa_samples(&with_max(2), &gpu), 2);
+        assert_eq!(default_msaa_samples(&with_max(0), &gpu), 1);
+    }
+}
