@@ -16,7 +16,7 @@ use lueur_core::settings::{
     BumpMode, ColorSpace, ColorTexture, Illumination, ModelKind, NormalTexture, Projection,
     Specular, SpotStyle, TerrainMesh, TextureFilter,
 };
-use lueur_core::{Command, InputEvent, Material, SetValue, Settings, Spot, TextureSet};
+use lueur_core::{Command, InputEvent, Material, SetValue, Spot, TextureSet};
 use winit::event::{ElementState, WindowEvent};
 use winit::window::Window;
 
@@ -181,12 +181,12 @@ fn choice<T: PartialEq + Copy>(
     });
 }
 
-fn list<T: PartialEq + Copy>(
+fn list<T: PartialEq + Copy, S: Into<egui::WidgetText>>(
     ui: &mut egui::Ui,
     label: &str,
     current: T,
     all: &[T],
-    name: impl Fn(T) -> &'static str,
+    name: impl Fn(T) -> S,
     set: impl Fn(T) -> SetValue,
     events: &mut Vec<InputEvent>,
 ) {
@@ -200,28 +200,6 @@ fn list<T: PartialEq + Copy>(
         });
     if chosen != current {
         events.push(InputEvent::Set(set(chosen)));
-    }
-}
-
-/// The multisampling list: off, then each sample count the driver takes.
-fn msaa(ui: &mut egui::Ui, s: &Settings, events: &mut Vec<InputEvent>) {
-    let name = |n: u32| {
-        if n <= 1 {
-            "off".to_string()
-        } else {
-            format!("{n}×")
-        }
-    };
-    let mut chosen = s.msaa_samples;
-    ComboBox::from_label("multisampling (F8)")
-        .selected_text(name(chosen))
-        .show_ui(ui, |ui| {
-            for n in s.msaa_choices() {
-                ui.selectable_value(&mut chosen, n, name(n));
-            }
-        });
-    if chosen != s.msaa_samples {
-        events.push(InputEvent::Set(SetValue::MsaaSamples(chosen)));
     }
 }
 
@@ -364,7 +342,22 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
                 SetValue::TextureFilter,
                 events,
             );
-            msaa(ui, s, events);
+            // Off, then each sample count the driver takes.
+            list(
+                ui,
+                "multisampling (F8)",
+                s.msaa_samples,
+                &s.msaa_choices(),
+                |n| {
+                    if n <= 1 {
+                        "off".into()
+                    } else {
+                        format!("{n}×")
+                    }
+                },
+                SetValue::MsaaSamples,
+                events,
+            );
             choice(
                 ui,
                 s.color_space,

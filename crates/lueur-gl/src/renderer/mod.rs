@@ -25,6 +25,7 @@
 mod blocks;
 mod capture;
 pub mod course;
+mod features;
 mod meshes;
 mod msaa;
 mod overlay;
@@ -43,7 +44,8 @@ use lueur_core::settings::ColorSpace;
 
 pub use blocks::BlockSizes;
 pub use capture::TerrainVertex;
-pub use program::{Features, SrgbEncoding, shader_mode_for_driver};
+pub use features::{Features, shader_mode_for_driver};
+pub use program::SrgbEncoding;
 
 use crate::context::DriverInfo;
 use crate::dialect::Dialect;
