@@ -55,6 +55,12 @@ pub struct AppOptions {
     /// the files the page fetched. With files in memory the shaders are
     /// not read by the app either: `v` is left to the front door.
     pub files: Files,
+    /// Samples per pixel to start with (`--msaa`; default: see
+    /// [`default_msaa_samples`]).
+    pub msaa: Option<u32>,
+    /// Draw the lit meshes with the texel-only program (`--floor`; see
+    /// [`lueur_core::RenderConfig::floor`]).
+    pub floor: bool,
 }
 
 impl Default for AppOptions {
@@ -70,8 +76,25 @@ impl Default for AppOptions {
             course_shaders: None,
             terrain_mesh: None,
             files: Files::disk(),
+            msaa: None,
+            floor: false,
         }
     }
+}
+
+/// The multisampling a driver starts with: none on a software rasteriser,
+/// where 4× costs two to nine times the frame (the bench measures it),
+/// 4× (or the driver's most, if fewer) on a GPU, where it is cheap.
+pub fn default_msaa_samples(settings: &lueur_core::Settings, driver: &lueur_gl::DriverInfo) -> u32 {
+    if driver.is_software() {
+        return 1;
+    }
+    settings
+        .msaa_choices()
+        .into_iter()
+        .filter(|&n| n <= 4)
+        .max()
+        .unwrap_or(1)
 }
 
 /// Where a scene comes from.
@@ -122,6 +145,9 @@ pub enum AppError {
     /// The scene file could not be read or is wrong.
     #[error("{0}")]
     Scene(String),
+    /// The driver does not take the samples asked for.
+    #[error("--msaa: {0}")]
+    Msaa(String),
 }
 
 /// The running viewer.
@@ -145,6 +171,9 @@ pub struct App {
     /// What commands do differently here, shown beside their keys.
     pub key_notes: KeyNotes,
     reloads_shaders: bool,
+    /// Written into each frame's config: the lit meshes drawn by the
+    /// texel-only program (the bench's floor).
+    pub floor: bool,
     viewport: UVec2,
     shader_reloads: u32,
     split: Option<Command>,
@@ -168,6 +197,11 @@ impl App {
         res.settings.max_tess_level = renderer.limits().max_tess_gen_level;
         res.settings.clamp_tess_levels();
         let key_notes = KeyNotes::for_limits(renderer.limits());
+        res.settings.max_samples = renderer.limits().max_samples;
+        res.settings.msaa_samples = match options.msaa {
+            Some(n) => res.settings.check_msaa(n).map_err(AppError::Msaa)?,
+            None => default_msaa_samples(&res.settings, &renderer.limits().driver),
+        };
         let mut split = None;
         let scene = match &options.scene {
             None => {
@@ -240,6 +274,7 @@ impl App {
             shader_mode,
             key_notes,
             reloads_shaders: !options.files.is_memory(),
+            floor: options.floor,
             viewport: UVec2::new(1, 1),
             shader_reloads: 0,
             split,
@@ -352,6 +387,7 @@ impl App {
             &mut self.frame,
         );
         self.frame.config.shader_mode = self.shader_mode;
+        self.frame.config.floor = self.floor;
     }
 
     /// Extracts and draws the frame into `target`. With a split view, the
@@ -382,6 +418,7 @@ impl App {
             );
             self.frame.origin = origin;
             self.frame.config.shader_mode = self.shader_mode;
+            self.frame.config.floor = self.floor;
             self.renderer.render(&self.frame, target);
         }
     }
@@ -399,6 +436,7 @@ impl App {
                 reloads: self.shader_reloads,
                 last_error: self.renderer.last_error().map(str::to_string),
                 mode: self.shader_mode.label(),
+                floor: self.floor,
                 set: if self.renderer.course_shaders().is_some() {
                     "course"
                 } else {
@@ -444,6 +482,8 @@ pub struct ShaderState {
     pub last_error: Option<String>,
     /// How the programs read their switches.
     pub mode: &'static str,
+    /// The lit meshes are drawn by the texel-only program (`--floor`).
+    pub floor: bool,
     /// Which shaders draw the lit models and the terrain: `lueur` (its
     /// own) or `course` (a course folder, `--course-shaders`).
     pub set: &'static str,
@@ -463,4 +503,31 @@ pub struct AppState {
     pub driver: String,
     /// The context's version and profile.
     pub gl: GlState,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn multisampling_starts_off_on_a_software_rasteriser_and_at_4x_on_a_gpu() {
+        let driver = |renderer: &str| lueur_gl::DriverInfo {
+            vendor: "v".into(),
+            renderer: renderer.into(),
+            version: "4.6".into(),
+            gl: lueur_gl::GlVersion { major: 4, minor: 6 },
+            profile: lueur_gl::ContextProfile::Core,
+            glsl: "4.60".into(),
+        };
+        let with_max = |max_samples| lueur_core::Settings {
+            max_samples,
+            ..lueur_core::Settings::default()
+        };
+        let llvmpipe = driver("llvmpipe (LLVM 15.0.6, 256 bits)");
+        let gpu = driver("NVIDIA GeForce RTX 3060");
+        assert_eq!(default_msaa_samples(&with_max(4), &llvmpipe), 1);
+        assert_eq!(default_msaa_samples(&with_max(32), &gpu), 4);
+        assert_eq!(default_msaa_samples(&with_max(2), &gpu), 2);
+        assert_eq!(default_msaa_samples(&with_max(0), &gpu), 1);
+    }
 }

@@ -181,12 +181,12 @@ fn choice<T: PartialEq + Copy>(
     });
 }
 
-fn list<T: PartialEq + Copy>(
+fn list<T: PartialEq + Copy, S: Into<egui::WidgetText>>(
     ui: &mut egui::Ui,
     label: &str,
     current: T,
     all: &[T],
-    name: impl Fn(T) -> &'static str,
+    name: impl Fn(T) -> S,
     set: impl Fn(T) -> SetValue,
     events: &mut Vec<InputEvent>,
 ) {
@@ -340,6 +340,22 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
                 TextureFilter::ALL,
                 |t| t.label(),
                 SetValue::TextureFilter,
+                events,
+            );
+            // Off, then each sample count the driver takes.
+            list(
+                ui,
+                "multisampling (F8)",
+                s.msaa_samples,
+                &s.msaa_choices(),
+                |n| {
+                    if n <= 1 {
+                        "off".into()
+                    } else {
+                        format!("{n}×")
+                    }
+                },
+                SetValue::MsaaSamples,
                 events,
             );
             choice(

@@ -91,6 +91,9 @@ pub enum Command {
     ToggleTerrainMesh,
     /// Save a screenshot (beyond the spec).
     Screenshot,
+    /// Multisampling: none, 2×, 4× … up to the driver's maximum (beyond
+    /// the spec).
+    CycleMsaa,
 }
 
 /// A mouse button that drags.
@@ -192,6 +195,9 @@ pub enum SetValue {
     NormalTexture(NormalTexture),
     /// Texture filtering.
     TextureFilter(TextureFilter),
+    /// Multisampling samples per pixel (ignored unless the driver takes
+    /// them).
+    MsaaSamples(u32),
 }
 
 /// A key, the command it sends and what it does.
@@ -438,6 +444,11 @@ pub const KEY_TABLE: &[KeyBinding] = &[
         "f7",
         Command::ToggleTerrainMesh,
         "Terrain: from the tessellation shaders / from a grid subdivided on the CPU (as in a browser)",
+    ),
+    extra(
+        "f8",
+        Command::CycleMsaa,
+        "Multisampling (MSAA): off, 2×, 4× … up to the driver's maximum",
     ),
     extra(
         "f12",

@@ -30,7 +30,7 @@ impl ShaderMode {
 /// a default that draws what lueur drew before it existed, so code that
 /// fills the fields it knows, from `RenderConfig::default()`, keeps
 /// working.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct RenderConfig {
     /// How the lit programs read their switches.
     pub shader_mode: ShaderMode,
@@ -41,6 +41,27 @@ pub struct RenderConfig {
     /// in linear space and the framebuffer encoded back to sRGB (normal
     /// maps and heightmaps are linear data in both).
     pub color_space: ColorSpace,
+    /// Samples per pixel (1: no multisampling). The renderer draws such a
+    /// frame multisampled and resolves it into the target, up to the
+    /// driver's maximum; a target that is multisampled already or holds
+    /// the tests' AOVs is drawn into as it is.
+    pub msaa_samples: u32,
+    /// The cost floor: every lit mesh drawn with the same vertices and
+    /// colour texture by a program that writes only the texel (no
+    /// lighting, no discard), to measure what the lighting costs above it.
+    pub floor: bool,
+}
+
+impl Default for RenderConfig {
+    fn default() -> Self {
+        Self {
+            shader_mode: ShaderMode::default(),
+            texture_filter: TextureFilter::default(),
+            color_space: ColorSpace::default(),
+            msaa_samples: 1,
+            floor: false,
+        }
+    }
 }
 
 #[cfg(test)]
@@ -48,12 +69,14 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_default_config_is_the_spec_s_uniform_programs_with_linear_filtering_and_the_course_s_look()
+    fn the_default_config_is_the_spec_s_uniform_programs_with_linear_filtering_the_course_s_look_and_no_msaa()
      {
         let c = RenderConfig::default();
         assert_eq!(c.shader_mode, ShaderMode::Uniform);
         assert_eq!(c.texture_filter, TextureFilter::Linear);
         assert_eq!(c.color_space, ColorSpace::Course);
+        assert_eq!(c.msaa_samples, 1);
+        assert!(!c.floor);
         assert_eq!(ShaderMode::Specialized.label(), "specialized");
     }
 }

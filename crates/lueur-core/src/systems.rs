@@ -190,6 +190,7 @@ pub fn toggle_mode(s: &mut Settings, command: Command) -> bool {
         Command::ToggleTerrainLighting => s.terrain_lit = !s.terrain_lit,
         Command::ToggleColorSpace => s.color_space = s.color_space.next(),
         Command::ToggleTerrainMesh => s.terrain_mesh = s.terrain_mesh.next(),
+        Command::CycleMsaa => s.msaa_samples = s.next_msaa_samples(),
         _ => return false,
     }
     true
@@ -304,6 +305,11 @@ fn set_value(world: &mut World, s: &mut Settings, value: SetValue) {
         SetValue::ColorTexture(t) => s.color_texture = t,
         SetValue::NormalTexture(t) => s.normal_texture = t,
         SetValue::TextureFilter(f) => s.texture_filter = f,
+        SetValue::MsaaSamples(n) => {
+            if let Ok(n) = s.check_msaa(n) {
+                s.msaa_samples = n;
+            }
+        }
     }
 }
 

@@ -22,6 +22,7 @@ pub fn key_name(key: &Key) -> Option<String> {
         Key::Named(NamedKey::F5) => Some("f5".into()),
         Key::Named(NamedKey::F6) => Some("f6".into()),
         Key::Named(NamedKey::F7) => Some("f7".into()),
+        Key::Named(NamedKey::F8) => Some("f8".into()),
         Key::Named(NamedKey::F12) => Some("f12".into()),
         Key::Character(c) if c.as_str() == "/" => Some("slash".into()),
         Key::Character(c) => Some(c.to_lowercase()),
@@ -178,6 +179,7 @@ mod tests {
             NamedKey::F5,
             NamedKey::F6,
             NamedKey::F7,
+            NamedKey::F8,
             NamedKey::F12,
         ] {
             let name = key_name(&Key::Named(f)).unwrap();

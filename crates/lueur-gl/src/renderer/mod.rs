@@ -25,7 +25,9 @@
 mod blocks;
 mod capture;
 pub mod course;
+mod features;
 mod meshes;
+mod msaa;
 mod overlay;
 mod program;
 mod store;
@@ -42,13 +44,15 @@ use lueur_core::settings::ColorSpace;
 
 pub use blocks::BlockSizes;
 pub use capture::TerrainVertex;
-pub use program::{Features, SrgbEncoding, shader_mode_for_driver};
+pub use features::{Features, shader_mode_for_driver};
+pub use program::SrgbEncoding;
 
 use crate::context::DriverInfo;
 use crate::dialect::Dialect;
 use crate::shader::{Program, ShaderError, ShaderLibrary};
 use crate::target::{AOV_COUNT, ColorFormat, Target};
 use blocks::UniformBuffers;
+use msaa::MsaaBuffer;
 use overlay::Overlay;
 use program::{Output, ProgramCache, ProgramKey};
 use store::Store;
@@ -139,6 +143,7 @@ pub struct Renderer {
     stats: RenderStats,
     last_mesh_program: Option<glow::Program>,
     course: Option<course::CourseHost>,
+    msaa: MsaaBuffer,
     /// Whether the window's framebuffer encodes sRGB, asked once.
     default_srgb: Option<bool>,
     /// Where the last frame encoded sRGB-correct lighting.
@@ -181,6 +186,7 @@ impl Renderer {
             stats: RenderStats::default(),
             last_mesh_program: None,
             course: None,
+            msaa: MsaaBuffer::new(&gl),
             default_srgb: None,
             last_srgb: None,
             gl,
@@ -243,7 +249,9 @@ impl Renderer {
         }
     }
 
-    /// Draws a frame. A zero-sized target draws nothing.
+    /// Draws a frame. A zero-sized target draws nothing. A frame whose
+    /// config asks for multisampling is drawn into the renderer's
+    /// multisampled buffer and resolved into `target` (see `msaa`).
     pub fn render(&mut self, frame: &FrameData, target: Target<'_>) {
         let (tw, th) = target.size();
         let w = frame.viewport.x.min(tw.saturating_sub(frame.origin.x));
@@ -251,6 +259,30 @@ impl Renderer {
         if w == 0 || h == 0 {
             return;
         }
+        let Some(samples) = msaa::samples_for(frame, target, self.limits.max_samples) else {
+            self.render_into(frame, target, w, h);
+            return;
+        };
+        match self.msaa.take(target, samples) {
+            Ok(buffer) => {
+                self.render_into(frame, Target::Offscreen(&buffer), w, h);
+                // Encoded samples are averaged in linear light where the
+                // target can encode the average again.
+                let linear = self.last_srgb == Some(SrgbEncoding::Framebuffer)
+                    && self.target_encodes(target);
+                msaa::resolve(&self.gl, &buffer, target, frame, (w, h), linear);
+                self.msaa.put(buffer);
+            }
+            Err(e) => {
+                self.msaa
+                    .report(format!("{samples}× multisampling: {e}; drawing without it"));
+                self.render_into(frame, target, w, h);
+            }
+        }
+    }
+
+    /// Draws a frame's `w`×`h` rectangle into `target` itself.
+    fn render_into(&mut self, frame: &FrameData, target: Target<'_>, w: u32, h: u32) {
         self.store.set_filter(frame.config.texture_filter);
         if self.course.is_some() {
             // The course's programs light the stored values, as the course does.
