@@ -21,27 +21,11 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, ExitStatus, Stdio};
 use std::time::{Duration, Instant};
 
+use crate::viewer_cli::viewer_binary;
+
 /// Longest a case may run: far above what any of them needs, so only a
 /// hang (a FIFO read, a run of 10¹³ steps) reaches it.
 const DEADLINE: Duration = Duration::from_secs(90);
-
-/// The viewer example, which `cargo test` builds beside the tests.
-pub fn viewer_binary() -> PathBuf {
-    let exe = std::env::current_exe().expect("the test's own path");
-    let profile_dir = exe
-        .parent()
-        .and_then(|deps| deps.parent())
-        .expect("target/<profile>/deps");
-    let bin = profile_dir
-        .join("examples")
-        .join(format!("viewer{}", std::env::consts::EXE_SUFFIX));
-    assert!(
-        bin.exists(),
-        "{} is missing: run the tests with `cargo test`, which builds the examples",
-        bin.display()
-    );
-    bin
-}
 
 /// What one run of the viewer gave.
 pub struct Run {
