@@ -7,7 +7,11 @@
 //! 0.02 of N·L instead of switching on at N·L = 0, which moved 20 and 11
 //! grazing pixels of the bump-mapped checker cube; the other lit states
 //! moved at most one step on a handful of pixels (lengths are now taken
-//! of the vector scaled by its largest component), within the slack.
+//! of the vector scaled by its largest component), within the slack. The
+//! two cube states were redrawn once more when the back faces of closed
+//! meshes seen from outside began to be culled: three silhouette pixels,
+//! where a lit back face had won the rasteriser's tie with its front
+//! neighbour and shown as a bright speck, now show what lies behind.
 
 use std::process::{Command, Stdio};
 

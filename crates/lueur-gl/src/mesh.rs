@@ -9,7 +9,7 @@ use std::sync::Arc;
 
 use bytemuck::{Pod, Zeroable};
 use glow::HasContext;
-use lueur_mesh::MeshData;
+use lueur_mesh::{BoundingSphere, MeshData};
 
 /// Attribute locations shared with the shaders.
 pub mod location {
@@ -52,6 +52,10 @@ pub struct GpuMesh {
     pub index_count: u32,
     /// Vertices stored.
     pub vertex_count: u32,
+    /// The bounding sphere of a mesh that is the closed surface of a solid
+    /// ([`lueur_mesh::encloses_volume`]), whose back faces an eye outside
+    /// cannot see; `None` for any other mesh.
+    pub solid: Option<BoundingSphere>,
     edges: Option<Edges>,
 }
 
@@ -165,6 +169,9 @@ impl GpuMesh {
                 ebo,
                 index_count: mesh.indices.len() as u32,
                 vertex_count: vertices.len() as u32,
+                solid: lueur_mesh::encloses_volume(mesh)
+                    .then(|| lueur_mesh::bounding_sphere(mesh))
+                    .flatten(),
                 edges,
             })
         }

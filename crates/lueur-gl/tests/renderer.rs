@@ -284,3 +284,167 @@ fn the_frame_s_texture_filter_reaches_the_textures_but_not_the_heightmap() {
     renderer.add_texture(&checker()).expect("texture");
     assert_eq!(textures_filtered(gl, glow::LINEAR_MIPMAP_LINEAR), 2);
 }
+
+/// Draws one untextured, emissive mesh with `model` and the camera at
+/// `distance`; returns the picture and the draws whose back faces were
+/// culled.
+fn draw_solid(
+    renderer: &mut Renderer,
+    mesh: Mesh,
+    model: Mat4,
+    distance: f32,
+    config: RenderConfig,
+    wireframe: bool,
+) -> (Vec<u8>, u32) {
+    let mut f = frame(&[mesh], None, None, config);
+    let camera = Camera {
+        distance,
+        ..Camera::default()
+    };
+    f.view = camera.view();
+    f.projection = camera.projection(Projection::Perspective, SIZE, SIZE);
+    f.lines.clear();
+    f.light_markers.clear();
+    f.wireframe = wireframe;
+    f.materials[0].emission = [0.5, 0.5, 0.5, 1.0];
+    f.draws[0].model = model;
+    f.draws[0].normal_matrix = Mat3::from_mat4(f.view * model).inverse().transpose();
+    f.draws[0].mirrored = Mat3::from_mat4(model).determinant() < 0.0;
+    let gl = std::sync::Arc::clone(renderer.gl());
+    let target = Offscreen::new(&gl, OffscreenSpec::rgba8(SIZE, SIZE)).expect("target");
+    renderer.render(&f, Target::Offscreen(&target));
+    assert_eq!(renderer.last_error(), None);
+    let pixels = target.read_rgba8(&gl);
+    target.delete(&gl);
+    (pixels, renderer.stats().culled_draws)
+}
+
+/// Pixels drawn by an emissive mesh over the black clear colour.
+fn drawn(pixels: &[u8]) -> usize {
+    pixels.chunks_exact(4).filter(|p| p[0] >= 120).count()
+}
+
+#[test]
+fn a_solid_seen_from_outside_culls_its_back_faces_and_draws_the_same_picture() {
+    let ctx = context();
+    let mut renderer =
+        Renderer::new(std::sync::Arc::clone(&ctx.gl), ShaderLibrary::embedded()).expect("starts");
+    let solid_data = shapes::sphere(1.5, 24, 12);
+    // The same triangles with one drawn twice: no longer a closed
+    // surface, so nothing is culled; the copy fails the depth test.
+    let mut open_data = solid_data.clone();
+    let first: Vec<u32> = open_data.indices[..3].to_vec();
+    open_data.indices.extend(first);
+    let solid = renderer.add_mesh(&solid_data).expect("mesh");
+    let open = renderer.add_mesh(&open_data).expect("mesh");
+    for msaa_samples in [1, 4] {
+        let config = RenderConfig {
+            msaa_samples,
+            ..RenderConfig::default()
+        };
+        let (culled_picture, culled) =
+            draw_solid(&mut renderer, solid, Mat4::IDENTITY, 8.0, config, false);
+        let (picture, none) = draw_solid(&mut renderer, open, Mat4::IDENTITY, 8.0, config, false);
+        assert_eq!((culled, none), (1, 0), "{msaa_samples}×");
+        assert!(drawn(&picture) > 400, "{} pixels", drawn(&picture));
+        let differ = culled_picture
+            .iter()
+            .zip(&picture)
+            .filter(|(a, b)| a.abs_diff(**b) > 1)
+            .count();
+        assert_eq!(differ, 0, "{msaa_samples}×: culling changed the picture");
+    }
+    // Mirrored, its front faces wind the other way: still culled, still
+    // the same sphere.
+    let (plain, _) = draw_solid(
+        &mut renderer,
+        solid,
+        Mat4::IDENTITY,
+        8.0,
+        RenderConfig::default(),
+        false,
+    );
+    let mirror = Mat4::from_scale(Vec3::new(-1.0, 1.0, 1.0));
+    let (mirrored, culled) = draw_solid(
+        &mut renderer,
+        solid,
+        mirror,
+        8.0,
+        RenderConfig::default(),
+        false,
+    );
+    assert_eq!(culled, 1);
+    assert!(drawn(&mirrored).abs_diff(drawn(&plain)) <= drawn(&plain) / 100);
+    // In wireframe the back edges show: nothing is culled.
+    let (_, culled) = draw_solid(
+        &mut renderer,
+        solid,
+        Mat4::IDENTITY,
+        8.0,
+        RenderConfig::default(),
+        true,
+    );
+    assert_eq!(culled, 0, "wireframe");
+}
+
+#[test]
+fn a_solid_the_eye_is_in_or_the_near_plane_cuts_shows_its_inside() {
+    let ctx = context();
+    let mut renderer =
+        Renderer::new(std::sync::Arc::clone(&ctx.gl), ShaderLibrary::embedded()).expect("starts");
+    let sphere = renderer
+        .add_mesh(&shapes::sphere(1.0, 24, 12))
+        .expect("mesh");
+    let all = (SIZE * SIZE) as usize;
+    // The eye at 8 inside a sphere of radius 20: every pixel is its inside.
+    let big = Mat4::from_scale(Vec3::splat(20.0));
+    let (inside, culled) = draw_solid(
+        &mut renderer,
+        sphere,
+        big,
+        8.0,
+        RenderConfig::default(),
+        false,
+    );
+    assert_eq!((culled, drawn(&inside)), (0, all));
+    // The eye 0.05 outside a sphere of radius 7.95, nearer than the near
+    // plane (0.1): the plane cuts a hole through which the inside shows,
+    // so the centre of the picture is drawn.
+    let cut = Mat4::from_scale(Vec3::splat(7.95));
+    let (open, culled) = draw_solid(
+        &mut renderer,
+        sphere,
+        cut,
+        8.0,
+        RenderConfig::default(),
+        false,
+    );
+    assert_eq!(culled, 0);
+    let centre = ((SIZE / 2 * SIZE + SIZE / 2) * 4) as usize;
+    assert!(
+        open[centre] >= 120,
+        "the hole shows nothing: {:?}",
+        &open[centre..centre + 4]
+    );
+    // Well outside, it is culled.
+    let (_, culled) = draw_solid(
+        &mut renderer,
+        sphere,
+        Mat4::IDENTITY,
+        8.0,
+        RenderConfig::default(),
+        false,
+    );
+    assert_eq!(culled, 1);
+    // Unless its dark texels are discarded: the holes show its inside.
+    let texture = renderer.add_texture(&checker()).expect("texture");
+    draw(
+        &mut renderer,
+        &frame(&[sphere], Some(texture), None, RenderConfig::default()),
+    );
+    assert_eq!(
+        renderer.stats().culled_draws,
+        0,
+        "a textured mesh with holes"
+    );
+}

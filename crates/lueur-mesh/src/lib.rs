@@ -3,7 +3,8 @@
 //! OBJ/MTL loading and PNG/JPEG texture decoding, the bounded reader every
 //! file goes through, and for contexts without tessellation shaders or
 //! polygon mode, quad patches subdivided as the tessellator does and
-//! triangle edges as lines, all as plain CPU-side data ready to be
+//! triangle edges as lines, whether a mesh is a closed solid (whose back
+//! faces may be culled), all as plain CPU-side data ready to be
 //! uploaded.
 //!
 //! This crate is pure: it must not depend on OpenGL, a window or any other
@@ -12,6 +13,7 @@
 //! parameter, never a panic.
 #![forbid(unsafe_code)]
 
+pub mod closed;
 mod error;
 pub mod file;
 pub mod lines;
@@ -22,6 +24,7 @@ pub mod shapes;
 pub mod teapot;
 pub mod texture;
 
+pub use closed::{BoundingSphere, bounding_sphere, encloses_volume};
 pub use error::MeshError;
 pub use file::{FileError, FileProblem};
 pub use lines::edge_lines;

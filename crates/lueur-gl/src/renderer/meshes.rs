@@ -1,11 +1,13 @@
 //! The lit meshes' pass: for each draw, the texture units it samples
 //! (bound only when they change), the front faces' winding (clockwise for
-//! a mirrored transform), then one program per pass — one pass, or a depth
-//! pass and a shading pass for a mesh whose dark texels are discarded (see
-//! [`MeshPass`]).
+//! a mirrored transform), back faces culled where none can be seen, then
+//! one program per pass — one pass, or a depth pass and a shading pass for
+//! a mesh whose dark texels are discarded (see [`MeshPass`]).
 
+use glam::Mat4;
 use glow::HasContext;
 use lueur_core::extract::FrameData;
+use lueur_mesh::BoundingSphere;
 
 use super::blocks::BlockLayout;
 use super::program::{MeshPass, Output, ProgramKey};
@@ -17,6 +19,43 @@ pub(crate) struct MeshPassCounts {
     pub draws: u32,
     /// Texture binds.
     pub texture_binds: u32,
+    /// Draws whose back faces were culled.
+    pub culled: u32,
+}
+
+/// True when no back face of a solid mesh drawn with `model` can show:
+/// the whole bounding sphere lies beyond the near plane of a perspective
+/// projection, so the eye is outside the solid and the near plane does
+/// not cut it open. Back faces are not culled in wireframe (whose back
+/// edges show), for a mesh whose dark texels are discarded (the holes
+/// show its inside), or under any other projection. A rasteriser that
+/// shades fragments before their depth test (llvmpipe with multisampling
+/// does) would otherwise shade every hidden back face too, and one that
+/// tests depth first still rasterises them.
+fn back_faces_hidden(frame: &FrameData, model: &Mat4, sphere: &BoundingSphere) -> bool {
+    let p = &frame.projection;
+    let perspective = p.x_axis.w == 0.0
+        && p.y_axis.w == 0.0
+        && p.z_axis.w == -1.0
+        && p.w_axis.w == 0.0
+        && p.z_axis.z < -1.0;
+    if !perspective || frame.wireframe {
+        return false;
+    }
+    // glam's right-handed GL projection: z_axis.z = (f + n) / (n - f),
+    // w_axis.z = 2fn / (n - f).
+    let near = p.w_axis.z / (p.z_axis.z - 1.0);
+    let model_view = frame.view * *model;
+    let center = model_view.transform_point3(sphere.center.into());
+    let scale = model_view
+        .x_axis
+        .truncate()
+        .length()
+        .max(model_view.y_axis.truncate().length())
+        .max(model_view.z_axis.truncate().length());
+    // A thousandth of the near distance to spare; anything not finite
+    // compares false and culls nothing.
+    -center.z - sphere.radius * scale > near * 1.001 && near > 0.0
 }
 
 impl Renderer {
@@ -29,6 +68,7 @@ impl Renderer {
         let mut counts = MeshPassCounts {
             draws: 0,
             texture_binds: 0,
+            culled: 0,
         };
         let mut bound: [Option<glow::Texture>; 4] = [None; 4];
         let gl = &self.gl;
@@ -37,6 +77,7 @@ impl Renderer {
         // A mirrored draw's triangles wind the other way on screen; its
         // front faces must stay front faces for two-sided lighting.
         let mut clockwise = false;
+        let mut culling = false;
         let srgb = out.srgb.is_some();
         for d in &frame.draws {
             let Some(mesh) = store.mesh(d.mesh) else {
@@ -65,6 +106,26 @@ impl Renderer {
                     counts.texture_binds += 1;
                 }
             }
+            // The floor culls what lueur culls, so both draw the same
+            // triangles.
+            let discards = vars.i_tex_coul != 0 && vars.jeter_fonces != 0;
+            let cull = !discards
+                && mesh
+                    .solid
+                    .is_some_and(|s| back_faces_hidden(frame, &d.model, &s));
+            if cull != culling {
+                culling = cull;
+                // SAFETY: plain state; the winding of front faces is set per draw below.
+                unsafe {
+                    if cull {
+                        gl.enable(glow::CULL_FACE);
+                        gl.cull_face(glow::BACK);
+                    } else {
+                        gl.disable(glow::CULL_FACE);
+                    }
+                }
+            }
+            counts.culled += u32::from(cull);
             for &pass in MeshPass::of(frame, vars) {
                 let key = ProgramKey::mesh(frame, vars, out, pass);
                 let Some(linked) = self.programs.get(&key) else {
@@ -117,9 +178,14 @@ impl Renderer {
                 }
             }
         }
-        if clockwise {
-            // SAFETY: plain state, back to GL's default for the next passes.
-            unsafe { gl.front_face(glow::CCW) };
+        // SAFETY: plain state, back to GL's defaults for the next passes.
+        unsafe {
+            if clockwise {
+                gl.front_face(glow::CCW);
+            }
+            if culling {
+                gl.disable(glow::CULL_FACE);
+            }
         }
         counts
     }

@@ -125,6 +125,8 @@ pub struct RenderStats {
     pub draw_calls: u32,
     /// Texture binds made for the meshes.
     pub texture_binds: u32,
+    /// Mesh draws whose hidden back faces were culled.
+    pub culled_draws: u32,
 }
 
 /// Draws frames.
@@ -348,6 +350,7 @@ impl Renderer {
         let counts = self.draw_meshes(frame, &layout, out);
         self.stats.draw_calls = counts.draws + u32::from(frame.terrain.is_some());
         self.stats.texture_binds = counts.texture_binds;
+        self.stats.culled_draws = counts.culled;
         // SAFETY: plain state; the overlay writes the colour buffer only.
         unsafe {
             gl.disable(glow::FRAMEBUFFER_SRGB);
