@@ -6,12 +6,12 @@
 // feedback captures them by these names. Needs NB_LUMIERES (lighting.glsl).
 ATTRIBS vec3 Attribs_pos;                   // camera space
 ATTRIBS vec3 Attribs_normale;               // camera space
-ATTRIBS vec3 Attribs_lumiDir[NB_LUMIERES];  // towards each light, not normalised
 ATTRIBS vec2 Attribs_texCoord;
 ATTRIBS vec4 Attribs_tangente;              // camera space, w = handedness
 ATTRIBS vec4 Attribs_couleur;               // Gouraud, front face
 ATTRIBS vec4 Attribs_couleurDos;            // Gouraud, back face (twoSide)
-// The spots depend on uniforms only: computed once per vertex (as
+// The lights and the spots depend on uniforms only: computed once per vertex (as
 // Appendix D.3 does), not once per fragment.
+flat ATTRIBS vec3 Attribs_lumiPos[NB_LUMIERES]; // camera space
 flat ATTRIBS vec3 Attribs_spotDir[NB_LUMIERES];
 flat ATTRIBS vec2 Attribs_cone;

@@ -99,7 +99,7 @@ uniform mat4 matrProj;
 uniform mat3 matrNormale;
 
 // A vector shorter than 1e-6 counts as zero.
-const float LUEUR_ZERO2 = 1e-12;
+const float LUEUR_ZERO = 1e-6;
 // The narrowest Direct3D soft edge; narrower is a hard step, since
 // smoothstep with equal edges is undefined.
 const float LUEUR_MIN_EDGE = 1e-6;
@@ -108,31 +108,31 @@ const float LUEUR_MIN_EDGE = 1e-6;
 // term that switched on at N.L > 0 would flip from pixel to pixel.
 const float LUEUR_RASANT = 0.02;
 
-// Lengths are taken on v divided by its largest component: the squared
-// length of a vector 1e20 long overflows a float, the scaled one cannot.
-float longueur(vec3 v)
+// Lengths are taken on u = v / m, m its largest component: the squared
+// length of a vector 1e20 long overflows a float, |u|^2 in [1, 3] cannot.
+// One reciprocal and one inverse square root per vector and no other
+// division: on a software rasteriser a division costs several products.
+// xyz: the unit vector v / |v|, or zero when |v| <= 1e-6; w: |v|.
+vec4 directionLongueur(vec3 v)
 {
     float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
-    if (m > 0.0)
-    {
-        vec3 u = v / m;
-        return m * sqrt(dot(u, u));
-    }
-    return 0.0;
+    // A zero (or denormal) v keeps u finite: its length is then below 1e-6.
+    vec3 u = v * (1.0 / max(m, 1e-30));
+    float u2 = dot(u, u);
+    float inv = inversesqrt(max(u2, 1.0));
+    float d = m * (u2 * inv);
+    return vec4(d > LUEUR_ZERO ? u * inv : vec3(0.0), d);
+}
+
+float longueur(vec3 v)
+{
+    return directionLongueur(v).w;
 }
 
 vec3 normaliserOu(vec3 v, vec3 secours)
 {
-    float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
-    if (m > 0.0)
-    {
-        vec3 u = v / m;
-        float u2 = dot(u, u);
-        // |v|^2 = m^2 u^2, compared without forming m^2.
-        if (u2 > LUEUR_ZERO2 / m / m)
-            return u * (1.0 / sqrt(u2));
-    }
-    return secours;
+    vec4 r = directionLongueur(v);
+    return r.w > LUEUR_ZERO ? r.xyz : secours;
 }
 
 vec3 perpendiculaire(vec3 n)
@@ -181,19 +181,25 @@ vec3 directionSpot(int j)
 }
 
 // Light j's contribution; lumiDir points from the surface to the light
-// (not normalised), N and O are unit vectors, D is directionSpot(j) and
-// cone is cosinusCone().
-vec4 calculerReflexion(int j, vec3 lumiDir, vec3 N, vec3 O, vec3 D, vec2 cone)
+// (not normalised), N and O are unit vectors, NdotO = dot(N, O), D is
+// directionSpot(j) and cone is cosinusCone().
+vec4 calculerReflexion(int j, vec3 lumiDir, vec3 N, vec3 O, float NdotO, vec3 D, vec2 cone)
 {
     // One length for both the direction and the attenuation; a light
-    // closer than 1e-6 gives no direction, as normaliserOu would.
-    float d = longueur(lumiDir);
-    vec3 L = d > 1e-6 ? lumiDir * (1.0 / d) : vec3(0.0);
+    // closer than 1e-6 gives no direction.
+    vec4 Ld = directionLongueur(lumiDir);
+    vec3 L = Ld.xyz;
+    float d = Ld.w;
     vec4 coul = FrontMaterial.ambient * LightSource.ambient[j];
     float NdotL = dot(N, L);
     coul += FrontMaterial.diffuse * LightSource.diffuse[j] * max(NdotL, 0.0);
-    float s = UTILISE_BLINN ? dot(normaliserOu(L + O, N), N)
-                            : dot(reflect(-L, N), O);
+    // Blinn: N.H with H = (L + O) / |L + O| (|L + O| <= 2, no overflow;
+    // H = N where L + O vanishes). Phong: reflect(-L, N).O expanded, so
+    // that N.O is shared by every light.
+    vec3 H = L + O;
+    float h2 = dot(H, H);
+    float s = UTILISE_BLINN ? (h2 > LUEUR_ZERO * LUEUR_ZERO ? (NdotL + NdotO) * inversesqrt(h2) : 1.0)
+                            : 2.0 * NdotL * NdotO - dot(L, O);
     // s > 0 keeps pow away from pow(0, 0) and negative bases; the specular
     // term fades in with N.L, so it is continuous at grazing incidence.
     if (s > 0.0)
@@ -204,13 +210,20 @@ vec4 calculerReflexion(int j, vec3 lumiDir, vec3 N, vec3 O, vec3 D, vec2 cone)
     return coul * (spot * attenuation(d));
 }
 
-// The lit colour at camera-space pos; lumiDir[j] = light j - pos,
+// The camera-space position of light j (it depends on uniforms only).
+vec3 positionLumiere(int j)
+{
+    return (matrVisu * LightSource.position[j]).xyz;
+}
+
+// The lit colour at camera-space pos; lumiPos[j] = positionLumiere(j),
 // spotDir[j] = directionSpot(j), cone = cosinusCone().
-vec4 eclairage(vec3 N, vec3 O, vec3 lumiDir[NB_LUMIERES], vec3 spotDir[NB_LUMIERES], vec2 cone)
+vec4 eclairage(vec3 N, vec3 O, vec3 pos, vec3 lumiPos[NB_LUMIERES], vec3 spotDir[NB_LUMIERES], vec2 cone)
 {
     vec4 coul = FrontMaterial.emission + FrontMaterial.ambient * LightModel.ambient;
+    float NdotO = dot(N, O);
     for (int j = 0; j < NB_LUMIERES; j++)
-        coul += calculerReflexion(j, lumiDir[j], N, O, spotDir[j], cone);
+        coul += calculerReflexion(j, lumiPos[j] - pos, N, O, NdotO, spotDir[j], cone);
     return clamp(coul, 0.0, 1.0);
 }
 

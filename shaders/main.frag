@@ -73,7 +73,7 @@ void main()
         // Towards the eye: -pos, interpolated once (negation commutes
         // with interpolation exactly).
         vec3 O = normaliserOu(-Attribs_pos, vec3(0.0, 0.0, 1.0));
-        coul = eclairage(N, O, Attribs_lumiDir, Attribs_spotDir, Attribs_cone);
+        coul = eclairage(N, O, Attribs_pos, Attribs_lumiPos, Attribs_spotDir, Attribs_cone);
     }
     coul *= texelCoul;
     if (ITEXNUIT != 0)
@@ -85,7 +85,7 @@ void main()
         float jour = 0.0;
         for (int j = 0; j < NB_LUMIERES; j++)
             if (any(greaterThan(LightSource.diffuse[j].rgb, vec3(0.0))))
-                jour = max(jour, dot(N, normaliserOu(Attribs_lumiDir[j], vec3(0.0))));
+                jour = max(jour, dot(N, normaliserOu(Attribs_lumiPos[j] - Attribs_pos, vec3(0.0))));
         coul.rgb = mix(texture(laTextureNuit, tc).rgb, coul.rgb, smoothstep(0.0, 0.3, jour));
     }
 

@@ -24,7 +24,7 @@ void main()
     Attribs_pos = pos;
     Attribs_normale = matrNormale * Normal;
     for (int j = 0; j < NB_LUMIERES; j++)
-        Attribs_lumiDir[j] = (matrVisu * LightSource.position[j]).xyz - pos;
+        Attribs_lumiPos[j] = positionLumiere(j);
     Attribs_texCoord = TexCoord.st;
     Attribs_tangente = vec4(mat3(matrVisu * matrModel) * Tangent.xyz, Tangent.w);
     for (int j = 0; j < NB_LUMIERES; j++)
@@ -35,9 +35,9 @@ void main()
     {
         vec3 N = normaliserOu(Attribs_normale, vec3(0.0, 0.0, 1.0));
         vec3 O = normaliserOu(-pos, vec3(0.0, 0.0, 1.0));
-        Attribs_couleur = eclairage(N, O, Attribs_lumiDir, Attribs_spotDir, Attribs_cone);
+        Attribs_couleur = eclairage(N, O, pos, Attribs_lumiPos, Attribs_spotDir, Attribs_cone);
         Attribs_couleurDos = LightModel.twoSide
-            ? eclairage(-N, O, Attribs_lumiDir, Attribs_spotDir, Attribs_cone)
+            ? eclairage(-N, O, pos, Attribs_lumiPos, Attribs_spotDir, Attribs_cone)
             : Attribs_couleur;
     }
     else

@@ -22,14 +22,14 @@ void main()
     if (LightModel.twoSide && !gl_FrontFacing)
         N = -N;
     vec3 O = normaliserOu(-Attribs_pos, vec3(0.0, 0.0, 1.0));
-    vec3 lumiDir[NB_LUMIERES];
+    vec3 lumiPos[NB_LUMIERES];
     vec3 spotDir[NB_LUMIERES];
     for (int j = 0; j < NB_LUMIERES; j++)
     {
-        lumiDir[j] = (matrVisu * LightSource.position[j]).xyz - Attribs_pos;
+        lumiPos[j] = positionLumiere(j);
         spotDir[j] = UTILISE_SPOT ? directionSpot(j) : vec3(0.0);
     }
-    vec4 coul = eclairage(N, O, lumiDir, spotDir, UTILISE_SPOT ? cosinusCone() : vec2(0.0));
+    vec4 coul = eclairage(N, O, Attribs_pos, lumiPos, spotDir, UTILISE_SPOT ? cosinusCone() : vec2(0.0));
     if (ITEXCOUL != 0)
     {
         vec4 texel = texture(laTextureCoul, glisser(Attribs_texCoord));
