@@ -8,7 +8,7 @@
 
 use lueur_core::settings::TerrainMesh;
 
-use crate::context::{Bench, set_state};
+use crate::context::{Bench, set_model_scale, set_state};
 use crate::measure::{measure, target};
 use crate::plan::{BudgetState, SIZE, budget_states};
 use crate::row::{Row, Section};
@@ -143,8 +143,33 @@ pub fn floor(b: &mut Bench) -> anyhow::Result<()> {
         b.tick(state.name);
     }
     b.app.floor = false;
+    empty_frames(b, &t)?;
     set_state(&mut b.app, "")?;
     t.delete(&b.gl());
+    Ok(())
+}
+
+/// What multisampling costs with nothing to shade: the TP scene with its
+/// model scaled to nothing (clear, axes, light markers, the resolve),
+/// headless at 1× and 4×, against the 4× budgets it already exceeds.
+fn empty_frames(b: &mut Bench, t: &lueur_gl::Offscreen) -> anyhow::Result<()> {
+    set_state(&mut b.app, "")?;
+    set_model_scale(&mut b.app, 0.0)?;
+    let mut ms = [0.0; 2];
+    for (slot, samples) in ms.iter_mut().zip([1, 4]) {
+        b.app.res.settings.msaa_samples = samples.min(b.app.res.settings.max_samples);
+        *slot = measure(&mut b.app, t, b.plan.runs).frame_ms.median_ms;
+    }
+    b.app.res.settings.msaa_samples = 1;
+    set_model_scale(&mut b.app, lueur_core::scene::MODEL_SCALE)?;
+    let states = budget_states();
+    let over = states.iter().filter(|s| s.msaa_budget_ms < ms[1]).count();
+    b.notes.push(format!(
+        "Floor: a frame with nothing to shade (the TP scene, model scaled to 0: clear, axes, light markers) takes {:.2} ms headless without multisampling and {:.2} ms with 4× (clearing and resolving the four-sample buffers); that alone is over the 4× budget of {over} of the {} states.",
+        ms[0],
+        ms[1],
+        states.len()
+    ));
     Ok(())
 }
 
