@@ -423,19 +423,27 @@ fn compile_stage(
     defines: &[(String, String)],
 ) -> Result<glow::Shader, ShaderError> {
     let assembled = lib.assemble(Dialect::of(gl), stage.file, defines)?;
+    compile_assembled(gl, stage.kind, &assembled, lib.display_path(stage.file))
+}
+
+/// Compiles one stage of `kind` from `assembled`; a failure's log names
+/// the files its lines came from, and the error names `stage`.
+pub(crate) fn compile_assembled(
+    gl: &glow::Context,
+    kind: u32,
+    assembled: &Assembled,
+    stage: String,
+) -> Result<glow::Shader, ShaderError> {
     // SAFETY: plain shader object calls on the current context; the
     // shader is deleted on every error path.
     unsafe {
-        let shader = gl.create_shader(stage.kind).map_err(ShaderError::Gl)?;
+        let shader = gl.create_shader(kind).map_err(ShaderError::Gl)?;
         gl.shader_source(shader, &assembled.text);
         gl.compile_shader(shader);
         if !gl.get_shader_compile_status(shader) {
             let log = assembled.rewrite_log(&gl.get_shader_info_log(shader));
             gl.delete_shader(shader);
-            return Err(ShaderError::Compile {
-                stage: lib.display_path(stage.file),
-                log,
-            });
+            return Err(ShaderError::Compile { stage, log });
         }
         Ok(shader)
     }

@@ -16,7 +16,7 @@ use glow::HasContext;
 use crate::mesh::location;
 use lueur_mesh::file::{FileProblem, read_text};
 
-use crate::shader::{Assembled, MAX_SHADER_FILE_BYTES, ShaderError};
+use crate::shader::{Assembled, MAX_SHADER_FILE_BYTES, ShaderError, compile_assembled};
 
 /// The files of a course shader folder, in the order the course lists them.
 pub const COURSE_FILES: [&str; 8] = [
@@ -192,22 +192,7 @@ fn compile(
         text: text.to_string(),
         files: vec![shaders.path(stage.file)],
     };
-    // SAFETY: shader object calls on the current context; the shader is
-    // deleted on the error path.
-    unsafe {
-        let shader = gl.create_shader(stage.kind).map_err(ShaderError::Gl)?;
-        gl.shader_source(shader, &assembled.text);
-        gl.compile_shader(shader);
-        if !gl.get_shader_compile_status(shader) {
-            let log = assembled.rewrite_log(&gl.get_shader_info_log(shader));
-            gl.delete_shader(shader);
-            return Err(ShaderError::Compile {
-                stage: shaders.path(stage.file),
-                log,
-            });
-        }
-        Ok(shader)
-    }
+    compile_assembled(gl, stage.kind, &assembled, shaders.path(stage.file))
 }
 
 /// Compiles and links `which` from the folder's files; nothing is left
