@@ -70,7 +70,13 @@ impl Camera {
 
     /// World → camera matrix (`matrVisu`).
     pub fn view(&self) -> Mat4 {
-        look_at_mat4(self.eye(), self.target, Vec3::Y)
+        self.view_from(self.eye())
+    }
+
+    /// [`Self::view`] for the `eye` that [`Self::eye`] gave, for a caller
+    /// that needs both.
+    pub fn view_from(&self, eye: Vec3) -> Mat4 {
+        look_at_mat4(eye, self.target, Vec3::Y)
     }
 
     /// Camera → clip matrix (`matrProj`) for a viewport of `width`×`height`
@@ -126,7 +132,10 @@ impl Camera {
     /// Keeps the camera usable after any edit: elevation away from the
     /// poles, distance inside the clipping range, angles wrapped.
     pub fn sanitize(&mut self) {
-        self.theta_deg = self.theta_deg.rem_euclid(360.0);
+        // Already in range it stays as it is: no division every frame.
+        if !(0.0..360.0).contains(&self.theta_deg) {
+            self.theta_deg = self.theta_deg.rem_euclid(360.0);
+        }
         self.phi_deg = self.phi_deg.clamp(-MAX_PHI_DEG, MAX_PHI_DEG);
         self.near = self.near.max(1e-4);
         self.far = self.far.max(self.near * 2.0);

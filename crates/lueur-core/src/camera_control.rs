@@ -221,6 +221,12 @@ impl HeldKeys {
         self.fresh[i] = false;
     }
 
+    /// Whether no key is down and none was tapped since the last step, so
+    /// a step moves nothing and has nothing to forget.
+    fn is_idle(&self) -> bool {
+        *self == Self::default()
+    }
+
     /// Steps of `motion` this frame (taps, plus one while held), forgetting the taps.
     fn take_steps(&mut self, motion: CameraMotion) -> u32 {
         let i = motion.index();
@@ -302,6 +308,9 @@ pub fn drive_camera(
     projection: Projection,
     delta_secs: f64,
 ) {
+    if held.is_idle() {
+        return;
+    }
     for motion in CameraMotion::ALL {
         let steps = held.take_steps(motion);
         if steps == 0 {

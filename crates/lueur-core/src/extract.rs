@@ -195,11 +195,21 @@ fn gpu_material(m: &Material) -> GpuMaterial {
     }
 }
 
+/// `x` wrapped into [0, 1), with no division when it is there already
+/// (the systems keep the slide offset in range).
+fn wrap_unit(x: f64) -> f64 {
+    if (0.0..1.0).contains(&x) {
+        x
+    } else {
+        x.rem_euclid(1.0)
+    }
+}
+
 fn textured_vars(base: GpuVarsUnif, textures: Option<&TextureSet>) -> GpuVarsUnif {
     let Some(t) = textures else { return base };
     GpuVarsUnif {
         // Wrapped on the CPU in f64, so the f32 the shader gets is in [0, 1).
-        temps_glissement: t.slide_offset.rem_euclid(1.0) as f32 % 1.0,
+        temps_glissement: wrap_unit(t.slide_offset) as f32 % 1.0,
         i_tex_coul: t.color.map_or(0, |s| s.number),
         i_tex_norm: t.normal.map_or(0, |s| s.number),
         i_tex_nuit: t.night.map_or(0, |s| s.number),
@@ -219,9 +229,9 @@ pub fn extract_frame(
 ) {
     out.viewport = viewport;
     out.origin = UVec2::ZERO;
-    out.view = camera.view();
-    out.projection = camera.projection(settings.projection, viewport.x, viewport.y);
     out.eye = camera.eye();
+    out.view = camera.view_from(out.eye);
+    out.projection = camera.projection(settings.projection, viewport.x, viewport.y);
     out.wireframe = settings.wireframe;
     out.clear_color = CLEAR_COLOR;
     out.config.texture_filter = settings.texture_filter;
@@ -297,7 +307,9 @@ fn extract_lights(world: &World, out: &mut FrameData) {
     out.scratch_lights.truncate(MAX_LIGHTS);
     out.light_count = out.scratch_lights.len();
 
-    let mut ls = GpuLightSource::<MAX_LIGHTS>::default();
+    // Filled in place: the block is larger than the rest of the frame's header.
+    let ls = &mut out.light_source;
+    *ls = GpuLightSource::<MAX_LIGHTS>::default();
     for (i, (_, light, spot)) in out.scratch_lights.iter().enumerate() {
         ls.ambient[i] = vec4(light.ambient);
         ls.diffuse[i] = vec4(light.diffuse);
@@ -318,7 +330,6 @@ fn extract_lights(world: &World, out: &mut FrameData) {
         ls.linear_attenuation = first.linear_attenuation;
         ls.quadratic_attenuation = first.quadratic_attenuation;
     }
-    out.light_source = ls;
 }
 
 fn extract_overlay(settings: &Settings, out: &mut FrameData) {

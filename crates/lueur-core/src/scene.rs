@@ -209,38 +209,35 @@ pub fn spawn_tp_scene(world: &mut World, catalog: &TpCatalog) -> TpScene {
     }
 }
 
-/// The TP scene's own systems, in their order: the model the keys chose,
-/// then its visibility.
+/// The TP scene's own systems, in one pass over the TP model: it shows
+/// the catalog entry the settings name (the cube with the world-map
+/// coordinates when the texture is the Earth), then hides it while the
+/// terrain is shown (`9`): the TP shows one or the other. Only a change of
+/// visibility moves the entity, so a steady state costs one query and no
+/// allocation.
 pub fn update_tp_scene(world: &mut World, settings: &Settings, catalog: &TpCatalog) {
-    select_model(world, settings, catalog);
-    hide_model_under_terrain(world, settings);
-}
-
-/// Shows the catalog entry the settings name on the TP model: the cube
-/// with the world-map coordinates when the texture is the Earth.
-pub fn select_model(world: &mut World, settings: &Settings, catalog: &TpCatalog) {
     let earth = settings.color_texture == ColorTexture::Earth;
     let mesh = catalog.mesh(settings.model, earth);
     let color = catalog.color(settings.color_texture);
     let normal = catalog.normal(settings.normal_texture);
-    for (m, textures, _) in world.query_mut::<(&mut Mesh, &mut TextureSet, &TpModel)>() {
-        *m = mesh;
-        textures.color = color;
-        textures.normal = normal;
-    }
-}
-
-/// Hides the TP model while the terrain is shown (`9`): the TP shows one
-/// or the other. Only a change moves the entity, so a steady state costs
-/// a query and no allocation.
-pub fn hide_model_under_terrain(world: &mut World, settings: &Settings) {
     let hide = settings.show_terrain;
-    let changed: Vec<Entity> = world
-        .query_mut::<(Entity, &TpModel, Option<&Hidden>)>()
-        .into_iter()
-        .filter(|(_, _, hidden)| hidden.is_some() != hide)
-        .map(|(e, _, _)| e)
-        .collect();
+    let mut changed: Vec<Entity> = Vec::new();
+    for (e, _, m, textures, hidden) in world.query_mut::<(
+        Entity,
+        &TpModel,
+        Option<&mut Mesh>,
+        Option<&mut TextureSet>,
+        Option<&Hidden>,
+    )>() {
+        if let (Some(m), Some(textures)) = (m, textures) {
+            *m = mesh;
+            textures.color = color;
+            textures.normal = normal;
+        }
+        if hidden.is_some() != hide {
+            changed.push(e);
+        }
+    }
     for e in changed {
         // The entities come from the query above, so they exist.
         if hide {

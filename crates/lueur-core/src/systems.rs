@@ -136,8 +136,11 @@ pub fn apply_commands(world: &mut World, res: &mut Resources) -> Requests {
         input,
         ..
     } = res;
-    let viewport = input.viewport;
     let mut requests = Requests::default();
+    if input.events.is_empty() {
+        return requests;
+    }
+    let viewport = input.viewport;
     for event in input.events.drain(..) {
         match event {
             InputEvent::Command(c) => {

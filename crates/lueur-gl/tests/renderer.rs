@@ -1,6 +1,7 @@
-//! The renderer's ownership of GL objects and its reading of the frame's
-//! render options, asked of the driver: which names are live objects,
-//! which filter a texture has.
+//! The renderer's ownership of GL objects, its reading of the frame's
+//! render options and its writes of the uniform blocks, asked of the
+//! driver: which names are live objects, which filter a texture has,
+//! which pixels a frame gives.
 //!
 //! GL contexts are not `Send`: each test makes its own headless context
 //! (Mesa's llvmpipe) on its own thread, so the object counts of one test
@@ -157,12 +158,19 @@ fn frame(
     f
 }
 
-fn draw(renderer: &mut Renderer, frame: &FrameData) {
+/// Draws `frame` and reads it back.
+fn picture(renderer: &mut Renderer, frame: &FrameData) -> Vec<u8> {
     let gl = std::sync::Arc::clone(renderer.gl());
     let target = Offscreen::new(&gl, OffscreenSpec::rgba8(SIZE, SIZE)).expect("target");
     renderer.render(frame, Target::Offscreen(&target));
     assert_eq!(renderer.last_error(), None);
+    let px = target.read_rgba8(&gl);
     target.delete(&gl);
+    px
+}
+
+fn draw(renderer: &mut Renderer, frame: &FrameData) {
+    let _ = picture(renderer, frame);
 }
 
 #[test]
@@ -283,4 +291,49 @@ fn the_frame_s_texture_filter_reaches_the_textures_but_not_the_heightmap() {
     // A texture added now takes the last frame's filter.
     renderer.add_texture(&checker()).expect("texture");
     assert_eq!(textures_filtered(gl, glow::LINEAR_MIPMAP_LINEAR), 2);
+}
+
+#[test]
+fn unchanged_blocks_are_not_written_again_and_every_change_reaches_the_picture() {
+    let ctx = context();
+    let start = || {
+        let mut r = Renderer::new(std::sync::Arc::clone(&ctx.gl), ShaderLibrary::embedded())
+            .expect("starts");
+        let sphere = r.add_mesh(&shapes::sphere(1.0, 16, 8)).expect("mesh");
+        (r, sphere)
+    };
+    let (mut a, sphere) = start();
+    let mut f = frame(&[sphere], None, None, RenderConfig::default());
+    let first = picture(&mut a, &f);
+    assert_eq!(
+        a.stats().uniform_writes,
+        3,
+        "a first frame writes every buffer"
+    );
+    let again = picture(&mut a, &f);
+    assert_eq!((a.stats().uniform_writes, a.stats().uniform_bytes), (0, 0));
+    assert_eq!(again, first);
+
+    // A material rewrites the draws' buffer, a light the lights' buffer.
+    f.materials[0].diffuse = [1.0, 0.2, 0.1, 1.0];
+    let tinted = picture(&mut a, &f);
+    assert_eq!(a.stats().uniform_writes, 1);
+    assert_ne!(tinted, first, "the new material is drawn");
+    f.light_source.diffuse[0] = [0.3, 1.0, 0.3, 1.0];
+    let relit = picture(&mut a, &f);
+    assert_eq!(a.stats().uniform_writes, 1);
+    assert_ne!(relit, tinted, "the new light is drawn");
+
+    // A second renderer on the same context binds its own buffers; the
+    // first binds its own again on its next frame.
+    let (mut b, sphere_b) = start();
+    let mut g = frame(&[sphere_b], None, None, RenderConfig::default());
+    assert_eq!(picture(&mut b, &g), first);
+    assert_eq!(picture(&mut a, &f), relit);
+    assert_eq!(a.stats().uniform_writes, 0);
+    // And what the first drew after its changes is what a renderer
+    // that never saw the old blocks draws.
+    g.materials[0] = f.materials[0];
+    g.light_source = f.light_source;
+    assert_eq!(picture(&mut b, &g), relit);
 }

@@ -361,7 +361,7 @@ impl Report<'_> {
         if let Some(per) = self.per_entity_us() {
             let _ = writeln!(
                 s,
-                "- CPU per extra entity (systems + extract + upload, 1 → {} entities): {:.3} µs, budget {ENTITY_BUDGET_US:.0} µs {}; every entity's material and switches go up in one buffer write per frame, bound by range per draw.",
+                "- CPU per extra entity (systems + extract + upload, 1 → {} entities): {:.3} µs, budget {ENTITY_BUDGET_US:.0} µs {}; every entity's material and switches go up in one buffer write, in the frames where they change, bound by range per draw.",
                 self.max_entities(),
                 per,
                 verdict(per, ENTITY_BUDGET_US)

@@ -1,10 +1,12 @@
 //! The uniform blocks of the lit programs: their sizes as the driver
 //! reports them, where each draw's `FrontMaterial` and `varsUnif` lie in
-//! the frame's buffer, and the upload — one write per buffer per frame
-//! (`LightSource`, `LightModel`, and one buffer holding every draw's
-//! `FrontMaterial` and `varsUnif`, bound by range).
+//! the frame's buffer, and the upload — at most one write per buffer per
+//! frame (`LightSource`, `LightModel`, and one buffer holding every draw's
+//! `FrontMaterial` and `varsUnif`, bound by range), none for a buffer whose
+//! bytes did not change.
 
 use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use glow::HasContext;
 use lueur_core::extract::FrameData;
@@ -121,45 +123,89 @@ pub(crate) struct Upload {
     pub writes: u32,
 }
 
+/// A uniform buffer and the bytes it holds: a frame whose blocks are the
+/// bytes already there leaves it alone, which is every frame of a still
+/// scene, so the driver's copy and reallocation are paid only on change.
+struct HeldBuffer {
+    buffer: glow::Buffer,
+    held: Vec<u8>,
+}
+
+impl HeldBuffer {
+    fn new(gl: &glow::Context) -> Result<Self, String> {
+        // SAFETY: buffer creation on the current context.
+        let buffer = unsafe { gl.create_buffer()? };
+        Ok(Self {
+            buffer,
+            held: Vec::new(),
+        })
+    }
+
+    /// Gives the buffer `bytes` unless it holds them already; returns the
+    /// bytes written. `bytes` is left holding the buffer's former bytes.
+    fn put(&mut self, gl: &glow::Context, bytes: &mut Vec<u8>) -> usize {
+        if *bytes == self.held {
+            return 0;
+        }
+        // SAFETY: copies from a slice of the size passed.
+        unsafe {
+            gl.bind_buffer(glow::UNIFORM_BUFFER, Some(self.buffer));
+            gl.buffer_data_u8_slice(glow::UNIFORM_BUFFER, bytes, glow::STREAM_DRAW);
+        }
+        std::mem::swap(bytes, &mut self.held);
+        self.held.len()
+    }
+}
+
+/// Which [`UniformBuffers`] last bound its `LightSource` and `LightModel`
+/// buffers to their binding points, by [`UniformBuffers::id`]; 0 when
+/// anything else may have bound those points since. Every binding of a
+/// uniform buffer in this crate goes through here or
+/// [`forget_shared_bindings`], so a renderer whose buffers are still bound
+/// skips the two binds. It is one value for the process: renderers on
+/// other contexts only make each other bind again.
+static SHARED_BINDER: AtomicU64 = AtomicU64::new(0);
+
+/// The next [`UniformBuffers::id`].
+static NEXT_ID: AtomicU64 = AtomicU64::new(1);
+
+/// Says that the shared blocks' binding points may hold other buffers now
+/// (the course's programs bind their own there).
+pub(crate) fn forget_shared_bindings() {
+    SHARED_BINDER.store(0, Ordering::Relaxed);
+}
+
 /// The three uniform buffers a frame writes. Dropping them frees them.
 pub(crate) struct UniformBuffers {
     gl: Arc<glow::Context>,
-    light: glow::Buffer,
-    model: glow::Buffer,
-    draws: glow::Buffer,
+    /// Unique in the process, never 0.
+    id: u64,
+    light: HeldBuffer,
+    model: HeldBuffer,
+    draws: HeldBuffer,
     scratch: Vec<u8>,
 }
 
 impl UniformBuffers {
     pub(crate) fn new(gl: &Arc<glow::Context>) -> Result<Self, String> {
-        // SAFETY: buffer creation on the current context.
-        unsafe {
-            Ok(Self {
-                gl: Arc::clone(gl),
-                light: gl.create_buffer()?,
-                model: gl.create_buffer()?,
-                draws: gl.create_buffer()?,
-                scratch: Vec::new(),
-            })
-        }
+        Ok(Self {
+            gl: Arc::clone(gl),
+            id: NEXT_ID.fetch_add(1, Ordering::Relaxed),
+            light: HeldBuffer::new(gl)?,
+            model: HeldBuffer::new(gl)?,
+            draws: HeldBuffer::new(gl)?,
+            scratch: Vec::new(),
+        })
     }
 
-    fn write(&self, buffer: glow::Buffer) {
-        // SAFETY: copies from a slice of the size passed.
-        unsafe {
-            self.gl.bind_buffer(glow::UNIFORM_BUFFER, Some(buffer));
-            self.gl
-                .buffer_data_u8_slice(glow::UNIFORM_BUFFER, &self.scratch, glow::STREAM_DRAW);
-        }
-    }
-
-    /// Writes the frame's blocks, padded to the `sizes` the driver
-    /// expects, with offsets aligned to `align`; binds the two blocks
-    /// every draw shares.
+    /// Writes the frame's blocks that changed, padded to the `sizes` the
+    /// driver expects, with offsets aligned to `align`; binds the two
+    /// blocks every draw shares unless they are still bound.
     pub(crate) fn upload(&mut self, frame: &FrameData, sizes: BlockSizes, align: usize) -> Upload {
         let slots = frame.materials.len().min(frame.vars.len());
         let layout = BlockLayout::new(sizes, slots, align);
-        let (mut bytes, mut writes) = (0, 0);
+        let gl = &*self.gl;
+        let mut written = [0; 3];
 
         self.scratch.clear();
         frame
@@ -168,18 +214,14 @@ impl UniformBuffers {
         if self.scratch.len() < sizes.light_source {
             self.scratch.resize(sizes.light_source, 0);
         }
-        bytes += self.scratch.len();
-        self.write(self.light);
-        writes += 1;
+        written[0] = self.light.put(gl, &mut self.scratch);
 
         self.scratch.clear();
         self.scratch
             .extend_from_slice(bytemuck::bytes_of(&frame.light_model));
         let lm = sizes.light_model.max(std::mem::size_of::<GpuLightModel>());
         self.scratch.resize(lm, 0);
-        bytes += self.scratch.len();
-        self.write(self.model);
-        writes += 1;
+        written[1] = self.model.put(gl, &mut self.scratch);
 
         self.scratch.clear();
         self.scratch.resize(layout.vars_at(slots.max(1)), 0);
@@ -193,23 +235,27 @@ impl UniformBuffers {
             self.scratch[at..at + std::mem::size_of::<GpuVarsUnif>()]
                 .copy_from_slice(bytemuck::bytes_of(v));
         }
-        bytes += self.scratch.len();
-        self.write(self.draws);
-        writes += 1;
-        // SAFETY: binds whole buffers of this context.
-        unsafe {
-            self.gl.bind_buffer_base(
-                glow::UNIFORM_BUFFER,
-                binding::LIGHT_SOURCE,
-                Some(self.light),
-            );
-            self.gl
-                .bind_buffer_base(glow::UNIFORM_BUFFER, binding::LIGHT_MODEL, Some(self.model));
+        written[2] = self.draws.put(gl, &mut self.scratch);
+        if SHARED_BINDER.load(Ordering::Relaxed) != self.id {
+            // SAFETY: binds whole buffers of this context.
+            unsafe {
+                gl.bind_buffer_base(
+                    glow::UNIFORM_BUFFER,
+                    binding::LIGHT_SOURCE,
+                    Some(self.light.buffer),
+                );
+                gl.bind_buffer_base(
+                    glow::UNIFORM_BUFFER,
+                    binding::LIGHT_MODEL,
+                    Some(self.model.buffer),
+                );
+            }
+            SHARED_BINDER.store(self.id, Ordering::Relaxed);
         }
         Upload {
             layout,
-            bytes,
-            writes,
+            bytes: written.iter().sum(),
+            writes: written.iter().filter(|&&n| n > 0).count() as u32,
         }
     }
 
@@ -221,14 +267,14 @@ impl UniformBuffers {
             self.gl.bind_buffer_range(
                 glow::UNIFORM_BUFFER,
                 binding::MATERIAL,
-                Some(self.draws),
+                Some(self.draws.buffer),
                 layout.material_at(slot) as i32,
                 layout.material_size as i32,
             );
             self.gl.bind_buffer_range(
                 glow::UNIFORM_BUFFER,
                 binding::VARS,
-                Some(self.draws),
+                Some(self.draws.buffer),
                 layout.vars_at(slot) as i32,
                 layout.vars_size as i32,
             );
@@ -241,9 +287,9 @@ impl Drop for UniformBuffers {
         // SAFETY: the buffers belong to this context and nothing uses them
         // after the renderer is gone.
         unsafe {
-            self.gl.delete_buffer(self.light);
-            self.gl.delete_buffer(self.model);
-            self.gl.delete_buffer(self.draws);
+            self.gl.delete_buffer(self.light.buffer);
+            self.gl.delete_buffer(self.model.buffer);
+            self.gl.delete_buffer(self.draws.buffer);
         }
     }
 }

@@ -1,13 +1,13 @@
 //! The renderer: owns every GL object a frame needs and turns a
 //! [`FrameData`] into pixels, with the options of the frame's
 //! [`RenderConfig`](lueur_core::RenderConfig). A frame builds the
-//! programs it lacks, writes each uniform buffer once, then draws the
-//! terrain, the lit meshes and the overlay. With sRGB-correct lighting
-//! the lit passes sample the colour textures' sRGB twins and write
-//! through `GL_FRAMEBUFFER_SRGB`, which encodes their linear results (or
-//! encode in the shader where the colour buffer cannot: a float target, a
-//! window without an sRGB framebuffer); the clear colour and the overlay
-//! are written as they are in both looks.
+//! programs it lacks, writes once each uniform buffer whose bytes
+//! changed, then draws the terrain, the lit meshes and the overlay. With
+//! sRGB-correct lighting the lit passes sample the colour textures' sRGB
+//! twins and write through `GL_FRAMEBUFFER_SRGB`, which encodes their
+//! linear results (or encode in the shader where the colour buffer
+//! cannot: a float target, a window without an sRGB framebuffer); the
+//! clear colour and the overlay are written as they are in both looks.
 //!
 //! One concern per file: `program` (keys, cache, reload), `blocks`
 //! (uniform block sizes, layout and upload), `store` (meshes and
@@ -117,7 +117,8 @@ impl Limits {
 pub struct RenderStats {
     /// Seconds spent building and writing the uniform buffers.
     pub upload_secs: f64,
-    /// Bytes written to uniform buffers.
+    /// Bytes written to uniform buffers (a buffer whose bytes did not
+    /// change is not written).
     pub uniform_bytes: usize,
     /// Uniform-buffer writes made.
     pub uniform_writes: u32,

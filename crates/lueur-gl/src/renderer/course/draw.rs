@@ -91,6 +91,7 @@ impl CourseHost {
                     Some(self.buffers[i]),
                 );
             }
+            crate::renderer::blocks::forget_shared_bindings();
         }
     }
 
