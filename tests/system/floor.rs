@@ -7,7 +7,7 @@ use lueur_core::settings::ColorTexture;
 use lueur_gl::ColorFormat;
 
 use crate::support::*;
-use crate::viewer_cli::{at, run_viewer, state_of, temp_png};
+use crate::viewer_cli::{at, small_state, temp_png};
 
 const SIZE: u32 = 256;
 
@@ -83,21 +83,7 @@ fn an_untextured_floor_is_white_and_the_state_report_says_floor() {
     );
 
     let png = temp_png("floor");
-    let args = |floor: bool| {
-        let mut a = vec![
-            "--headless",
-            "--software",
-            "--size",
-            "64x64",
-            "--out",
-            png.to_str().unwrap(),
-            "--print-state",
-        ];
-        if floor {
-            a.push("--floor");
-        }
-        state_of(&run_viewer(&a))
-    };
+    let args = |floor: bool| small_state(&png, if floor { &["--floor"] } else { &[] });
     assert_eq!(at(&args(true), "/shaders/floor"), true);
     assert_eq!(at(&args(false), "/shaders/floor"), false);
     let _ = std::fs::remove_file(png);

@@ -12,7 +12,7 @@ use lueur_core::settings::ColorSpace;
 use lueur_gl::ColorFormat;
 
 use crate::support::*;
-use crate::viewer_cli::{at, run_viewer, state_of, temp_png};
+use crate::viewer_cli::{at, run_viewer, small_state, temp_png};
 
 const SIZE: u32 = 256;
 
@@ -157,19 +157,7 @@ fn the_viewer_refuses_more_samples_than_the_driver_has_and_reports_them() {
         "{err}"
     );
 
-    let state = |args: &[&str]| {
-        let mut all = vec![
-            "--headless",
-            "--software",
-            "--size",
-            "64x64",
-            "--out",
-            png.to_str().unwrap(),
-            "--print-state",
-        ];
-        all.extend_from_slice(args);
-        state_of(&run_viewer(&all))
-    };
+    let state = |args: &[&str]| small_state(&png, args);
     // Off by default on a software rasteriser; F8 steps through 2× and 4×.
     let default = state(&[]);
     assert_eq!(at(&default, "/settings/msaa_samples"), 1);

@@ -3,7 +3,7 @@
 //! must reflect the keys, its PNG must exist at the size asked, and user
 //! mistakes must end in a one-line error and a non-zero exit.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 /// The viewer example, which `cargo test` builds beside the tests.
@@ -33,6 +33,23 @@ pub fn run_viewer(args: &[&str]) -> Output {
 
 pub fn temp_png(name: &str) -> PathBuf {
     std::env::temp_dir().join(format!("lueur-test-{}-{name}.png", std::process::id()))
+}
+
+/// The state a 64×64 headless run on the software rasteriser ends in,
+/// with `extra` arguments; its picture goes to `png`.
+pub fn small_state(png: &Path, extra: &[&str]) -> serde_json::Value {
+    let png = png.to_str().expect("a UTF-8 temporary path");
+    let mut args = vec![
+        "--headless",
+        "--software",
+        "--size",
+        "64x64",
+        "--out",
+        png,
+        "--print-state",
+    ];
+    args.extend_from_slice(extra);
+    state_of(&run_viewer(&args))
 }
 
 pub fn state_of(out: &Output) -> serde_json::Value {
