@@ -15,3 +15,14 @@ ATTRIBS vec4 Attribs_couleurDos;            // Gouraud, back face (twoSide)
 flat ATTRIBS vec3 Attribs_lumiPos[NB_LUMIERES]; // camera space
 flat ATTRIBS vec3 Attribs_spotDir[NB_LUMIERES];
 flat ATTRIBS vec2 Attribs_cone;
+#ifdef LUEUR_PLATS
+// What the fragment shader's lighting reads from the blocks
+// (eclairageDesBlocs()), filled once per vertex.
+flat ATTRIBS vec4 Attribs_fond;
+flat ATTRIBS vec4 Attribs_ambiant[NB_LUMIERES];
+flat ATTRIBS vec4 Attribs_diffus[NB_LUMIERES];
+flat ATTRIBS vec4 Attribs_speculaire[NB_LUMIERES];
+flat ATTRIBS vec4 Attribs_reglages;
+// x: spotExponent, y: twoSide (1 or 0), z: tempsGlissement
+flat ATTRIBS vec3 Attribs_divers;
+#endif

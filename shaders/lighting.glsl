@@ -152,7 +152,7 @@ vec2 cosinusCone()
     return vec2(cosDelta, cosOuter);
 }
 
-float facteurSpot(float cosGamma, vec2 cone)
+float facteurSpot(float cosGamma, vec2 cone, float exposant)
 {
     if (UTILISE_DIRECT)
     {
@@ -161,15 +161,46 @@ float facteurSpot(float cosGamma, vec2 cone)
         return smoothstep(cone.y, cone.x, cosGamma);
     }
     // Inside the cone cosGamma > cos(delta) >= 0, so pow sees a positive base.
-    return cosGamma > cone.x ? pow(cosGamma, max(LightSource.spotExponent, 0.0)) : 0.0;
+    return cosGamma > cone.x ? pow(cosGamma, max(exposant, 0.0)) : 0.0;
 }
 
 // Never above 1: a light touching the surface cannot amplify to infinity.
-float attenuation(float d)
+// k: the constant, linear and quadratic attenuation.
+float attenuation(float d, vec3 k)
 {
-    return 1.0 / max(LightSource.constantAttenuation
-                     + LightSource.linearAttenuation * d
-                     + LightSource.quadraticAttenuation * d * d, 1.0);
+    return 1.0 / max(k.x + k.y * d + k.z * d * d, 1.0);
+}
+
+// What the lighting reads from the blocks, read once: the products of
+// the material's and each light's colours, and the scalars. A fragment
+// shader can take it from flat inputs the vertex shader filled
+// (LUEUR_PLATS): llvmpipe reads a block member in a fragment shader lane
+// by lane, with a bounds check for each, where a flat input is one load.
+struct Eclairage
+{
+    vec4 fond;                   // emission + ambient * LightModel.ambient
+    vec4 ambiant[NB_LUMIERES];   // FrontMaterial.ambient * LightSource.ambient[j]
+    vec4 diffus[NB_LUMIERES];    // FrontMaterial.diffuse * LightSource.diffuse[j]
+    vec4 speculaire[NB_LUMIERES]; // FrontMaterial.specular * LightSource.specular[j]
+    // shininess, constant, linear and quadratic attenuation
+    vec4 reglages;
+    float exposantSpot;
+};
+
+Eclairage eclairageDesBlocs()
+{
+    Eclairage k;
+    k.fond = FrontMaterial.emission + FrontMaterial.ambient * LightModel.ambient;
+    for (int j = 0; j < NB_LUMIERES; j++)
+    {
+        k.ambiant[j] = FrontMaterial.ambient * LightSource.ambient[j];
+        k.diffus[j] = FrontMaterial.diffuse * LightSource.diffuse[j];
+        k.speculaire[j] = FrontMaterial.specular * LightSource.specular[j];
+    }
+    k.reglages = vec4(FrontMaterial.shininess, LightSource.constantAttenuation,
+                      LightSource.linearAttenuation, LightSource.quadraticAttenuation);
+    k.exposantSpot = LightSource.spotExponent;
+    return k;
 }
 
 // The camera-space direction of light j's spot, towards the light
@@ -182,17 +213,17 @@ vec3 directionSpot(int j)
 
 // Light j's contribution; lumiDir points from the surface to the light
 // (not normalised), N and O are unit vectors, NdotO = dot(N, O), D is
-// directionSpot(j) and cone is cosinusCone().
-vec4 calculerReflexion(int j, vec3 lumiDir, vec3 N, vec3 O, float NdotO, vec3 D, vec2 cone)
+// directionSpot(j), cone is cosinusCone() and k what the blocks hold.
+vec4 calculerReflexion(int j, vec3 lumiDir, vec3 N, vec3 O, float NdotO, vec3 D, vec2 cone, Eclairage k)
 {
     // One length for both the direction and the attenuation; a light
     // closer than 1e-6 gives no direction.
     vec4 Ld = directionLongueur(lumiDir);
     vec3 L = Ld.xyz;
     float d = Ld.w;
-    vec4 coul = FrontMaterial.ambient * LightSource.ambient[j];
+    vec4 coul = k.ambiant[j];
     float NdotL = dot(N, L);
-    coul += FrontMaterial.diffuse * LightSource.diffuse[j] * max(NdotL, 0.0);
+    coul += k.diffus[j] * max(NdotL, 0.0);
     // Blinn: N.H with H = (L + O) / |L + O| (|L + O| <= 2, no overflow;
     // H = N where L + O vanishes). Phong: reflect(-L, N).O expanded, so
     // that N.O is shared by every light.
@@ -203,11 +234,11 @@ vec4 calculerReflexion(int j, vec3 lumiDir, vec3 N, vec3 O, float NdotO, vec3 D,
     // s > 0 keeps pow away from pow(0, 0) and negative bases; the specular
     // term fades in with N.L, so it is continuous at grazing incidence.
     if (s > 0.0)
-        coul += FrontMaterial.specular * LightSource.specular[j]
-                * (pow(s, max(FrontMaterial.shininess, 0.0))
+        coul += k.speculaire[j]
+                * (pow(s, max(k.reglages.x, 0.0))
                    * smoothstep(0.0, LUEUR_RASANT, NdotL));
-    float spot = UTILISE_SPOT ? facteurSpot(dot(L, D), cone) : 1.0;
-    return coul * (spot * attenuation(d));
+    float spot = UTILISE_SPOT ? facteurSpot(dot(L, D), cone, k.exposantSpot) : 1.0;
+    return coul * (spot * attenuation(d, k.reglages.yzw));
 }
 
 // The camera-space position of light j (it depends on uniforms only).
@@ -217,14 +248,21 @@ vec3 positionLumiere(int j)
 }
 
 // The lit colour at camera-space pos; lumiPos[j] = positionLumiere(j),
-// spotDir[j] = directionSpot(j), cone = cosinusCone().
-vec4 eclairage(vec3 N, vec3 O, vec3 pos, vec3 lumiPos[NB_LUMIERES], vec3 spotDir[NB_LUMIERES], vec2 cone)
+// spotDir[j] = directionSpot(j), cone = cosinusCone(), k what the blocks
+// hold (eclairageDesBlocs()).
+vec4 eclairageAvec(vec3 N, vec3 O, vec3 pos, vec3 lumiPos[NB_LUMIERES], vec3 spotDir[NB_LUMIERES], vec2 cone, Eclairage k)
 {
-    vec4 coul = FrontMaterial.emission + FrontMaterial.ambient * LightModel.ambient;
+    vec4 coul = k.fond;
     float NdotO = dot(N, O);
     for (int j = 0; j < NB_LUMIERES; j++)
-        coul += calculerReflexion(j, lumiPos[j] - pos, N, O, NdotO, spotDir[j], cone);
+        coul += calculerReflexion(j, lumiPos[j] - pos, N, O, NdotO, spotDir[j], cone, k);
     return clamp(coul, 0.0, 1.0);
+}
+
+// The same with the blocks read here.
+vec4 eclairage(vec3 N, vec3 O, vec3 pos, vec3 lumiPos[NB_LUMIERES], vec3 spotDir[NB_LUMIERES], vec2 cone)
+{
+    return eclairageAvec(N, O, pos, lumiPos, spotDir, cone, eclairageDesBlocs());
 }
 
 // The colour that shows a unit normal (afficheNormales, for debugging).

@@ -7,13 +7,17 @@
 // built with JETER_FONCES false, shades the fragments that pass.
 
 #include "lighting.glsl"
+
+#define ATTRIBS in
+#include "attribs.glsl"
+
+#ifdef LUEUR_PLATS
+#define TEMPS_GLISSEMENT Attribs_divers.z
+#endif
 #include "texels.glsl"
 
 uniform sampler2D laTextureNorm;
 uniform sampler2D laTextureNuit;
-
-#define ATTRIBS in
-#include "attribs.glsl"
 
 layout(location = 0) out vec4 FragColor;
 #ifdef LUEUR_AOV
@@ -51,7 +55,15 @@ void main()
             discard;
     }
 
-    bool dos = LightModel.twoSide && !gl_FrontFacing;
+#ifdef LUEUR_PLATS
+    Eclairage k = Eclairage(Attribs_fond, Attribs_ambiant, Attribs_diffus, Attribs_speculaire,
+                            Attribs_reglages, Attribs_divers.x);
+    bool deuxFaces = Attribs_divers.y > 0.5;
+#else
+    Eclairage k = eclairageDesBlocs();
+    bool deuxFaces = LightModel.twoSide;
+#endif
+    bool dos = deuxFaces && !gl_FrontFacing;
     vec3 N = normaliserOu(Attribs_normale, vec3(0.0, 0.0, 1.0));
     if (dos)
         N = -N;
@@ -73,7 +85,7 @@ void main()
         // Towards the eye: -pos, interpolated once (negation commutes
         // with interpolation exactly).
         vec3 O = normaliserOu(-Attribs_pos, vec3(0.0, 0.0, 1.0));
-        coul = eclairage(N, O, Attribs_pos, Attribs_lumiPos, Attribs_spotDir, Attribs_cone);
+        coul = eclairageAvec(N, O, Attribs_pos, Attribs_lumiPos, Attribs_spotDir, Attribs_cone, k);
     }
     coul *= texelCoul;
     if (ITEXNUIT != 0)

@@ -30,6 +30,15 @@ void main()
     for (int j = 0; j < NB_LUMIERES; j++)
         Attribs_spotDir[j] = UTILISE_SPOT ? directionSpot(j) : vec3(0.0);
     Attribs_cone = UTILISE_SPOT ? cosinusCone() : vec2(0.0);
+#ifdef LUEUR_PLATS
+    Eclairage k = eclairageDesBlocs();
+    Attribs_fond = k.fond;
+    Attribs_ambiant = k.ambiant;
+    Attribs_diffus = k.diffus;
+    Attribs_speculaire = k.speculaire;
+    Attribs_reglages = k.reglages;
+    Attribs_divers = vec3(k.exposantSpot, LightModel.twoSide ? 1.0 : 0.0, tempsGlissement);
+#endif
 
     if (TYPE_ILLUMINATION == 0)
     {

@@ -6,11 +6,16 @@
 
 uniform sampler2D laTextureCoul;
 
+// The slide offset: varsUnif's, or a flat copy the vertex shader made.
+#ifndef TEMPS_GLISSEMENT
+#define TEMPS_GLISSEMENT tempsGlissement
+#endif
+
 // Subtracting the offset moves the picture towards +s: on the sphere,
 // eastwards, so the Earth turns the right way.
 vec2 glisser(vec2 st)
 {
-    return st - vec2(tempsGlissement, 0.0);
+    return st - vec2(TEMPS_GLISSEMENT, 0.0);
 }
 
 #ifdef LUEUR_SRGB

@@ -13,6 +13,7 @@ mod bump_spots;
 mod course;
 mod docs;
 mod extremes;
+mod flat_inputs;
 mod floor;
 mod grader;
 mod hostile;

@@ -396,6 +396,50 @@ fn a_solid_seen_from_outside_culls_its_back_faces_and_draws_the_same_picture() {
 }
 
 #[test]
+fn a_discarding_solid_s_depth_pass_takes_front_faces_first_and_draws_the_same_picture() {
+    let ctx = context();
+    let mut renderer =
+        Renderer::new(std::sync::Arc::clone(&ctx.gl), ShaderLibrary::embedded()).expect("starts");
+    let texture = renderer.add_texture(&checker()).expect("texture");
+    let solid_data = shapes::sphere(1.5, 24, 12);
+    // The same triangles with one drawn twice: not closed, so its depth
+    // pass is one draw of every face.
+    let mut open_data = solid_data.clone();
+    let first: Vec<u32> = open_data.indices[..3].to_vec();
+    open_data.indices.extend(first);
+    let solid = renderer.add_mesh(&solid_data).expect("mesh");
+    let open = renderer.add_mesh(&open_data).expect("mesh");
+    for model in [Mat4::IDENTITY, Mat4::from_scale(Vec3::new(-1.0, 1.0, 1.0))] {
+        let mut draw_one = |mesh: Mesh, discard: bool| {
+            let mut f = frame(&[mesh], Some(texture), None, RenderConfig::default());
+            f.lines.clear();
+            f.light_markers.clear();
+            f.vars[0].jeter_fonces = u32::from(discard);
+            f.draws[0].model = model;
+            f.draws[0].normal_matrix = Mat3::from_mat4(f.view * model).inverse().transpose();
+            f.draws[0].mirrored = model.determinant() < 0.0;
+            let px = picture(&mut renderer, &f);
+            (px, renderer.stats().draw_calls)
+        };
+        let (split, split_draws) = draw_one(solid, true);
+        let (whole, whole_draws) = draw_one(open, true);
+        let (kept, _) = draw_one(solid, false);
+        // Depth pass: front faces, then back faces; then the shading pass.
+        assert_eq!((split_draws, whole_draws), (3, 2));
+        let differ = |a: &[u8], b: &[u8]| a.iter().zip(b).filter(|(x, y)| x != y).count();
+        assert_eq!(
+            differ(&split, &whole),
+            0,
+            "the split depth pass changed the picture"
+        );
+        // The checker's dark squares are holes: the picture is not the
+        // sphere drawn without them.
+        assert!(differ(&split, &kept) > 200, "no holes");
+        assert!(drawn(&split) > 100);
+    }
+}
+
+#[test]
 fn a_solid_the_eye_is_in_or_the_near_plane_cuts_shows_its_inside() {
     let ctx = context();
     let mut renderer =

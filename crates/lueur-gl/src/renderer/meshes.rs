@@ -2,7 +2,8 @@
 //! (bound only when they change), the front faces' winding (clockwise for
 //! a mirrored transform), back faces culled where none can be seen, then
 //! one program per pass — one pass, or a depth pass and a shading pass for
-//! a mesh whose dark texels are discarded (see [`MeshPass`]).
+//! a mesh whose dark texels are discarded (see [`MeshPass`]), whose depth
+//! pass draws a solid's front faces before its back faces.
 
 use glam::Mat4;
 use glow::HasContext;
@@ -109,10 +110,16 @@ impl Renderer {
             // The floor culls what lueur culls, so both draw the same
             // triangles.
             let discards = vars.i_tex_coul != 0 && vars.jeter_fonces != 0;
-            let cull = !discards
-                && mesh
-                    .solid
-                    .is_some_and(|s| back_faces_hidden(frame, &d.model, &s));
+            let outside = mesh
+                .solid
+                .is_some_and(|s| back_faces_hidden(frame, &d.model, &s));
+            let cull = !discards && outside;
+            // A discarding solid seen from outside: its depth pass draws
+            // the front faces, then the back faces, which a solid texel in
+            // front hides before they are shaded (a shader that discards
+            // is still depth-tested first, its depth written after). The
+            // depths stored are the same in either order.
+            let split_depth = discards && outside;
             if cull != culling {
                 culling = cull;
                 // SAFETY: plain state; the winding of front faces is set per draw below.
@@ -165,6 +172,18 @@ impl Renderer {
                 }
                 if frame.wireframe && !self.limits.polygon_mode {
                     mesh.draw_edges(gl);
+                } else if pass == MeshPass::Depth && split_depth {
+                    // SAFETY: plain state; culling is off again after.
+                    unsafe {
+                        gl.enable(glow::CULL_FACE);
+                        gl.cull_face(glow::BACK);
+                        mesh.draw(gl);
+                        gl.cull_face(glow::FRONT);
+                        mesh.draw(gl);
+                        gl.cull_face(glow::BACK);
+                        gl.disable(glow::CULL_FACE);
+                    }
+                    counts.draws += 1;
                 } else {
                     mesh.draw(gl);
                 }

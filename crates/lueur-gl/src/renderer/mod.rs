@@ -82,6 +82,11 @@ pub struct Limits {
     pub max_samples: u32,
     /// `GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT`.
     pub ubo_offset_alignment: u32,
+    /// The fewest of `GL_MAX_VARYING_COMPONENTS`,
+    /// `GL_MAX_VERTEX_OUTPUT_COMPONENTS` and
+    /// `GL_MAX_FRAGMENT_INPUT_COMPONENTS`: what a vertex shader may hand
+    /// the fragment shader.
+    pub max_varying_components: u32,
     /// The driver's strings.
     pub driver: DriverInfo,
 }
@@ -106,6 +111,15 @@ impl Limits {
                 ubo_offset_alignment: gl
                     .get_parameter_i32(glow::UNIFORM_BUFFER_OFFSET_ALIGNMENT)
                     .max(1) as u32,
+                max_varying_components: [
+                    glow::MAX_VARYING_COMPONENTS,
+                    glow::MAX_VERTEX_OUTPUT_COMPONENTS,
+                    glow::MAX_FRAGMENT_INPUT_COMPONENTS,
+                ]
+                .into_iter()
+                .map(|e| gl.get_parameter_i32(e).max(0) as u32)
+                .min()
+                .unwrap_or(0),
                 driver: DriverInfo::query(gl),
             }
         }
@@ -151,6 +165,8 @@ pub struct Renderer {
     default_srgb: Option<bool>,
     /// Where the last frame encoded sRGB-correct lighting.
     last_srgb: Option<SrgbEncoding>,
+    /// Flat inputs forced on or off (`None`: on a software rasteriser).
+    flat_inputs: Option<bool>,
 }
 
 fn gl_err(e: String) -> ShaderError {
@@ -192,6 +208,7 @@ impl Renderer {
             msaa: MsaaBuffer::new(&gl),
             default_srgb: None,
             last_srgb: None,
+            flat_inputs: None,
             gl,
         };
         r.ensure_program(ProgramKey::Unlit)?;
@@ -221,6 +238,24 @@ impl Renderer {
     /// The error of the last failed build, cleared by a good rebuild.
     pub fn last_error(&self) -> Option<&str> {
         self.last_error.as_deref()
+    }
+
+    /// Whether the lit fragment shaders take what they read from the
+    /// blocks from flat inputs the vertex shader fills (`LUEUR_PLATS`):
+    /// forced with `Some`, or by default (`None`) on a software
+    /// rasteriser, where a block read in a fragment shader is a gather
+    /// with a bounds check per lane and a flat input one load. Either
+    /// way only where the inputs fit the driver's limit; the pictures
+    /// are the same.
+    pub fn set_flat_inputs(&mut self, on: Option<bool>) {
+        self.flat_inputs = on;
+    }
+
+    /// Whether a frame of `lights` lights is drawn with flat inputs.
+    pub fn uses_flat_inputs(&self, lights: usize) -> bool {
+        self.flat_inputs
+            .unwrap_or_else(|| self.limits.driver.is_software())
+            && program::flat_inputs_fit(lights, self.limits.max_varying_components)
     }
 
     /// What the last frame cost and wrote.
@@ -295,7 +330,8 @@ impl Renderer {
         }
         let aov = target.has_aov();
         let srgb = frame.config.color_space == ColorSpace::Srgb;
-        let out = Output::of(frame, aov, srgb && self.target_encodes(target));
+        let flat = self.uses_flat_inputs(frame.light_count);
+        let out = Output::of(frame, aov, srgb && self.target_encodes(target), flat);
         self.last_srgb = out.srgb;
         if srgb {
             if let Err(e) = self.store.ensure_srgb(colour_textures(frame)) {

@@ -94,6 +94,9 @@ pub(crate) enum ProgramKey {
         feedback: bool,
         pass: MeshPass,
         srgb: Option<SrgbEncoding>,
+        /// The fragment shader reads the blocks' lighting values from
+        /// flat inputs (`LUEUR_PLATS`, [`Output::flat`]).
+        flat: bool,
     },
     /// The terrain: tessellated, or a grid built on the CPU (`grid`).
     Terrain {
@@ -148,19 +151,40 @@ pub(crate) struct Output {
     /// texel arrives decoded and the TP's dark-texel rule re-encodes it
     /// (`LUEUR_SRGB`).
     pub srgb: Option<SrgbEncoding>,
+    /// The lit fragment shaders take the blocks' lighting values from
+    /// flat inputs ([`Renderer::set_flat_inputs`]).
+    pub flat: bool,
 }
 
 impl Output {
     /// `frame` into a target with AOVs or not, whose colour buffer
-    /// encodes sRGB itself or not.
-    pub(crate) fn of(frame: &FrameData, aov: bool, target_encodes: bool) -> Self {
+    /// encodes sRGB itself or not, with flat inputs or not.
+    pub(crate) fn of(frame: &FrameData, aov: bool, target_encodes: bool, flat: bool) -> Self {
         let srgb = (frame.config.color_space == ColorSpace::Srgb).then_some(if target_encodes {
             SrgbEncoding::Framebuffer
         } else {
             SrgbEncoding::Shader
         });
-        Self { aov, srgb }
+        Self { aov, srgb, flat }
     }
+}
+
+/// Vec4 slots main.vert hands main.frag without flat inputs (position,
+/// normal, texture coordinates, tangent, the two Gouraud colours and the
+/// cone), and per light (its position and its spot's direction).
+const SLOTS: (usize, usize) = (7, 2);
+
+/// Vec4 slots `LUEUR_PLATS` adds (background, settings, the scalars),
+/// and per light (its three colour products).
+const FLAT_SLOTS: (usize, usize) = (3, 3);
+
+/// Whether main.vert's outputs with `LUEUR_PLATS` fit in
+/// `max_components` for a scene of `lights` lights, counting a vec4 slot
+/// for each output and each array element as a driver may pack them.
+pub(crate) fn flat_inputs_fit(lights: usize, max_components: u32) -> bool {
+    let n = declared_lights(lights);
+    let slots = SLOTS.0 + FLAT_SLOTS.0 + n * (SLOTS.1 + FLAT_SLOTS.1);
+    4 * slots <= max_components as usize
 }
 
 impl ProgramKey {
@@ -175,12 +199,14 @@ impl ProgramKey {
         }
         ProgramKey::Main {
             lights: declared_lights(frame.light_count),
-            // The depth pass writes no colour, so no AOV either.
+            // The depth pass writes no colour, so no AOV either, and
+            // lights nothing.
             aov: out.aov && pass != MeshPass::Depth,
             features: features_for(frame, vars),
             feedback: false,
             pass,
             srgb: out.srgb,
+            flat: out.flat && pass != MeshPass::Depth,
         }
     }
 
@@ -198,6 +224,7 @@ impl ProgramKey {
             feedback,
             pass: MeshPass::Single,
             srgb: None,
+            flat: false,
         }
     }
 
@@ -270,6 +297,7 @@ impl ProgramKey {
                 feedback,
                 pass,
                 srgb,
+                flat,
             } => {
                 let mut defines = match (pass, features) {
                     // The depth pass has discarded already: this one must not.
@@ -290,6 +318,9 @@ impl ProgramKey {
                 };
                 if aov {
                     defines.push(("LUEUR_AOV".into(), "1".into()));
+                }
+                if flat {
+                    defines.push(("LUEUR_PLATS".into(), "1".into()));
                 }
                 let fragment = match pass {
                     MeshPass::Depth => "depth.frag",
@@ -464,7 +495,8 @@ impl Renderer {
         if self.course.is_some() {
             return self.prepare_course(frame);
         }
-        self.prepare_for(frame, Output::of(frame, aov, true))
+        let flat = self.uses_flat_inputs(frame.light_count);
+        self.prepare_for(frame, Output::of(frame, aov, true, flat))
     }
 
     /// [`Self::prepare`] for the output `out`.
