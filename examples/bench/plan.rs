@@ -108,6 +108,10 @@ pub struct Plan {
     pub lights: Vec<usize>,
     pub window: bool,
     pub profile: bool,
+    /// Rounds of the floor section: each state and variant keeps its
+    /// best median, headless and in the window alike (the course
+    /// program's figures were taken the same way).
+    pub floor_rounds: usize,
     pub only: Vec<Part>,
 }
 
@@ -189,6 +193,7 @@ impl Plan {
             },
             window: !cli.no_window && !quick,
             profile: !cli.no_profile && !quick,
+            floor_rounds: if quick { 1 } else { 2 },
             only: cli.only.clone(),
         }
     }
@@ -212,7 +217,7 @@ impl Plan {
             .map(|&part| match part {
                 Part::Budgets => 2 * states + 1 + 2 * textured,
                 Part::Window => states,
-                Part::Floor => states,
+                Part::Floor => states * self.floor_rounds,
                 Part::Density => density,
                 Part::Specular => specular,
                 Part::Bump => bump,

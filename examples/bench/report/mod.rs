@@ -5,6 +5,7 @@
 mod csv;
 mod findings;
 mod machine;
+mod misses;
 mod plot;
 mod tables;
 
@@ -420,6 +421,7 @@ impl Report<'_> {
                 "Budgets against the floor (900×600, vsync off)",
                 self.floor_table(),
             ),
+            ("What the missed budgets would need", self.miss_table()),
             (
                 "Budgets by shader mode (900×600, vsync off)",
                 self.budget_table(),
@@ -491,8 +493,9 @@ impl Report<'_> {
         s.push_str(&self.notes_md());
         let _ = write!(
             s,
-            "\n{}\n{}\n{}\n![Cost against error, one panel per knob; filled points are on the Pareto front]({dir}/pareto.svg)\n\n{}\n",
+            "\n{}\n{}\n{}\n{}\n![Cost against error, one panel per knob; filled points are on the Pareto front]({dir}/pareto.svg)\n\n{}\n",
             self.floor_table(),
+            self.miss_table(),
             self.budget_table(),
             self.cpu_lines(),
             self.findings()

@@ -6,10 +6,12 @@
 //! and in the viewer's window under Xvfb, in the renderer's default
 //! shader mode for this driver.
 
+use anyhow::Context as _;
+use lueur::stats::FrameStats;
 use lueur_core::settings::TerrainMesh;
 
 use crate::context::{Bench, set_model_scale, set_state};
-use crate::measure::{measure, target};
+use crate::measure::{Cost, measure, target};
 use crate::plan::{BudgetState, SIZE, budget_states};
 use crate::row::{Row, Section};
 use crate::sections::window::{run_in_window, viewer_binary, xvfb_available};
@@ -91,44 +93,62 @@ pub fn floor(b: &mut Bench) -> anyhow::Result<()> {
             b.app.res.settings.max_samples
         ));
     }
-    for state in budget_states() {
-        let mut line = format!("{:<34}", state.name);
-        for v in VARIANTS {
-            set_state(&mut b.app, &state.keys)?;
-            b.app.floor = v.floor;
-            b.app.res.settings.msaa_samples = v.samples.min(b.app.res.settings.max_samples);
-            if v.floor && state.floor_sets_budget() {
-                b.app.res.settings.terrain_mesh = TerrainMesh::Grid;
-            }
-            let cost = measure(&mut b.app, &t, runs);
-            let in_window = match &window {
-                Some(viewer) => {
-                    let args = viewer_args(&state, v);
-                    let args: Vec<&str> = args.iter().map(String::as_str).collect();
-                    match run_in_window(viewer, &state.keys, &args, frames)? {
-                        Ok(s) => Some(s),
-                        Err(e) => {
-                            b.notes.push(format!(
-                                "Floor: the window run of `{}` ({}) gave no statistics: {e}",
-                                state.name, v.label
-                            ));
-                            None
+    let states = budget_states();
+    let rounds = b.plan.floor_rounds.max(1);
+    // Each state and variant keeps its best median over the rounds,
+    // headless and in the window separately; a round takes every state
+    // once, so a passing disturbance of the machine spoils one round of
+    // a few states, not both rounds of one.
+    let mut best = vec![[Best::default(); VARIANTS.len()]; states.len()];
+    for round in 1..=rounds {
+        for (state, best) in states.iter().zip(&mut best) {
+            let mut line = format!("{:<34}", state.name);
+            for (v, best) in VARIANTS.into_iter().zip(best.iter_mut()) {
+                set_state(&mut b.app, &state.keys)?;
+                b.app.floor = v.floor;
+                b.app.res.settings.msaa_samples = v.samples.min(b.app.res.settings.max_samples);
+                if v.floor && state.floor_sets_budget() {
+                    b.app.res.settings.terrain_mesh = TerrainMesh::Grid;
+                }
+                let cost = measure(&mut b.app, &t, runs);
+                let in_window = match &window {
+                    Some(viewer) => {
+                        let args = viewer_args(state, v);
+                        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+                        match run_in_window(viewer, &state.keys, &args, frames)? {
+                            Ok(s) => Some(s),
+                            Err(e) => {
+                                b.notes.push(format!(
+                                    "Floor: the window run of `{}` ({}) gave no statistics: {e}",
+                                    state.name, v.label
+                                ));
+                                None
+                            }
                         }
                     }
-                }
-                None => None,
-            };
-            line.push_str(&format!(
-                "  {} {:.2}/{}",
-                v.label,
-                cost.frame_ms.median_ms,
-                in_window.map_or("–".into(), |s| format!("{:.2}", s.median_ms))
+                    None => None,
+                };
+                line.push_str(&format!(
+                    "  {} {:.2}/{}",
+                    v.label,
+                    cost.frame_ms.median_ms,
+                    in_window.map_or("–".into(), |s| format!("{:.2}", s.median_ms))
+                ));
+                best.keep(cost, in_window);
+            }
+            b.say(format!(
+                "{line}  (ms, headless/window, round {round} of {rounds})"
             ));
+            b.tick(state.name);
+        }
+    }
+    for (state, best) in states.iter().zip(&best) {
+        for (v, best) in VARIANTS.into_iter().zip(best) {
             b.rows.push(Row {
                 keys: state.keys.clone(),
                 size: SIZE,
-                cost: Some(cost),
-                window: in_window,
+                cost: best.cost,
+                window: best.window,
                 budget_ms: Some(if v.samples > 1 {
                     state.msaa_budget_ms
                 } else {
@@ -138,36 +158,149 @@ pub fn floor(b: &mut Bench) -> anyhow::Result<()> {
                 ..Row::new(Section::Floor, state.name, v.label)
             });
         }
-        b.say(format!("{line}  (ms, headless/window)"));
-        raise_terrain_budget(b, &state);
-        b.tick(state.name);
+        raise_terrain_budget(b, state);
     }
     b.app.floor = false;
-    empty_frames(b, &t)?;
+    block_reads(b, &t, &states, &best)?;
+    empty_frames(b, &t, window.as_deref(), rounds, frames)?;
     set_state(&mut b.app, "")?;
     t.delete(&b.gl());
     Ok(())
 }
 
-/// What multisampling costs with nothing to shade: the TP scene with its
-/// model scaled to nothing (clear, axes, light markers, the resolve),
-/// headless at 1× and 4×, against the 4× budgets it already exceeds.
-fn empty_frames(b: &mut Bench, t: &lueur_gl::Offscreen) -> anyhow::Result<()> {
+/// What the flat inputs save: each lit state drawn headless, without
+/// multisampling, with its fragment shaders reading the blocks instead,
+/// as many rounds as the floor took, against its best frame with them.
+fn block_reads(
+    b: &mut Bench,
+    t: &lueur_gl::Offscreen,
+    states: &[BudgetState],
+    best: &[[Best; VARIANTS.len()]],
+) -> anyhow::Result<()> {
+    let lights = b.app.frame.light_count;
+    if !b.app.renderer.uses_flat_inputs(lights) {
+        b.notes.push(format!(
+            "Flat inputs: off on this driver for {lights} lights (its fragment shaders read the blocks)."
+        ));
+        return Ok(());
+    }
+    let mut parts = Vec::new();
+    for (state, best) in states.iter().zip(best) {
+        let Some(flat) = best[0].cost.map(|c| c.frame_ms.median_ms) else {
+            continue;
+        };
+        set_state(&mut b.app, &state.keys)?;
+        if b.app.res.settings.illumination != lueur_core::settings::Illumination::Phong
+            || b.app.res.settings.show_terrain
+        {
+            continue;
+        }
+        b.app.res.settings.msaa_samples = 1;
+        b.app.renderer.set_flat_inputs(Some(false));
+        let blocks = (0..b.plan.floor_rounds.max(1))
+            .map(|_| measure(&mut b.app, t, b.plan.runs).frame_ms.median_ms)
+            .fold(f64::INFINITY, f64::min);
+        b.app.renderer.set_flat_inputs(None);
+        parts.push(format!(
+            "{} {blocks:.2} ms ({:+.0} % with them)",
+            state.name,
+            100.0 * (flat - blocks) / blocks
+        ));
+    }
+    b.notes.push(format!(
+        "Flat inputs: the Phong states headless with their fragment shaders reading the blocks instead: {}.",
+        parts.join(", ")
+    ));
+    Ok(())
+}
+
+/// The best of a state's rounds in one variant.
+#[derive(Clone, Copy, Debug, Default)]
+struct Best {
+    cost: Option<Cost>,
+    window: Option<FrameStats>,
+}
+
+impl Best {
+    /// Keeps whichever median is lower, headless and window apart.
+    fn keep(&mut self, cost: Cost, window: Option<FrameStats>) {
+        if self
+            .cost
+            .is_none_or(|c| cost.frame_ms.median_ms < c.frame_ms.median_ms)
+        {
+            self.cost = Some(cost);
+        }
+        if let Some(w) = window {
+            if self.window.is_none_or(|x| w.median_ms < x.median_ms) {
+                self.window = Some(w);
+            }
+        }
+    }
+}
+
+/// The row name of a frame with nothing to shade.
+pub const EMPTY: &str = "empty frame";
+
+/// A scene file with no object: the TP's lights, their markers and the
+/// axes, for the window's empty frame.
+const EMPTY_SCENE: &str = "(objects: [])\n";
+
+/// What a frame with nothing to shade costs, without and with 4×: the
+/// TP scene with its model scaled to nothing headless (clear, axes, light
+/// markers, the resolve), and a scene file without objects in the window
+/// (the same, plus the present). Rows `EMPTY` / `lueur` and `lueur 4×`.
+fn empty_frames(
+    b: &mut Bench,
+    t: &lueur_gl::Offscreen,
+    viewer: Option<&std::path::Path>,
+    rounds: usize,
+    frames: usize,
+) -> anyhow::Result<()> {
     set_state(&mut b.app, "")?;
     set_model_scale(&mut b.app, 0.0)?;
-    let mut ms = [0.0; 2];
-    for (slot, samples) in ms.iter_mut().zip([1, 4]) {
-        b.app.res.settings.msaa_samples = samples.min(b.app.res.settings.max_samples);
-        *slot = measure(&mut b.app, t, b.plan.runs).frame_ms.median_ms;
+    let scene = std::env::temp_dir().join(format!("lueur-bench-empty-{}.ron", std::process::id()));
+    if viewer.is_some() {
+        std::fs::write(&scene, EMPTY_SCENE)
+            .with_context(|| format!("cannot write {}", scene.display()))?;
+    }
+    let mut best = [Best::default(); 2];
+    for _ in 0..rounds {
+        for (best, samples) in best.iter_mut().zip([1u32, 4]) {
+            b.app.res.settings.msaa_samples = samples.min(b.app.res.settings.max_samples);
+            let cost = measure(&mut b.app, t, b.plan.runs);
+            let in_window = match viewer {
+                Some(viewer) => {
+                    let msaa = samples.to_string();
+                    let path = scene.to_string_lossy();
+                    let args = ["--no-hud", "--msaa", &msaa, "--scene", &path];
+                    run_in_window(viewer, "", &args, frames)?.ok()
+                }
+                None => None,
+            };
+            best.keep(cost, in_window);
+        }
+    }
+    if viewer.is_some() {
+        let _ = std::fs::remove_file(&scene);
     }
     b.app.res.settings.msaa_samples = 1;
     set_model_scale(&mut b.app, lueur_core::scene::MODEL_SCALE)?;
+    for (best, label) in best.iter().zip(["lueur", "lueur 4×"]) {
+        b.rows.push(Row {
+            size: SIZE,
+            cost: best.cost,
+            window: best.window,
+            param: if label == "lueur" { 1.0 } else { 4.0 },
+            ..Row::new(Section::Floor, EMPTY, label)
+        });
+    }
+    let ms = |i: usize| best[i].cost.map_or(f64::NAN, |c| c.frame_ms.median_ms);
     let states = budget_states();
-    let over = states.iter().filter(|s| s.msaa_budget_ms < ms[1]).count();
+    let over = states.iter().filter(|s| s.msaa_budget_ms < ms(1)).count();
     b.notes.push(format!(
         "Floor: a frame with nothing to shade (the TP scene, model scaled to 0: clear, axes, light markers) takes {:.2} ms headless without multisampling and {:.2} ms with 4× (clearing and resolving the four-sample buffers); that alone is over the 4× budget of {over} of the {} states.",
-        ms[0],
-        ms[1],
+        ms(0),
+        ms(1),
         states.len()
     ));
     Ok(())

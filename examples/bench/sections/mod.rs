@@ -4,7 +4,7 @@ mod budgets;
 mod bump;
 mod density;
 mod filtering;
-mod floor;
+pub mod floor;
 mod msaa;
 mod scaling;
 mod specular;
