@@ -18,14 +18,15 @@ fn the_floor_writes_the_texel_the_lit_program_samples_in_one_pass() {
     app.res.settings.color_texture = ColorTexture::Earth;
     app.step(0.0);
     let lit = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba8);
-    // The Earth's dark texels are discarded: a depth pass, then the shading.
+    // The Earth's dark texels are discarded: a depth pass (the cube's
+    // front faces, then its back faces), then the shading.
     let lit_draws = app.renderer.stats().draw_calls;
 
     app.floor = true;
     let floor = render_picture(&mut app, SIZE, SIZE);
     assert!(app.frame.config.floor);
     assert_eq!(
-        app.renderer.stats().draw_calls + 1,
+        app.renderer.stats().draw_calls + 2,
         lit_draws,
         "the floor draws the cube in one pass"
     );
