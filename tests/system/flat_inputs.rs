@@ -7,12 +7,12 @@
 //! fragment shader has, and stay off where the inputs would not fit.
 
 use std::path::PathBuf;
-use std::sync::Arc;
 
-use lueur::app::{App, AppOptions, SceneSource};
+use lueur::app::{App, SceneSource};
 use lueur::picture::{Expected, compare};
 use lueur_core::ShaderMode;
 
+use crate::scenes::{scene_app, scene_path};
 use crate::support::*;
 
 /// Four lights (the most whose flat inputs fit llvmpipe's 128
@@ -55,20 +55,6 @@ fn write_scene(name: &str, text: &str) -> PathBuf {
     let path = output_dir().join(format!("flat-inputs-{name}.ron"));
     std::fs::write(&path, text).expect("the scene is written");
     path
-}
-
-fn scene_path(name: &str) -> PathBuf {
-    lueur::assets::default_assets_dir()
-        .join("scenes")
-        .join(format!("{name}.ron"))
-}
-
-fn scene_app(ctx: &lueur_gl::Headless, path: PathBuf) -> App {
-    let options = AppOptions {
-        scene: Some(SceneSource::File(path)),
-        ..AppOptions::default()
-    };
-    App::new(Arc::clone(&ctx.gl), &options).expect("the scene loads")
 }
 
 /// The app's state drawn with flat inputs and with block reads: the
@@ -133,7 +119,7 @@ fn flat_inputs_draw_exactly_what_the_block_reads_draw() {
         assert_same_both_ways(&mut app, &format!("TP `{keys}`"));
     }
     for name in ["earth", "spots", "gallery"] {
-        let mut app = scene_app(&ctx, scene_path(name));
+        let mut app = scene_app(&ctx, SceneSource::File(scene_path(name)));
         app.step(0.0);
         assert_same_both_ways(&mut app, name);
     }
@@ -147,7 +133,7 @@ fn flat_inputs_draw_exactly_what_the_block_reads_draw() {
             "{bubbles}",
             &textures.join("bubbles-normal.png").to_string_lossy(),
         );
-    let mut app = scene_app(&ctx, write_scene("four-lights", &text));
+    let mut app = scene_app(&ctx, SceneSource::File(write_scene("four-lights", &text)));
     press(&mut app, "a");
     app.step(0.25);
     assert_eq!(app.frame.light_count, 4);
@@ -172,7 +158,10 @@ fn flat_inputs_stay_off_where_they_would_not_fit() {
     }
     // Eight lights do not fit llvmpipe's 128: forced on, the renderer
     // reads the blocks, and draws what it draws with them.
-    let mut app = scene_app(&ctx, write_scene("eight-lights", EIGHT_LIGHTS));
+    let mut app = scene_app(
+        &ctx,
+        SceneSource::File(write_scene("eight-lights", EIGHT_LIGHTS)),
+    );
     app.step(0.0);
     assert_eq!(app.frame.light_count, 8);
     app.renderer.set_flat_inputs(Some(true));

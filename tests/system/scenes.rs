@@ -18,13 +18,13 @@ use crate::viewer_cli::run_viewer;
 
 const SCENES: &[&str] = &["earth", "spots", "terrain", "gallery", "stress"];
 
-fn scene_path(name: &str) -> PathBuf {
+pub(crate) fn scene_path(name: &str) -> PathBuf {
     lueur::assets::default_assets_dir()
         .join("scenes")
         .join(format!("{name}.ron"))
 }
 
-fn scene_app(ctx: &lueur_gl::Headless, source: SceneSource) -> App {
+pub(crate) fn scene_app(ctx: &lueur_gl::Headless, source: SceneSource) -> App {
     let options = AppOptions {
         scene: Some(source),
         ..AppOptions::default()

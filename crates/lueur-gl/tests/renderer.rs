@@ -327,6 +327,19 @@ fn draw_solid(
     (pixels, renderer.stats().culled_draws)
 }
 
+/// A sphere of radius 1.5, and the same triangles with one drawn twice:
+/// no longer a closed surface, so drawn whole where the sphere is culled.
+fn solid_and_open_twin(renderer: &mut Renderer) -> (Mesh, Mesh) {
+    let solid = shapes::sphere(1.5, 24, 12);
+    let mut open = solid.clone();
+    let first: Vec<u32> = open.indices[..3].to_vec();
+    open.indices.extend(first);
+    (
+        renderer.add_mesh(&solid).expect("mesh"),
+        renderer.add_mesh(&open).expect("mesh"),
+    )
+}
+
 /// Pixels drawn by an emissive mesh over the black clear colour.
 fn drawn(pixels: &[u8]) -> usize {
     pixels.chunks_exact(4).filter(|p| p[0] >= 120).count()
@@ -337,14 +350,9 @@ fn a_solid_seen_from_outside_culls_its_back_faces_and_draws_the_same_picture() {
     let ctx = context();
     let mut renderer =
         Renderer::new(std::sync::Arc::clone(&ctx.gl), ShaderLibrary::embedded()).expect("starts");
-    let solid_data = shapes::sphere(1.5, 24, 12);
-    // The same triangles with one drawn twice: no longer a closed
-    // surface, so nothing is culled; the copy fails the depth test.
-    let mut open_data = solid_data.clone();
-    let first: Vec<u32> = open_data.indices[..3].to_vec();
-    open_data.indices.extend(first);
-    let solid = renderer.add_mesh(&solid_data).expect("mesh");
-    let open = renderer.add_mesh(&open_data).expect("mesh");
+    // The open twin is never culled; its doubled triangle fails the
+    // depth test.
+    let (solid, open) = solid_and_open_twin(&mut renderer);
     for msaa_samples in [1, 4] {
         let config = RenderConfig {
             msaa_samples,
@@ -401,14 +409,8 @@ fn a_discarding_solid_s_depth_pass_takes_front_faces_first_and_draws_the_same_pi
     let mut renderer =
         Renderer::new(std::sync::Arc::clone(&ctx.gl), ShaderLibrary::embedded()).expect("starts");
     let texture = renderer.add_texture(&checker()).expect("texture");
-    let solid_data = shapes::sphere(1.5, 24, 12);
-    // The same triangles with one drawn twice: not closed, so its depth
-    // pass is one draw of every face.
-    let mut open_data = solid_data.clone();
-    let first: Vec<u32> = open_data.indices[..3].to_vec();
-    open_data.indices.extend(first);
-    let solid = renderer.add_mesh(&solid_data).expect("mesh");
-    let open = renderer.add_mesh(&open_data).expect("mesh");
+    // The open twin's depth pass is one draw of every face.
+    let (solid, open) = solid_and_open_twin(&mut renderer);
     for model in [Mat4::IDENTITY, Mat4::from_scale(Vec3::new(-1.0, 1.0, 1.0))] {
         let mut draw_one = |mesh: Mesh, discard: bool| {
             let mut f = frame(&[mesh], Some(texture), None, RenderConfig::default());
