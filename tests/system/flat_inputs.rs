@@ -52,7 +52,9 @@ const EIGHT_LIGHTS: &str = r#"(
 
 /// `text` as a scene file under the test output folder.
 fn write_scene(name: &str, text: &str) -> PathBuf {
-    let path = output_dir().join(format!("flat-inputs-{name}.ron"));
+    let dir = output_dir();
+    std::fs::create_dir_all(&dir).expect("the test output folder");
+    let path = dir.join(format!("flat-inputs-{name}.ron"));
     std::fs::write(&path, text).expect("the scene is written");
     path
 }
