@@ -1,19 +1,21 @@
-//! The mistakes the grader can recognise, as knobs of the CPU reference:
-//! each knob is one decision a student's shaders make (how the highlight
-//! is computed, which way the texture slides, whether the spot's edge is
-//! soft…), its first choice is the spec's, and the others are either
-//! variants the spec leaves open (accepted) or mistakes, some of which
-//! mean the feature is missing. A [`Variant`] sets every knob; the
-//! reference is the variant with every knob at its first choice.
+//! The decisions of a student's lighting the CPU reference can turn, as
+//! knobs: how the vectors are taken and normalised, which terms are
+//! there, how the highlight, the bump and the spot are computed. Each
+//! knob's first choice is the spec's; the others are either choices the
+//! spec leaves open (accepted) or mistakes, some of which mean the
+//! feature is missing. A [`Variant`] sets every knob; the reference is
+//! the variant with every knob at its first choice.
 //!
-//! Each knob belongs to one requirement, so a mistake in one part of the
-//! shaders is blamed on that part only, whichever states it shows in.
+//! Each knob belongs to one requirement, so a mistake is blamed on the
+//! part of the shaders it is in. The textures' part (E7–E9, E12) and the
+//! terrain's (E10) are judged from the student's own pictures, not by
+//! knobs of the reference.
 
 use lueur_core::settings::{Specular, SpotStyle};
 
 use super::plan::{Requirement, StateSpec, Subject};
 
-/// A decision the shaders make.
+/// A decision the lighting makes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Knob {
     /// Lit per vertex or per fragment, against the selected model.
@@ -26,8 +28,16 @@ pub enum Knob {
     ViewVector,
     /// The direction to the light normalised.
     LightUnit,
+    /// The direction to the light normalised per fragment, or per vertex
+    /// and then interpolated.
+    LightVertexUnit,
+    /// The direction to the eye normalised per fragment, or per vertex
+    /// and then interpolated.
+    ViewVertexUnit,
     /// The global ambient term present.
     GlobalAmbient,
+    /// Each light's ambient term present.
+    LightAmbient,
     /// Back faces lit with the flipped normal or not.
     BackFaces,
     /// Gouraud colours clamped at the vertices or not.
@@ -40,16 +50,8 @@ pub enum Knob {
     ReflectSign,
     /// The specular term only where `N·L > 0`.
     SpecularGate,
-    /// How the colour texel and the lighting combine.
-    TextureLight,
-    /// Which way `tempsGlissement` moves the texture.
-    Slide,
-    /// Which texels are discarded.
-    Discard,
     /// How the normal texel perturbs the normal.
     Bump,
-    /// How the two textures combine.
-    Combine,
     /// The spot formula used, against the selected style.
     SpotStyle,
     /// The order of Direct3D's `smoothstep` edges.
@@ -58,19 +60,15 @@ pub enum Knob {
     SpotAngle,
     /// The spot's axis: `mat3(matrVisu) · −spotDirection` or not.
     SpotAxis,
-    /// The spot factor on the ambient term or not.
-    SpotAmbient,
+    /// The spot's axis normalised.
+    SpotAxisUnit,
     /// The OpenGL spot's exponent applied.
     SpotExponent,
-    /// The terrain's colour: the vertices' height interpolated, or read
-    /// per fragment.
-    TerrainColour,
-    /// How the height lifts the terrain.
-    TerrainHeight,
-    /// Where the heightmap is read.
-    TerrainLookup,
-    /// The tessellation levels follow the uniforms.
-    TerrainLevels,
+    /// The spot factor on the ambient term or not.
+    SpotAmbient,
+    /// No spot light where the surface faces away from the spot's axis
+    /// (the course's spot example), or the cone alone.
+    SpotBackCut,
 }
 
 /// How a choice counts.
@@ -88,55 +86,94 @@ pub enum Kind {
 
 use Kind::{Accepted, Missing, Mistake, Reference};
 
+/// What a shot of a state keeps of the lighting (see `scene::Terms`):
+/// the knobs that can show depend on it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Terms {
+    /// Everything.
+    All,
+    /// No specular term: emission, ambient and diffuse.
+    NoSpecular,
+    /// The specular term alone.
+    SpecularOnly,
+    /// Diffuse and specular, no ambient term of any kind.
+    Direct,
+}
+
 impl Knob {
     /// Every knob.
-    pub const ALL: [Knob; 27] = [
+    pub const ALL: [Knob; 24] = [
         Knob::Interpolation,
         Knob::NormalUnit,
         Knob::LightSpace,
         Knob::ViewVector,
         Knob::LightUnit,
+        Knob::LightVertexUnit,
+        Knob::ViewVertexUnit,
         Knob::GlobalAmbient,
+        Knob::LightAmbient,
         Knob::BackFaces,
         Knob::VertexClamp,
         Knob::SpecularModel,
         Knob::HalfVector,
         Knob::ReflectSign,
         Knob::SpecularGate,
-        Knob::TextureLight,
-        Knob::Slide,
-        Knob::Discard,
         Knob::Bump,
-        Knob::Combine,
         Knob::SpotStyle,
         Knob::SpotEdges,
         Knob::SpotAngle,
         Knob::SpotAxis,
-        Knob::SpotAmbient,
+        Knob::SpotAxisUnit,
         Knob::SpotExponent,
-        Knob::TerrainColour,
-        Knob::TerrainHeight,
-        Knob::TerrainLookup,
-        Knob::TerrainLevels,
+        Knob::SpotAmbient,
+        Knob::SpotBackCut,
+    ];
+
+    /// The lighting's knobs: E1's or E2's, by program.
+    pub const LIGHTING: [Knob; 11] = [
+        Knob::Interpolation,
+        Knob::NormalUnit,
+        Knob::LightSpace,
+        Knob::ViewVector,
+        Knob::LightUnit,
+        Knob::LightVertexUnit,
+        Knob::ViewVertexUnit,
+        Knob::GlobalAmbient,
+        Knob::LightAmbient,
+        Knob::BackFaces,
+        Knob::VertexClamp,
+    ];
+
+    /// The highlight's knobs (E3).
+    pub const SPECULAR: [Knob; 4] = [
+        Knob::SpecularModel,
+        Knob::HalfVector,
+        Knob::ReflectSign,
+        Knob::SpecularGate,
+    ];
+
+    /// The spot's knobs (E13).
+    pub const SPOT: [Knob; 8] = [
+        Knob::SpotStyle,
+        Knob::SpotEdges,
+        Knob::SpotAngle,
+        Knob::SpotAxis,
+        Knob::SpotAxisUnit,
+        Knob::SpotExponent,
+        Knob::SpotAmbient,
+        Knob::SpotBackCut,
     ];
 
     /// The kind of each choice; the first is the reference.
     pub fn kinds(self) -> &'static [Kind] {
         match self {
-            Knob::BackFaces | Knob::VertexClamp | Knob::SpotAmbient | Knob::TerrainColour => {
+            Knob::BackFaces | Knob::VertexClamp | Knob::SpotAmbient | Knob::SpotBackCut => {
                 &[Reference, Accepted]
             }
-            Knob::TextureLight => &[Reference, Accepted, Accepted, Mistake, Missing],
-            Knob::Slide => &[Reference, Mistake, Mistake, Mistake, Missing],
-            Knob::Discard => &[Reference, Missing, Mistake],
-            Knob::Bump => &[Reference, Mistake, Mistake, Mistake, Missing],
-            Knob::Combine => &[Reference, Mistake, Mistake, Mistake],
+            Knob::Bump => &[Reference, Mistake, Mistake, Mistake, Missing, Mistake],
             Knob::SpotAxis => &[Reference, Mistake, Mistake],
-            Knob::SpotStyle => &[Reference, Mistake, Missing],
-            Knob::TerrainHeight => &[Reference, Mistake, Mistake, Missing, Mistake],
-            Knob::TerrainLookup => &[
-                Reference, Mistake, Mistake, Mistake, Mistake, Mistake, Mistake, Mistake,
-            ],
+            Knob::SpecularModel => &[Reference, Mistake, Missing, Missing],
+            Knob::SpotStyle => &[Reference, Mistake, Missing, Missing],
             _ => &[Reference, Mistake],
         }
     }
@@ -150,7 +187,10 @@ impl Knob {
             | Knob::LightSpace
             | Knob::ViewVector
             | Knob::LightUnit
+            | Knob::LightVertexUnit
+            | Knob::ViewVertexUnit
             | Knob::GlobalAmbient
+            | Knob::LightAmbient
             | Knob::BackFaces
             | Knob::VertexClamp => {
                 if state.gouraud() {
@@ -160,53 +200,88 @@ impl Knob {
                 }
             }
             Knob::SpecularModel | Knob::HalfVector | Knob::ReflectSign | Knob::SpecularGate => E3,
-            Knob::TextureLight => E7,
-            Knob::Slide => E8,
-            Knob::Discard => E9,
             Knob::Bump => E11,
-            Knob::Combine => E12,
             Knob::SpotStyle
             | Knob::SpotEdges
             | Knob::SpotAngle
             | Knob::SpotAxis
+            | Knob::SpotAxisUnit
+            | Knob::SpotExponent
             | Knob::SpotAmbient
-            | Knob::SpotExponent => E13,
-            Knob::TerrainColour
-            | Knob::TerrainHeight
-            | Knob::TerrainLookup
-            | Knob::TerrainLevels => E10,
+            | Knob::SpotBackCut => E13,
         }
     }
 
-    /// Whether this decision can change the picture of `state`.
-    pub fn relevant(self, state: &StateSpec) -> bool {
-        use lueur_core::settings::{ColorTexture, ModelKind, NormalTexture};
-        let color = state.color != ColorTexture::None;
-        let normal = state.normal != NormalTexture::None;
+    /// Whether this decision can change the picture of `state` drawn
+    /// with `terms`.
+    pub fn relevant(self, state: &StateSpec, terms: Terms) -> bool {
+        use lueur_core::settings::{ModelKind, NormalTexture};
+        if state.terrain() {
+            return false;
+        }
+        let specular = terms != Terms::NoSpecular;
+        let ambient = matches!(terms, Terms::All | Terms::NoSpecular);
+        let diffuse = terms != Terms::SpecularOnly;
+        let spots = state.spots.is_some();
         let direct3d = state.spots == Some(SpotStyle::Direct3D);
-        match (self, state.subject) {
-            (
-                Knob::TerrainColour | Knob::TerrainHeight | Knob::TerrainLookup,
-                Subject::Terrain { .. },
-            ) => true,
-            (Knob::TerrainLevels, Subject::Terrain { level }) => level != 8,
-            (_, Subject::Terrain { .. }) => false,
-            (Knob::TerrainColour | Knob::TerrainHeight | Knob::TerrainLookup, _) => false,
-            (Knob::TerrainLevels, _) => false,
-            (Knob::BackFaces, Subject::Model(m)) => color || m == ModelKind::Teapot,
-            (Knob::VertexClamp, _) => state.gouraud(),
-            (Knob::HalfVector, _) => state.specular == Specular::Blinn,
-            (Knob::ReflectSign, _) => state.specular == Specular::Phong,
-            (Knob::TextureLight | Knob::Discard, _) => color,
-            (Knob::Slide, _) => color && state.slide != 0.0,
-            (Knob::Bump, _) => normal && !state.gouraud(),
-            (Knob::Combine, _) => color && normal,
-            (Knob::SpotStyle | Knob::SpotAngle | Knob::SpotAxis | Knob::SpotAmbient, _) => {
-                state.spots.is_some()
-            }
-            (Knob::SpotEdges, _) => direct3d,
-            (Knob::SpotExponent, _) => state.spots == Some(SpotStyle::OpenGl),
-            _ => true,
+        match self {
+            Knob::Interpolation | Knob::NormalUnit | Knob::LightSpace => true,
+            Knob::ViewVector => specular,
+            Knob::LightUnit => diffuse || specular,
+            Knob::LightVertexUnit => !state.gouraud(),
+            Knob::ViewVertexUnit => !state.gouraud() && specular,
+            Knob::GlobalAmbient | Knob::LightAmbient => ambient,
+            Knob::BackFaces => matches!(state.subject, Subject::Model(ModelKind::Teapot)),
+            Knob::VertexClamp => state.gouraud(),
+            Knob::SpecularModel | Knob::SpecularGate => specular,
+            Knob::HalfVector => specular && state.specular == Specular::Blinn,
+            Knob::ReflectSign => specular && state.specular == Specular::Phong,
+            Knob::Bump => state.normal != NormalTexture::None && !state.gouraud(),
+            Knob::SpotStyle | Knob::SpotAngle | Knob::SpotAxis | Knob::SpotAxisUnit => spots,
+            Knob::SpotBackCut => spots,
+            Knob::SpotAmbient => spots && ambient,
+            Knob::SpotEdges => direct3d,
+            Knob::SpotExponent => state.spots == Some(SpotStyle::OpenGl),
+        }
+    }
+
+    /// A short stable name of choice `value`, for tests and class tables.
+    pub fn code(self, value: u8) -> &'static str {
+        match (self, value) {
+            (_, 0) => "reference",
+            (Knob::Interpolation, _) => "interpolation",
+            (Knob::NormalUnit, _) => "normal-not-normalised",
+            (Knob::LightSpace, _) => "lights-in-world-space",
+            (Knob::ViewVector, _) => "constant-view-vector",
+            (Knob::LightUnit, _) => "light-not-normalised",
+            (Knob::LightVertexUnit, _) => "light-normalised-per-vertex",
+            (Knob::ViewVertexUnit, _) => "eye-normalised-per-vertex",
+            (Knob::GlobalAmbient, _) => "no-global-ambient",
+            (Knob::LightAmbient, _) => "no-light-ambient",
+            (Knob::BackFaces, _) => "back-faces-flipped",
+            (Knob::VertexClamp, _) => "vertex-colours-unclamped",
+            (Knob::SpecularModel, 1) => "specular-models-swapped",
+            (Knob::SpecularModel, 2) => "no-blinn",
+            (Knob::SpecularModel, _) => "no-phong-specular",
+            (Knob::HalfVector, _) => "half-vector-not-normalised",
+            (Knob::ReflectSign, _) => "reflect-sign",
+            (Knob::SpecularGate, _) => "no-specular-gate",
+            (Knob::Bump, 1) => "dn-not-normalised",
+            (Knob::Bump, 2) => "bumped-normal-not-normalised",
+            (Knob::Bump, 3) => "normal-texel-not-decoded",
+            (Knob::Bump, 4) => "no-bump",
+            (Knob::Bump, _) => "bump-before-normalising",
+            (Knob::SpotStyle, 1) => "spot-styles-swapped",
+            (Knob::SpotStyle, 2) => "no-spot",
+            (Knob::SpotStyle, _) => "spot-stub",
+            (Knob::SpotEdges, _) => "direct3d-edges-swapped",
+            (Knob::SpotAngle, _) => "angle-as-radians",
+            (Knob::SpotAxis, 1) => "spot-axis-not-negated",
+            (Knob::SpotAxis, _) => "spot-axis-in-world-space",
+            (Knob::SpotAxisUnit, _) => "spot-axis-not-normalised",
+            (Knob::SpotExponent, _) => "no-spot-exponent",
+            (Knob::SpotAmbient, _) => "spot-leaves-ambient",
+            (Knob::SpotBackCut, _) => "spot-back-cut",
         }
     }
 
@@ -230,49 +305,54 @@ impl Knob {
             }
             (Knob::ViewVector, _) => "the direction to the eye is the constant (0, 0, 1), not −pos",
             (Knob::LightUnit, _) => "the direction to the light is not normalised",
+            (Knob::LightVertexUnit, _) => {
+                "the direction to the light is normalised in the vertex shader, then interpolated: \
+                 wrong across large triangles"
+            }
+            (Knob::ViewVertexUnit, _) => {
+                "the direction to the eye is normalised in the vertex shader, then interpolated"
+            }
             (Knob::GlobalAmbient, _) => {
                 "the global ambient term (FrontMaterial.ambient × LightModel.ambient) is missing"
+            }
+            (Knob::LightAmbient, _) => {
+                "each light's ambient term (FrontMaterial.ambient × LightSource.ambient) is missing"
             }
             (Knob::BackFaces, _) => "back faces are lit with the flipped normal (accepted)",
             (Knob::VertexClamp, _) => {
                 "the vertex colours are interpolated before clamping (accepted)"
             }
-            (Knob::SpecularModel, _) if blinn => "the highlight is Phong's when Blinn is selected",
-            (Knob::SpecularModel, _) => "the highlight is Blinn's when Phong is selected",
+            (Knob::SpecularModel, 1) if blinn => "the highlight is Phong's when Blinn is selected",
+            (Knob::SpecularModel, 1) => "the highlight is Blinn's when Phong is selected",
+            (Knob::SpecularModel, 2) => {
+                "Blinn's highlight is not implemented: utiliseBlinn changes nothing (Phong's is \
+                 drawn)"
+            }
+            (Knob::SpecularModel, _) => {
+                "Phong's highlight is not implemented: Blinn's is drawn whatever utiliseBlinn says"
+            }
             (Knob::HalfVector, _) => "Blinn's half vector L + O is not normalised",
             (Knob::ReflectSign, _) => {
                 "reflect() is given L instead of −L: the highlight is on the wrong side"
             }
             (Knob::SpecularGate, _) => "the specular term is added where N·L ≤ 0 (no N·L test)",
-            (Knob::TextureLight, 1) => "the texel multiplies the colour before clamping (accepted)",
-            (Knob::TextureLight, 2) => {
-                "the texel multiplies ambient and diffuse, the specular is added after (accepted)"
-            }
-            (Knob::TextureLight, 3) => {
-                "the texel replaces the lit colour: textured objects are unlit"
-            }
-            (Knob::TextureLight, _) => "the colour texture is not applied",
-            (Knob::Slide, 1) => "the texture slides westwards (tempsGlissement added to s)",
-            (Knob::Slide, 2 | 3) => "the texture slides along t (north–south) instead of s",
-            (Knob::Slide, _) => "the texture does not slide",
-            (Knob::Discard, 1) => "dark texels are not discarded",
-            (Knob::Discard, _) => "bright texels are discarded instead of dark ones",
             (Knob::Bump, 1) => "dN = (texel − 0.5) × 2 is not normalised",
             (Knob::Bump, 2) => "the bumped normal N + dN is not normalised",
             (Knob::Bump, 3) => "the normal texel is not decoded from [0, 1] to [−1, 1]",
-            (Knob::Bump, _) => "the normal texture has no effect",
-            (Knob::Combine, 1) => "the normal-map texel is multiplied into the colour",
-            (Knob::Combine, 3) => {
-                "the normal-map texel is multiplied into the colour texel, before the dark-texel test"
-            }
-            (Knob::Combine, _) => {
-                "the normal texture has no effect when a colour texture is applied"
+            (Knob::Bump, 4) => "the normal texture has no effect",
+            (Knob::Bump, _) => {
+                "the bump is added to the interpolated normal before it is normalised: the relief \
+                 is exaggerated"
             }
             (Knob::SpotStyle, 1) if state.spots == Some(SpotStyle::OpenGl) => {
                 "the spot's edge is soft in OpenGL style (Direct3D's formula)"
             }
             (Knob::SpotStyle, 1) => "the spot's edge is hard in Direct3D style (OpenGL's formula)",
-            (Knob::SpotStyle, _) => "the lights are not spots",
+            (Knob::SpotStyle, 2) => "the lights are not spots: utiliseSpot changes nothing",
+            (Knob::SpotStyle, _) => {
+                "with spots on, no light reaches the model (the spot factor is 0: calculerSpot \
+                 still a stub?)"
+            }
             (Knob::SpotEdges, _) => {
                 "Direct3D's smoothstep edges are swapped: dark inside the cone, lit outside"
             }
@@ -281,53 +361,17 @@ impl Knob {
             (Knob::SpotAxis, _) => {
                 "the spot's direction is not turned into camera space (matrVisu)"
             }
-            (Knob::SpotAmbient, _) => "the spot factor leaves the ambient term alone (accepted)",
-            (Knob::SpotExponent, _) => "the OpenGL spot's exponent c is not applied",
-            (Knob::TerrainColour, _) => "the height colour is read per fragment (accepted)",
-            (Knob::TerrainHeight, 1) => "heights scaled ×10 instead of ×5",
-            (Knob::TerrainHeight, 2) => "heights not scaled ×5",
-            (Knob::TerrainHeight, 3) => "the heightmap does not lift the terrain",
-            (Knob::TerrainHeight, _) => "the height is added in clip space, after the projection",
-            (Knob::TerrainLookup, v) => {
-                return format!(
-                    "the heightmap is read {} (gl_TessCoord instead of the interpolated texture \
-                     coordinate?)",
-                    LOOKUP_NAMES[usize::from(v).min(LOOKUP_NAMES.len() - 1)]
-                );
+            (Knob::SpotAxisUnit, _) => {
+                "the spot's direction is not normalised (spotDirection is not a unit vector)"
             }
-            (Knob::TerrainLevels, _) => {
-                "the tessellation levels do not follow TessLevelInner and TessLevelOuter"
+            (Knob::SpotExponent, _) => "the OpenGL spot's exponent c is not applied",
+            (Knob::SpotAmbient, _) => "the spot factor leaves the ambient term alone (accepted)",
+            (Knob::SpotBackCut, _) => {
+                "no spot light where N faces away from the spot's axis, as the course's spot \
+                 example does (accepted)"
             }
         };
         text.to_string()
-    }
-}
-
-/// How each transformed heightmap lookup looks, by its index (see
-/// [`lookup`]).
-const LOOKUP_NAMES: [&str; 8] = [
-    "where it should be",
-    "transposed",
-    "mirrored left to right",
-    "mirrored top to bottom",
-    "turned half a turn",
-    "turned a quarter turn",
-    "turned a quarter turn the other way",
-    "transposed across the other diagonal",
-];
-
-/// The texture coordinates a terrain lookup variant reads instead of
-/// `(s, t)`: the eight symmetries of the square, the identity first.
-pub fn lookup(value: u8, s: f32, t: f32) -> (f32, f32) {
-    match value {
-        1 => (t, s),
-        2 => (1.0 - s, t),
-        3 => (s, 1.0 - t),
-        4 => (1.0 - s, 1.0 - t),
-        5 => (1.0 - t, s),
-        6 => (t, 1.0 - s),
-        7 => (1.0 - t, 1.0 - s),
-        _ => (s, t),
     }
 }
 
@@ -356,18 +400,15 @@ impl Variant {
         self
     }
 
-    /// The same variant with `requirement`'s mistakes undone (its
-    /// accepted choices kept): what the picture should be if that part
-    /// were right and the rest as it is.
-    pub fn without(mut self, requirement: Requirement, state: &StateSpec) -> Self {
+    /// The same variant with only the knobs `keep` says yes to.
+    pub fn only(&self, keep: impl Fn(Knob) -> bool) -> Self {
+        let mut out = Self::default();
         for k in Knob::ALL {
-            let v = usize::from(self.get(k));
-            let accepted = k.kinds().get(v) == Some(&Kind::Accepted);
-            if k.owner(state) == requirement && !accepted {
-                self = self.with(k, 0);
+            if keep(k) {
+                out = out.with(k, self.get(k));
             }
         }
-        self
+        out
     }
 
     /// The knobs not at the reference, with their choice and its kind.
@@ -388,51 +429,48 @@ mod tests {
     use crate::grade::plan::STATES;
 
     #[test]
-    fn every_choice_has_a_kind_and_a_sentence() {
+    fn every_choice_has_a_kind_a_code_and_a_sentence() {
+        let mut codes = Vec::new();
         for k in Knob::ALL {
             assert_eq!(k.kinds()[0], Kind::Reference, "{k:?}");
-            for state in STATES {
-                for v in 1..k.kinds().len() as u8 {
+            for v in 1..k.kinds().len() as u8 {
+                codes.push(k.code(v));
+                for state in STATES {
                     let s = k.sentence(v, state);
                     assert!(!s.is_empty() && s != "as the spec asks", "{k:?} {v}");
                 }
             }
         }
-        assert_eq!(Knob::TerrainLookup.kinds().len(), LOOKUP_NAMES.len());
-    }
-
-    #[test]
-    fn the_lookups_are_the_eight_symmetries_of_the_square() {
-        let corners = [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (0.25, 0.0)];
-        let mut images: Vec<Vec<(f32, f32)>> = (0..8)
-            .map(|v| corners.iter().map(|&(s, t)| lookup(v, s, t)).collect())
+        let n = codes.len();
+        codes.sort_unstable();
+        codes.dedup();
+        assert_eq!(codes.len(), n, "codes are unique");
+        let grouped: Vec<Knob> = Knob::LIGHTING
+            .iter()
+            .chain(&Knob::SPECULAR)
+            .chain(&Knob::SPOT)
+            .copied()
+            .chain([Knob::Bump])
             .collect();
-        assert_eq!(images[0], corners);
-        images.sort_by(|a, b| a.partial_cmp(b).unwrap());
-        images.dedup();
-        assert_eq!(images.len(), 8, "all distinct");
+        assert_eq!(grouped.len(), Knob::ALL.len(), "every knob in one group");
     }
 
     #[test]
     fn a_variant_lists_what_departs_from_the_reference() {
         let v = Variant::default()
-            .with(Knob::Slide, 1)
+            .with(Knob::HalfVector, 1)
             .with(Knob::SpotAmbient, 1);
-        assert!(v.is(Knob::Slide, 1) && v.is(Knob::Bump, 0));
+        assert!(v.is(Knob::HalfVector, 1) && v.is(Knob::Bump, 0));
         assert_eq!(
             v.departures(),
             [
-                (Knob::Slide, 1, Kind::Mistake),
+                (Knob::HalfVector, 1, Kind::Mistake),
                 (Knob::SpotAmbient, 1, Kind::Accepted)
             ]
         );
         assert!(Variant::default().departures().is_empty());
-        let state = &crate::grade::plan::STATES[0];
-        let e13 = v.with(Knob::SpotEdges, 1).without(Requirement::E13, state);
-        assert!(e13.is(Knob::SpotAmbient, 1) && e13.is(Knob::SpotEdges, 0));
-        assert!(
-            e13.is(Knob::Slide, 1),
-            "another requirement's mistake stays"
-        );
+        let spots = v.only(|k| Knob::SPOT.contains(&k));
+        assert_eq!(spots.departures().len(), 1);
+        assert!(spots.is(Knob::SpotAmbient, 1));
     }
 }

@@ -1,39 +1,59 @@
 //! The grader of a course shader folder: for each requirement of the TP
 //! that the shaders carry (E1–E3, E7–E13), it draws the states that show
-//! it with the student's programs (through the renderer's course host),
-//! draws them again with the CPU reference of every formula, compares,
-//! and says what differs — by finding which variant of the reference
-//! (a mistake a student makes, or a choice the spec leaves open) the
-//! student's picture is.
+//! it with the student's programs (through the renderer's course host)
+//! and judges the requirement on its own evidence, so that a mistake in
+//! one part of the shaders cannot fail another:
 //!
-//! `plan` lists the requirements and the states, `faults` the variants,
-//! `scene` sets up and draws a state, `shade` and `terrain` are the CPU
-//! reference under a variant, `diagnose` finds the nearest variant and
-//! judges it, `report` prints the table and writes the HTML report.
-//! Broken shaders are results, not errors: a program that does not
-//! build fails the requirements drawn with it, with the driver's message.
+//! - the lighting (E1, E2) and the highlight (E3) on pictures of each
+//!   without the other, against the CPU reference under the variant of
+//!   it the program's pictures are (`lighting`, `fit`, `shade`);
+//! - the textures (E7, E12) against the student's own picture without
+//!   the texture, times the texel (`textured`); the slide (E8) against
+//!   the student's picture of the texture shifted on the CPU (`slide`);
+//!   the dark texels (E9) from the depth buffer (`discard`);
+//! - the spots (E13) against the student's own spot-off picture times
+//!   the spot factor (`spots`); the bump (E11) against the lighting the
+//!   program's pictures established;
+//! - the terrain (E10) from what its evaluation shader emits, captured
+//!   with transform feedback, apart from its colour (`terrain`).
+//!
+//! A requirement passes only when its feature shows in the student's
+//! pictures and matches; a switch that changes nothing is "not
+//! implemented", a program that draws nothing "drew nothing", and a
+//! mistake is named only when its variant reproduces the picture.
+//! `plan` lists the requirements and states, `verdict` adds them up,
+//! `report` prints the table and writes the HTML report. Broken shaders
+//! are results, not errors.
 
-mod diagnose;
+mod discard;
+mod discern;
 pub mod faults;
+mod fit;
+mod lighting;
 pub mod plan;
 mod report;
 mod scene;
 mod shade;
+mod slide;
+mod spots;
 mod terrain;
+mod textured;
+mod verdict;
 
 use std::path::PathBuf;
 use std::sync::Arc;
 
+use lueur_core::settings::Illumination;
 use lueur_gl::{CourseProgram, CourseShaders, Probe, ShaderError};
 
-pub use diagnose::{Diagnosis, Finding, Verdict, match_limits};
-use plan::{Requirement, STATES, StateSpec, Subject};
-use scene::{Assets, Rendered, SceneKind};
-use shade::{ModelReference, Textures};
-use terrain::TerrainReference;
+pub use discern::{Discerned, Switch, discernment, switches};
+pub use fit::match_limits;
+use lighting::ProgramFit;
+use plan::{Requirement, STATES};
+use scene::{Assets, Camera};
+pub use verdict::{Figure, POINTS_RULE, StateFinding, Verdict};
 
 use crate::app::{App, AppOptions};
-use crate::picture::{Comparison, Picture};
 
 /// How to grade.
 #[derive(Clone, Debug)]
@@ -43,6 +63,10 @@ pub struct GradeOptions {
     /// The asset folder (textures, heightmap).
     pub assets_dir: PathBuf,
 }
+
+/// The sides of the pictures the grader accepts: below, a model covers
+/// too few pixels to say anything; above, a grade takes minutes.
+pub const SIZES: std::ops::RangeInclusive<u32> = 32..=2048;
 
 impl Default for GradeOptions {
     fn default() -> Self {
@@ -64,6 +88,21 @@ pub enum GradeError {
     Gl(String),
 }
 
+/// What kind of problem stops a program from building.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BuildProblem {
+    /// A file it needs is empty: the part is not written yet.
+    Empty,
+    /// A file it needs is not in the folder; `similar` when a file of a
+    /// close name is.
+    Missing {
+        /// A close name is there: a teacher should look.
+        similar: bool,
+    },
+    /// The driver refused it, or a file could not be read.
+    Error,
+}
+
 /// Why a program did not build.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct BuildError {
@@ -71,8 +110,8 @@ pub struct BuildError {
     pub message: String,
     /// Its first error, on one line.
     pub summary: String,
-    /// A file is empty: the part is not written yet.
-    pub empty: bool,
+    /// What kind of problem it is.
+    pub problem: BuildProblem,
 }
 
 impl BuildError {
@@ -96,12 +135,36 @@ impl BuildError {
             ShaderError::Empty { path } => format!("{path} is empty"),
             other => other.to_string(),
         };
+        let problem = match e {
+            ShaderError::Empty { .. } => BuildProblem::Empty,
+            _ => BuildProblem::Error,
+        };
         Self {
             message: local(&e.to_string()),
             summary: local(&summary),
-            empty: matches!(e, ShaderError::Empty { .. }),
+            problem,
         }
     }
+
+    /// The verdict of what a program that does not build draws.
+    pub fn verdict(&self) -> Verdict {
+        match self.problem {
+            BuildProblem::Empty | BuildProblem::Missing { similar: false } => {
+                Verdict::NotImplemented
+            }
+            BuildProblem::Missing { similar: true } => Verdict::NotJudged,
+            BuildProblem::Error => Verdict::Fail,
+        }
+    }
+}
+
+/// What the host found in a program that built.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct ProgramNotes {
+    /// The block members it cannot find or fill.
+    pub missing: Vec<String>,
+    /// The plain uniforms and attributes it cannot set or feed.
+    pub interface: Vec<String>,
 }
 
 /// One program of the folder: what the host found in it, or why it did
@@ -110,24 +173,8 @@ impl BuildError {
 pub struct ProgramResult {
     /// Which program.
     pub program: CourseProgram,
-    /// The block members it lacks, once built, or why it did not build.
-    pub outcome: Result<Vec<String>, BuildError>,
-}
-
-/// One state as drawn and compared.
-pub struct StateResult {
-    /// What was drawn.
-    pub spec: StateSpec,
-    /// The student's picture, unless the state could not be drawn.
-    pub actual: Option<Picture>,
-    /// How it compares, unless it could not be drawn.
-    pub diagnosis: Option<Diagnosis>,
-    /// For each requirement it grades, the comparison with the reference
-    /// where the other requirements' mistakes found are kept, and the
-    /// requirement's accepted choices: what its own part costs.
-    pub figures: Vec<(Requirement, Comparison)>,
-    /// Why it could not be drawn.
-    pub error: Option<BuildError>,
+    /// What the host found, once built, or why it did not build.
+    pub outcome: Result<ProgramNotes, BuildError>,
 }
 
 /// One requirement's line of the table.
@@ -137,15 +184,18 @@ pub struct RequirementResult {
     pub requirement: Requirement,
     /// The verdict over its states.
     pub verdict: Verdict,
-    /// Its worst state against the reference, with the other
-    /// requirements' mistakes found kept, when a state was drawn.
-    pub figures: Option<Comparison>,
-    /// What differs, in one sentence.
+    /// What differs, in one sentence (or the accepted choices).
     pub sentence: String,
-    /// The mistakes found, with the states they were found in.
-    pub faults: Vec<(faults::Knob, u8, &'static str)>,
-    /// The states it was graded on.
-    pub states: Vec<&'static str>,
+    /// The points earned ([`POINTS_RULE`]).
+    pub points: f64,
+    /// Its worst state's error, with the bound.
+    pub figure: Option<Figure>,
+    /// The mistakes named, by their stable codes.
+    pub mistakes: Vec<&'static str>,
+    /// The requirement whose mistake hides it, when not judged.
+    pub hidden_by: Option<Requirement>,
+    /// What each of its states said.
+    pub states: Vec<StateFinding>,
 }
 
 /// Everything the grader found.
@@ -154,10 +204,11 @@ pub struct Report {
     pub dir: String,
     /// The three programs.
     pub programs: Vec<ProgramResult>,
+    /// What was noticed in the files as they were read (their encoding,
+    /// a byte-order mark, a name that differs in case).
+    pub notes: Vec<String>,
     /// Each requirement.
     pub requirements: Vec<RequirementResult>,
-    /// Each state.
-    pub states: Vec<StateResult>,
 }
 
 impl Report {
@@ -170,68 +221,25 @@ impl Report {
     pub fn requirement(&self, r: Requirement) -> Option<&RequirementResult> {
         self.requirements.iter().find(|x| x.requirement == r)
     }
-}
 
-fn program_of(spec: &StateSpec) -> CourseProgram {
-    match spec.subject {
-        Subject::Terrain { .. } => CourseProgram::Terrain,
-        Subject::Model(_) if spec.gouraud() => CourseProgram::Gouraud,
-        Subject::Model(_) => CourseProgram::Phong,
+    /// The points earned, and the points of all requirements.
+    pub fn points(&self) -> (f64, u32) {
+        let earned = self.requirements.iter().map(|r| r.points).sum();
+        let total = self
+            .requirements
+            .iter()
+            .map(|r| r.requirement.points())
+            .sum();
+        (earned, total)
     }
 }
 
-/// The diagnosis of a state and each graded requirement's figures.
-type Analysis = (Diagnosis, Vec<(Requirement, Comparison)>);
-
-fn analyse_with(
-    spec: &StateSpec,
-    actual: &Picture,
-    draw: &mut dyn FnMut(&faults::Variant) -> Result<diagnose::Drawn, String>,
-) -> Result<Analysis, String> {
-    let d = diagnose::diagnose(spec, actual, draw)?;
-    let mut figures = Vec::new();
-    for &r in spec.graded {
-        let own = d.closest.without(r, spec);
-        let c = if own == d.closest {
-            d.closest_comparison
-        } else if own == faults::Variant::default() {
-            d.reference
-        } else {
-            diagnose::measure(actual, draw, &own)?.0
-        };
-        figures.push((r, c));
-    }
-    Ok((d, figures))
-}
-
-fn analyse(
-    spec: &StateSpec,
-    rendered: &Rendered,
-    assets: &Assets,
-    probe: &Probe,
-    size: u32,
-) -> Result<Analysis, String> {
-    match &rendered.scene {
-        SceneKind::Model(m) => {
-            let textures = Textures {
-                color: assets.color(spec.color),
-                normal: assets.normal(spec.normal),
-            };
-            let reference = ModelReference::new(spec, m, &rendered.frame, textures);
-            analyse_with(spec, &rendered.actual, &mut |v| Ok(reference.picture(v)))
-        }
-        SceneKind::Terrain(t) => {
-            let mut reference = TerrainReference::new(probe, t, &assets.heightmap, size);
-            analyse_with(spec, &rendered.actual, &mut |v| reference.picture(v))
-        }
-    }
-}
-
-/// The requirements a missing member is likely to break.
-fn concerns(member: &str) -> &'static [Requirement] {
+/// The requirements a missing block member or an interface note is
+/// likely to break.
+fn concerns(note: &str) -> &'static [Requirement] {
     use Requirement::*;
-    let name = member.rsplit('.').next().unwrap_or(member);
-    match name.split(' ').next().unwrap_or(name) {
+    let name = note.rsplit('.').next().unwrap_or(note);
+    match name.split([' ', ':']).next().unwrap_or(name) {
         "utiliseBlinn" => &[E3],
         "utiliseSpot" | "utiliseDirect" | "spotDirection" | "spotExponent"
         | "spotAngleOuverture" => &[E13],
@@ -239,94 +247,18 @@ fn concerns(member: &str) -> &'static [Requirement] {
         "iTexCoul" => &[E7, E8, E9, E12],
         "iTexNorm" => &[E11, E12],
         "afficheNormales" | "twoSide" => &[],
-        _ => &[E1, E2],
+        _ => &[E1, E2, E3, E7, E8, E9, E10, E11, E12, E13],
     }
 }
 
-fn summarise(
-    r: Requirement,
-    states: &[StateResult],
-    programs: &[ProgramResult],
-) -> RequirementResult {
-    let graded: Vec<&StateResult> = states
-        .iter()
-        .filter(|s| s.spec.graded.contains(&r))
-        .collect();
-    let figures = graded
-        .iter()
-        .flat_map(|s| s.figures.iter().filter(|(x, _)| *x == r).map(|(_, c)| *c))
-        .max_by(|a, b| a.error.mean.total_cmp(&b.error.mean));
-    let names = graded.iter().map(|s| s.spec.name).collect();
-    let mut verdicts = Vec::new();
-    let mut sentences: Vec<String> = Vec::new();
-    let mut faults = Vec::new();
-    for s in &graded {
-        let finding = match (&s.error, &s.diagnosis) {
-            (Some(e), _) => Finding {
-                verdict: if e.empty {
-                    Verdict::NotImplemented
-                } else {
-                    Verdict::Fail
-                },
-                sentences: vec![e.summary.clone()],
-                faults: Vec::new(),
-            },
-            (None, Some(d)) => diagnose::judge(&s.spec, r, d),
-            (None, None) => continue,
-        };
-        verdicts.push(finding.verdict);
-        faults.extend(finding.faults.iter().map(|&(k, v)| (k, v, s.spec.name)));
-        for sentence in finding.sentences {
-            if !sentences.contains(&sentence) {
-                sentences.push(sentence);
-            }
-        }
-    }
-    let all = |v: Verdict| !verdicts.is_empty() && verdicts.iter().all(|x| *x == v);
-    // A program that does not compile fails what it draws, whatever the
-    // other states show.
-    let broken = graded
-        .iter()
-        .any(|s| s.error.as_ref().is_some_and(|e| !e.empty));
-    let verdict = if broken {
-        Verdict::Fail
-    } else if all(Verdict::Pass) {
-        Verdict::Pass
-    } else if all(Verdict::NotImplemented) {
-        Verdict::NotImplemented
-    } else if verdicts
-        .iter()
-        .all(|v| matches!(v, Verdict::Fail | Verdict::NotImplemented))
-    {
-        Verdict::Fail
-    } else {
-        Verdict::Partial
+/// The finding of a state drawn by a program that does not build.
+fn unbuilt(spec: &plan::StateSpec, requirement: Requirement, e: &BuildError) -> StateFinding {
+    let program = spec.program().label();
+    let sentence = match e.problem {
+        BuildProblem::Error => e.summary.clone(),
+        _ => format!("the {program} program cannot be built: {}", e.summary),
     };
-    if verdict != Verdict::Pass {
-        for p in programs {
-            let Ok(missing) = &p.outcome else { continue };
-            for m in missing.iter().filter(|m| concerns(m).contains(&r)) {
-                sentences.push(format!("the {} program has no {m}", p.program.label()));
-            }
-        }
-    }
-    let sentence = if sentences.is_empty() {
-        "matches the reference".to_string()
-    } else {
-        let mut s = sentences.join("; ");
-        if verdict == Verdict::Pass {
-            s = format!("matches the reference: {s}");
-        }
-        s
-    };
-    RequirementResult {
-        requirement: r,
-        verdict,
-        figures,
-        sentence,
-        faults,
-        states: names,
-    }
+    StateFinding::new(spec, spec.name, requirement).with(e.verdict(), sentence)
 }
 
 /// Grades the course shaders `shaders` on the current context of `gl`.
@@ -339,10 +271,10 @@ pub fn grade(
         assets_dir: options.assets_dir.clone(),
         ..AppOptions::default()
     };
-    // Below this a model covers too few pixels to say anything.
-    let size = options.size.max(32);
+    let size = options.size.clamp(*SIZES.start(), *SIZES.end());
     let mut app = App::new(Arc::clone(&gl), &app_options)?;
     let dir = shaders.dir().display().to_string();
+    let notes = Vec::new();
     app.set_course_shaders(Some(shaders))?;
     let mut programs = Vec::new();
     for p in CourseProgram::ALL {
@@ -351,7 +283,10 @@ pub fn grade(
                 .renderer
                 .course_report()
                 .and_then(|r| r.programs.into_iter().find(|x| x.program == p))
-                .map(|x| x.missing)
+                .map(|x| ProgramNotes {
+                    missing: x.missing,
+                    interface: x.interface,
+                })
                 .unwrap_or_default()),
             Err(e) => Err(BuildError::new(&e, &dir)),
         };
@@ -360,50 +295,107 @@ pub fn grade(
             outcome,
         });
     }
+    let failure = |p: CourseProgram| {
+        programs
+            .iter()
+            .find(|x| x.program == p)
+            .and_then(|x| x.outcome.clone().err())
+    };
     let probe = Probe::new(&gl).map_err(GradeError::Gl)?;
     let assets = Assets::load(&options.assets_dir);
-    let mut states = Vec::new();
-    for spec in STATES {
-        let program = program_of(spec);
-        let failure = programs
-            .iter()
-            .find(|p| p.program == program)
-            .and_then(|p| p.outcome.clone().err());
-        let mut result = StateResult {
-            spec: *spec,
-            actual: None,
-            diagnosis: None,
-            figures: Vec::new(),
-            error: failure.clone(),
+    let mut camera = Camera::new(&mut app, &probe, &assets, size);
+    let mut findings: Vec<StateFinding> = Vec::new();
+    let mut fits = Vec::new();
+    for illumination in [Illumination::Phong, Illumination::Gouraud] {
+        let program = match illumination {
+            Illumination::Phong => CourseProgram::Phong,
+            Illumination::Gouraud => CourseProgram::Gouraud,
         };
-        if failure.is_none() {
-            match scene::render(&mut app, &probe, spec, size).and_then(|rendered| {
-                analyse(spec, &rendered, &assets, &probe, size).map(|a| (rendered.actual, a))
-            }) {
-                Ok((actual, (d, figures))) => {
-                    result.actual = Some(actual);
-                    result.diagnosis = Some(d);
-                    result.figures = figures;
-                }
-                Err(e) => {
-                    result.error = Some(BuildError {
-                        summary: format!("could not be drawn: {e}"),
-                        message: format!("could not be drawn: {e}"),
-                        empty: false,
-                    })
-                }
+        let fit = if failure(program).is_some() {
+            ProgramFit::unknown()
+        } else {
+            let (f, fit) =
+                lighting::judge_lighting(&mut camera, illumination).map_err(GradeError::Gl)?;
+            findings.extend(f);
+            fit
+        };
+        fits.push(fit);
+    }
+    let (phong, gouraud) = (&fits[0], &fits[1]);
+    let judged = [
+        textured::judge_texture(&mut camera),
+        slide::judge_slide(&mut camera),
+        discard::judge_discard(&mut camera),
+        terrain::judge_terrain(&mut camera),
+        lighting::judge_bump(&mut camera, phong),
+        textured::judge_both(&mut camera),
+        spots::judge_spots(&mut camera, phong, gouraud),
+    ];
+    for j in judged {
+        findings.extend(j.map_err(GradeError::Gl)?);
+    }
+    // A state drawn by a program that does not build says why.
+    for f in &mut findings {
+        if let Some(e) = failure(f.spec.program()) {
+            *f = unbuilt(&f.spec, f.requirement, &e);
+        }
+    }
+    for spec in STATES {
+        for &r in spec.graded {
+            let lighting = matches!(r, Requirement::E1 | Requirement::E2 | Requirement::E3);
+            let missing = !findings
+                .iter()
+                .any(|f| f.spec.name == spec.name && f.requirement == r);
+            if let (true, true, Some(e)) = (lighting, missing, failure(spec.program())) {
+                findings.push(unbuilt(spec, r, &e));
             }
         }
-        states.push(result);
     }
     let requirements = Requirement::ALL
         .into_iter()
-        .map(|r| summarise(r, &states, &programs))
+        .map(|r| {
+            let mine: Vec<&StateFinding> = findings.iter().filter(|f| f.requirement == r).collect();
+            let s = verdict::summarise(&mine);
+            let mut sentence = s.sentence;
+            if s.verdict != Verdict::Pass {
+                let used: Vec<CourseProgram> = mine.iter().map(|f| f.spec.program()).collect();
+                for p in &programs {
+                    let Ok(n) = &p.outcome else { continue };
+                    if !used.contains(&p.program) {
+                        continue;
+                    }
+                    for m in n.missing.iter().chain(&n.interface) {
+                        if concerns(m).contains(&r) {
+                            sentence.push_str(&format!("; the {} program: {m}", p.program.label()));
+                        }
+                    }
+                }
+            }
+            let figure = mine.iter().filter_map(|f| f.figure.clone()).max_by(|a, b| {
+                (!a.within)
+                    .cmp(&(!b.within))
+                    .then(a.magnitude.total_cmp(&b.magnitude))
+            });
+            let mut mistakes: Vec<&'static str> =
+                mine.iter().flat_map(|f| f.mistakes.clone()).collect();
+            mistakes.sort_unstable();
+            mistakes.dedup();
+            RequirementResult {
+                requirement: r,
+                verdict: s.verdict,
+                sentence,
+                points: s.verdict.share() * f64::from(r.points()),
+                figure,
+                mistakes,
+                hidden_by: s.hidden_by,
+                states: mine.into_iter().cloned().collect(),
+            }
+        })
         .collect();
     Ok(Report {
         dir,
         programs,
+        notes,
         requirements,
-        states,
     })
 }

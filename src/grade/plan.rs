@@ -1,11 +1,20 @@
 //! What the grader checks: the requirements of the spec that the shaders
 //! carry (E1–E3, E7–E13; E4–E6 are the host's texture coordinates and
-//! normal matrix), with their points, and the states of the TP viewer
-//! that show each of them.
+//! normal matrix), with their points, the states of the TP viewer that
+//! show each of them, and the parts of a requirement that can be right
+//! while another is wrong (Phong's highlight and Blinn's, the OpenGL spot
+//! and the Direct3D one, the Gouraud program and the Phong program).
+//!
+//! Each knob a requirement names has a state where a mistake in it
+//! shows: the terrain is drawn with inner and outer levels apart, the
+//! spots with a cone wide and an exponent high enough for the exponent
+//! and the course example's back cut to show, the lighting on the cube
+//! whose large faces show what interpolation does.
 
 use lueur_core::settings::{
     ColorTexture, Illumination, ModelKind, NormalTexture, Specular, SpotStyle,
 };
+use lueur_gl::CourseProgram;
 
 /// A requirement of section 3.1 that the shaders carry.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -63,6 +72,11 @@ impl Requirement {
         }
     }
 
+    /// Parses [`Self::label`].
+    pub fn from_label(label: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|r| r.label() == label)
+    }
+
     /// The points section 3.1 gives it.
     pub fn points(self) -> u32 {
         match self {
@@ -95,10 +109,12 @@ impl Requirement {
 pub enum Subject {
     /// The TP's model.
     Model(ModelKind),
-    /// The terrain at both tessellation levels `level`.
+    /// The terrain at tessellation levels `inner` and `outer`.
     Terrain {
-        /// `TessLevelInner` and `TessLevelOuter`.
-        level: u32,
+        /// `TessLevelInner`.
+        inner: u32,
+        /// `TessLevelOuter`.
+        outer: u32,
     },
 }
 
@@ -124,8 +140,57 @@ pub struct StateSpec {
     pub slide: f64,
     /// `FrontMaterial.shininess`, when not the TP's 90 (keys `h`, `b`).
     pub shininess: Option<f32>,
+    /// `spotAngleOuverture` in degrees, when not the TP's (keys `c`, `f`).
+    pub spot_angle_deg: Option<f32>,
+    /// `spotExponent`, when not the TP's (keys `w`, `s`).
+    pub spot_exponent: Option<f32>,
+    /// The normal texture replaced by the grader's own, whose normals are
+    /// short (see `scene::short_normals`): the TP's maps hold unit
+    /// normals, on which an unnormalised dN does not show.
+    pub short_normals: bool,
     /// The requirements graded on this state.
     pub graded: &'static [Requirement],
+}
+
+/// A part of a requirement that can be right while another part is wrong.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Part {
+    /// The requirement is one thing.
+    Whole,
+    /// What one program does (the textures, in Gouraud and in Phong).
+    Program(Illumination),
+    /// One specular model in one program.
+    Highlight(Illumination, Specular),
+    /// One spot style in one program.
+    Spot(Illumination, SpotStyle),
+}
+
+impl Part {
+    /// As a sentence names it.
+    pub fn describe(self) -> String {
+        let program = |i: Illumination| match i {
+            Illumination::Gouraud => "the gouraud program",
+            Illumination::Phong => "the phong program",
+        };
+        match self {
+            Part::Whole => String::new(),
+            Part::Program(i) => program(i).to_string(),
+            Part::Highlight(i, s) => {
+                let model = match s {
+                    Specular::Phong => "Phong's highlight",
+                    Specular::Blinn => "Blinn's highlight",
+                };
+                format!("{model} in {}", program(i))
+            }
+            Part::Spot(i, s) => {
+                let style = match s {
+                    SpotStyle::OpenGl => "OpenGL spots",
+                    SpotStyle::Direct3D => "Direct3D spots",
+                };
+                format!("{style} in {}", program(i))
+            }
+        }
+    }
 }
 
 impl StateSpec {
@@ -139,11 +204,33 @@ impl StateSpec {
         matches!(self.subject, Subject::Terrain { .. })
     }
 
+    /// The program that draws it.
+    pub fn program(&self) -> CourseProgram {
+        match self.subject {
+            Subject::Terrain { .. } => CourseProgram::Terrain,
+            Subject::Model(_) if self.gouraud() => CourseProgram::Gouraud,
+            Subject::Model(_) => CourseProgram::Phong,
+        }
+    }
+
+    /// The part of `requirement` this state shows.
+    pub fn part(&self, requirement: Requirement) -> Part {
+        use Requirement::*;
+        match requirement {
+            E3 => Part::Highlight(self.illumination, self.specular),
+            E7 | E8 | E9 => Part::Program(self.illumination),
+            E13 => Part::Spot(self.illumination, self.spots.unwrap_or(SpotStyle::OpenGl)),
+            _ => Part::Whole,
+        }
+    }
+
     /// A short description of the state, as the report prints it.
     pub fn describe(&self) -> String {
         let what = match self.subject {
             Subject::Model(m) => m.label().to_string(),
-            Subject::Terrain { level } => return format!("terrain, levels {level}"),
+            Subject::Terrain { inner, outer } => {
+                return format!("terrain, levels inner {inner} outer {outer}");
+            }
         };
         let mut parts = vec![
             what,
@@ -165,9 +252,22 @@ impl StateSpec {
         if let Some(s) = self.shininess {
             parts.push(format!("shininess {s}"));
         }
+        if let Some(a) = self.spot_angle_deg {
+            parts.push(format!("cone {a}°"));
+        }
+        if let Some(c) = self.spot_exponent {
+            parts.push(format!("exponent {c}"));
+        }
         parts.join(", ")
     }
 }
+
+/// The slide the E8 states are drawn at: 37/128 of the texture, a whole
+/// number of texels on every texture of the TP (512 and 2048 wide, 512
+/// and 1024 high), so that a texture shifted on the CPU by that many
+/// texels is exactly the texture slid on the GPU; and no period of the
+/// textures' patterns.
+pub const SLIDE: f64 = 37.0 / 128.0;
 
 const LIT: StateSpec = StateSpec {
     name: "",
@@ -179,6 +279,9 @@ const LIT: StateSpec = StateSpec {
     normal: NormalTexture::None,
     slide: 0.0,
     shininess: None,
+    spot_angle_deg: None,
+    spot_exponent: None,
+    short_normals: false,
     graded: &[],
 };
 
@@ -188,6 +291,19 @@ use Requirement::*;
 pub const STATES: &[StateSpec] = &[
     StateSpec {
         name: "phong-sphere",
+        graded: &[E1, E3],
+        ..LIT
+    },
+    StateSpec {
+        // Large faces: interpolating per vertex shows.
+        name: "phong-cube",
+        subject: Subject::Model(ModelKind::Cube),
+        graded: &[E1, E3],
+        ..LIT
+    },
+    StateSpec {
+        name: "phong-teapot",
+        subject: Subject::Model(ModelKind::Teapot),
         graded: &[E1, E3],
         ..LIT
     },
@@ -204,12 +320,6 @@ pub const STATES: &[StateSpec] = &[
         name: "phong-sphere-blinn-dull",
         specular: Specular::Blinn,
         shininess: Some(4.0),
-        graded: &[E1, E3],
-        ..LIT
-    },
-    StateSpec {
-        name: "phong-teapot",
-        subject: Subject::Model(ModelKind::Teapot),
         graded: &[E1, E3],
         ..LIT
     },
@@ -231,6 +341,15 @@ pub const STATES: &[StateSpec] = &[
         name: "gouraud-torus",
         subject: Subject::Model(ModelKind::Torus),
         illumination: Illumination::Gouraud,
+        graded: &[E2, E3],
+        ..LIT
+    },
+    StateSpec {
+        name: "gouraud-teapot-blinn-dull",
+        subject: Subject::Model(ModelKind::Teapot),
+        illumination: Illumination::Gouraud,
+        specular: Specular::Blinn,
+        shininess: Some(4.0),
         graded: &[E2, E3],
         ..LIT
     },
@@ -257,9 +376,17 @@ pub const STATES: &[StateSpec] = &[
         ..LIT
     },
     StateSpec {
+        name: "textured-gouraud-torus-wall",
+        subject: Subject::Model(ModelKind::Torus),
+        illumination: Illumination::Gouraud,
+        color: ColorTexture::Wall,
+        graded: &[E7],
+        ..LIT
+    },
+    StateSpec {
         name: "slide-sphere-earth",
         color: ColorTexture::Earth,
-        slide: 0.3,
+        slide: SLIDE,
         graded: &[E8],
         ..LIT
     },
@@ -268,12 +395,19 @@ pub const STATES: &[StateSpec] = &[
         subject: Subject::Model(ModelKind::Torus),
         illumination: Illumination::Gouraud,
         color: ColorTexture::Wall,
-        slide: 0.7,
+        slide: SLIDE,
         graded: &[E8],
         ..LIT
     },
     StateSpec {
         name: "discard-sphere-earth",
+        color: ColorTexture::Earth,
+        graded: &[E9],
+        ..LIT
+    },
+    StateSpec {
+        name: "discard-gouraud-sphere-earth",
+        illumination: Illumination::Gouraud,
         color: ColorTexture::Earth,
         graded: &[E9],
         ..LIT
@@ -288,19 +422,49 @@ pub const STATES: &[StateSpec] = &[
     },
     StateSpec {
         name: "terrain-8",
-        subject: Subject::Terrain { level: 8 },
+        subject: Subject::Terrain { inner: 8, outer: 8 },
         graded: &[E10],
         ..LIT
     },
     StateSpec {
         name: "terrain-25",
-        subject: Subject::Terrain { level: 25 },
+        subject: Subject::Terrain {
+            inner: 25,
+            outer: 25,
+        },
+        graded: &[E10],
+        ..LIT
+    },
+    StateSpec {
+        // Inner and outer apart: a shader that swaps them, or uses one
+        // for both, draws other triangles.
+        name: "terrain-3-12",
+        subject: Subject::Terrain {
+            inner: 3,
+            outer: 12,
+        },
+        graded: &[E10],
+        ..LIT
+    },
+    StateSpec {
+        name: "terrain-16-5",
+        subject: Subject::Terrain {
+            inner: 16,
+            outer: 5,
+        },
         graded: &[E10],
         ..LIT
     },
     StateSpec {
         name: "bump-sphere-stone",
         normal: NormalTexture::Stone,
+        graded: &[E11],
+        ..LIT
+    },
+    StateSpec {
+        name: "bump-sphere-short-normals",
+        normal: NormalTexture::Stone,
+        short_normals: true,
         graded: &[E11],
         ..LIT
     },
@@ -334,6 +498,16 @@ pub const STATES: &[StateSpec] = &[
         ..LIT
     },
     StateSpec {
+        // A wide cone and a high exponent: the exponent's fall-off and
+        // the course example's back cut both show.
+        name: "spots-opengl-sphere-wide",
+        spots: Some(SpotStyle::OpenGl),
+        spot_angle_deg: Some(50.0),
+        spot_exponent: Some(20.0),
+        graded: &[E13],
+        ..LIT
+    },
+    StateSpec {
         name: "spots-direct3d-torus",
         subject: Subject::Model(ModelKind::Torus),
         spots: Some(SpotStyle::Direct3D),
@@ -348,6 +522,16 @@ pub const STATES: &[StateSpec] = &[
         ..LIT
     },
     StateSpec {
+        // A narrow cone and a high exponent: Direct3D's soft edge, from
+        // 8° to 26°, crosses the sphere, which a 20° cone covers whole.
+        name: "spots-direct3d-sphere-soft",
+        spots: Some(SpotStyle::Direct3D),
+        spot_angle_deg: Some(8.0),
+        spot_exponent: Some(20.0),
+        graded: &[E13],
+        ..LIT
+    },
+    StateSpec {
         name: "spots-opengl-gouraud-teapot",
         subject: Subject::Model(ModelKind::Teapot),
         illumination: Illumination::Gouraud,
@@ -355,7 +539,21 @@ pub const STATES: &[StateSpec] = &[
         graded: &[E13],
         ..LIT
     },
+    StateSpec {
+        name: "spots-direct3d-gouraud-sphere-soft",
+        illumination: Illumination::Gouraud,
+        spots: Some(SpotStyle::Direct3D),
+        spot_angle_deg: Some(8.0),
+        spot_exponent: Some(20.0),
+        graded: &[E13],
+        ..LIT
+    },
 ];
+
+/// The state named `name`.
+pub fn state(name: &str) -> Option<&'static StateSpec> {
+    STATES.iter().find(|s| s.name == name)
+}
 
 #[cfg(test)]
 mod tests {
@@ -369,6 +567,7 @@ mod tests {
                 "{}",
                 r.label()
             );
+            assert_eq!(Requirement::from_label(r.label()), Some(r));
         }
         let total: u32 = Requirement::ALL.iter().map(|r| r.points()).sum();
         assert_eq!(total, 37, "section 3.1's 43 minus E4–E6's 6");
@@ -376,5 +575,72 @@ mod tests {
         names.sort_unstable();
         names.dedup();
         assert_eq!(names.len(), STATES.len(), "names are unique");
+    }
+
+    #[test]
+    fn the_terrain_has_levels_apart_and_the_spots_a_wide_cone() {
+        let apart = STATES
+            .iter()
+            .any(|s| matches!(s.subject, Subject::Terrain { inner, outer } if inner > outer))
+            && STATES
+                .iter()
+                .any(|s| matches!(s.subject, Subject::Terrain { inner, outer } if inner < outer));
+        assert!(apart);
+        assert!(STATES.iter().any(|s| s.spots == Some(SpotStyle::OpenGl)
+            && s.spot_angle_deg.is_some_and(|a| a > 40.0)
+            && s.spot_exponent.is_some_and(|c| c > 10.0)));
+        assert!(
+            STATES.iter().any(|s| s.spots == Some(SpotStyle::Direct3D)
+                && s.spot_exponent.is_some_and(|c| c > 10.0))
+        );
+    }
+
+    #[test]
+    fn the_slide_is_a_whole_number_of_texels_on_every_texture() {
+        for side in [512.0, 1024.0, 2048.0] {
+            let texels = SLIDE * side;
+            assert_eq!(texels, texels.round(), "{side}");
+        }
+    }
+
+    #[test]
+    fn each_part_of_a_split_requirement_has_a_state() {
+        for (r, parts) in [
+            (
+                E3,
+                vec![
+                    Part::Highlight(Illumination::Phong, Specular::Phong),
+                    Part::Highlight(Illumination::Phong, Specular::Blinn),
+                    Part::Highlight(Illumination::Gouraud, Specular::Phong),
+                    Part::Highlight(Illumination::Gouraud, Specular::Blinn),
+                ],
+            ),
+            (
+                E7,
+                vec![
+                    Part::Program(Illumination::Phong),
+                    Part::Program(Illumination::Gouraud),
+                ],
+            ),
+            (
+                E13,
+                vec![
+                    Part::Spot(Illumination::Phong, SpotStyle::OpenGl),
+                    Part::Spot(Illumination::Phong, SpotStyle::Direct3D),
+                    Part::Spot(Illumination::Gouraud, SpotStyle::OpenGl),
+                    Part::Spot(Illumination::Gouraud, SpotStyle::Direct3D),
+                ],
+            ),
+        ] {
+            for p in parts {
+                assert!(
+                    STATES
+                        .iter()
+                        .any(|s| s.graded.contains(&r) && s.part(r) == p),
+                    "{} {p:?}",
+                    r.label()
+                );
+            }
+        }
     }
 }

@@ -4,8 +4,12 @@
 //! lueur-shading's `Lighting::shade` operation for operation (a test
 //! holds the two together), and the per-vertex and per-fragment paths
 //! interpolate with the weights the rasteriser used.
+//!
+//! It draws the untextured states (the lighting, the highlight, the bump,
+//! the spots in the Gouraud program); the textures' requirements are
+//! judged from the student's own pictures.
 
-use glam::{Mat3, Vec2, Vec3, Vec4};
+use glam::{Mat3, Vec3, Vec4};
 use lueur_core::extract::FrameData;
 use lueur_mesh::TextureData;
 use lueur_shading::{attenuation, normalize_or, reflect};
@@ -54,6 +58,24 @@ fn smoothstep_any(e0: f32, e1: f32, x: f32) -> f32 {
     t * t * (3.0 - 2.0 * t)
 }
 
+/// Where a fragment's vectors come from: the fragment alone, or (for a
+/// shader that normalises them per vertex) the corners it interpolates.
+#[derive(Clone, Copy)]
+pub(crate) struct At {
+    /// Camera-space position.
+    pub pos: Vec3,
+    /// The corners' camera-space positions and weights, for the
+    /// per-vertex normalisation; `None` at a vertex.
+    pub corners: Option<[(Vec3, f32); 3]>,
+}
+
+impl At {
+    /// A vertex, or a fragment whose vectors are its own.
+    pub(crate) fn point(pos: Vec3) -> Self {
+        Self { pos, corners: None }
+    }
+}
+
 impl Lights {
     /// The lighting of draw slot `slot` of a frame.
     pub(crate) fn from_frame(frame: &FrameData, slot: usize) -> Self {
@@ -92,17 +114,54 @@ impl Lights {
         }
     }
 
-    fn spot_factor(&self, v: &Variant, light: &LightIn, l: Vec3) -> f32 {
-        if v.is(Knob::SpotStyle, 2) {
-            return 1.0;
+    /// The direction from `pos` to light `j` as the variant takes it
+    /// (world or camera space), not normalised.
+    fn to_light(&self, v: &Variant, j: usize, pos: Vec3) -> Vec3 {
+        let light = &self.lights[j];
+        if v.is(Knob::LightSpace, 1) {
+            light.world - pos
+        } else {
+            light.camera - pos
+        }
+    }
+
+    /// The unit direction to light `j` at `at`.
+    fn light_unit(&self, v: &Variant, j: usize, at: &At) -> Vec3 {
+        match at.corners {
+            Some(corners) if v.is(Knob::LightVertexUnit, 1) => {
+                let mixed = corners.iter().fold(Vec3::ZERO, |acc, &(p, w)| {
+                    acc + normalize_or(self.to_light(v, j, p), Vec3::ZERO) * w
+                });
+                normalize_or(mixed, Vec3::ZERO)
+            }
+            _ => normalize_or(self.to_light(v, j, at.pos), Vec3::ZERO),
+        }
+    }
+
+    /// Light `j`'s spot factor at `pos` with normal `n`, the unit
+    /// direction to the light being `l`.
+    pub(crate) fn spot_factor(&self, v: &Variant, j: usize, l: Vec3, n: Vec3) -> f32 {
+        let light = &self.lights[j];
+        match v.get(Knob::SpotStyle) {
+            2 => return 1.0,
+            3 => return 0.0,
+            _ => {}
         }
         let direct3d = self.direct3d != v.is(Knob::SpotStyle, 1);
-        let axis = match v.get(Knob::SpotAxis) {
+        let raw_axis = match v.get(Knob::SpotAxis) {
             1 => self.view3 * light.spot_world,
             2 => -light.spot_world,
             _ => self.view3 * -light.spot_world,
         };
-        let cos_gamma = l.dot(normalize_or(axis, Vec3::ZERO));
+        let axis = if v.is(Knob::SpotAxisUnit, 1) {
+            raw_axis
+        } else {
+            normalize_or(raw_axis, Vec3::ZERO)
+        };
+        if v.is(Knob::SpotBackCut, 1) && axis.dot(n) < 0.0 {
+            return 0.0;
+        }
+        let cos_gamma = l.dot(axis);
         let angle = if v.is(Knob::SpotAngle, 1) {
             self.angle_deg
         } else {
@@ -128,41 +187,60 @@ impl Lights {
             if v.is(Knob::SpotExponent, 1) {
                 1.0
             } else {
-                cos_gamma.powf(c)
+                cos_gamma.max(0.0).powf(c)
             }
         } else {
             0.0
         }
     }
 
-    /// The lit colour at camera-space `pos` with normal `n` (as the
-    /// shader has it, unit or not), unclamped, as its ambient-and-diffuse
-    /// part and its specular part.
-    pub(crate) fn shade(&self, v: &Variant, pos: Vec3, n: Vec3) -> (Vec4, Vec4) {
-        let o = if v.is(Knob::ViewVector, 1) {
-            Vec3::Z
-        } else {
-            normalize_or(-pos, Vec3::Z)
+    /// Light `j`'s spot factor at a fragment as the reference sees it:
+    /// the unit direction to the light (as the variant takes it) and the
+    /// unit normal there.
+    pub(crate) fn spot_factor_at(&self, v: &Variant, j: usize, at: &At, n: Vec3) -> f32 {
+        let l = self.light_unit(v, j, at);
+        self.spot_factor(v, j, l, normalize_or(n, Vec3::Z))
+    }
+
+    /// The lit colour at `at` with normal `n` (as the shader has it, unit
+    /// or not), unclamped, as its ambient-and-diffuse part and its
+    /// specular part.
+    pub(crate) fn shade(&self, v: &Variant, at: &At, n: Vec3) -> (Vec4, Vec4) {
+        let pos = at.pos;
+        let o = match at.corners {
+            _ if v.is(Knob::ViewVector, 1) => Vec3::Z,
+            Some(corners) if v.is(Knob::ViewVertexUnit, 1) => {
+                let mixed = corners.iter().fold(Vec3::ZERO, |acc, &(p, w)| {
+                    acc + normalize_or(-p, Vec3::Z) * w
+                });
+                normalize_or(mixed, Vec3::Z)
+            }
+            _ => normalize_or(-pos, Vec3::Z),
         };
         let mut lit = self.emission;
         if v.is(Knob::GlobalAmbient, 0) {
             lit += self.ambient * self.model_ambient;
         }
         let mut shine = Vec4::ZERO;
-        let blinn = self.blinn != v.is(Knob::SpecularModel, 1);
-        for light in &self.lights {
-            let to_light = if v.is(Knob::LightSpace, 1) {
-                light.world
-            } else {
-                light.camera
-            } - pos;
-            let unit = normalize_or(to_light, Vec3::ZERO);
+        let blinn = match v.get(Knob::SpecularModel) {
+            1 => !self.blinn,
+            2 => false,
+            3 => true,
+            _ => self.blinn,
+        };
+        for (j, light) in self.lights.iter().enumerate() {
+            let to_light = self.to_light(v, j, pos);
+            let unit = self.light_unit(v, j, at);
             let l = if v.is(Knob::LightUnit, 1) {
                 to_light
             } else {
                 unit
             };
-            let ambient = self.ambient * light.ambient;
+            let ambient = if v.is(Knob::LightAmbient, 1) {
+                Vec4::ZERO
+            } else {
+                self.ambient * light.ambient
+            };
             let mut diffuse = Vec4::ZERO;
             let mut specular = Vec4::ZERO;
             let n_dot_l = n.dot(l);
@@ -186,7 +264,7 @@ impl Lights {
                 }
             }
             let f = if self.spot {
-                self.spot_factor(v, light, unit)
+                self.spot_factor(v, j, unit, normalize_or(n, Vec3::Z))
             } else {
                 1.0
             };
@@ -200,94 +278,34 @@ impl Lights {
     }
 }
 
-/// The textures a state samples.
-pub(crate) struct Textures<'a> {
-    /// `laTextureCoul`, when `iTexCoul` is not 0.
-    pub color: Option<&'a TextureData>,
-    /// `laTextureNorm`, when `iTexNorm` is not 0.
-    pub normal: Option<&'a TextureData>,
-}
-
 fn rgb(t: [f32; 4]) -> Vec3 {
     Vec3::new(t[0], t[1], t[2])
 }
 
-/// A lit colour before the texture, as a vertex or a fragment gives it:
-/// the sum the shader keeps, and its two parts for a shader that adds
-/// the specular after the texture.
-#[derive(Clone, Copy, Debug)]
-struct Lit {
-    total: Vec4,
-    lit: Vec4,
-    shine: Vec4,
-}
-
-impl Lit {
-    fn new((lit, shine): (Vec4, Vec4)) -> Self {
-        Self {
-            total: lit + shine,
-            lit,
-            shine,
-        }
-    }
-
-    /// As a Gouraud vertex shader passes it on: clamped, unless the
-    /// variant interpolates it unclamped.
-    fn at_vertex(self, v: &Variant) -> Self {
-        if v.is(Knob::VertexClamp, 1) {
-            return self;
-        }
-        Self {
-            total: self.total.clamp(Vec4::ZERO, Vec4::ONE),
-            ..self
-        }
-    }
-
-    fn mix(a: [(Self, f32); 3]) -> Self {
-        let zero = Self::new((Vec4::ZERO, Vec4::ZERO));
-        a.iter().fold(zero, |acc, (l, w)| Self {
-            total: acc.total + l.total * *w,
-            lit: acc.lit + l.lit * *w,
-            shine: acc.shine + l.shine * *w,
-        })
-    }
-}
-
-/// The CPU reference of a model's state under variants.
+/// The CPU reference of a model's untextured state under variants.
 pub(crate) struct ModelReference<'a> {
     spec: &'a StateSpec,
     scene: &'a ModelScene,
     lights: Lights,
-    textures: Textures<'a>,
-    slide: f32,
+    normal_map: Option<&'a TextureData>,
 }
 
 impl<'a> ModelReference<'a> {
-    /// The reference of `scene`, lit as draw slot 0 of `frame` is.
+    /// The reference of `scene`, lit as draw slot 0 of `frame` is, with
+    /// the normal map `normal_map` when the frame applies one.
     pub(crate) fn new(
         spec: &'a StateSpec,
         scene: &'a ModelScene,
         frame: &FrameData,
-        textures: Textures<'a>,
+        normal_map: Option<&'a TextureData>,
     ) -> Self {
         let slot = frame.draws.first().map_or(0, |d| d.slot as usize);
+        let applied = frame.vars.get(slot).is_some_and(|v| v.i_tex_norm != 0);
         Self {
             spec,
             scene,
             lights: Lights::from_frame(frame, slot),
-            slide: frame.vars.get(slot).map_or(0.0, |v| v.temps_glissement),
-            textures,
-        }
-    }
-
-    fn slid(&self, v: &Variant, uv: Vec2) -> Vec2 {
-        let o = self.slide;
-        uv + match v.get(Knob::Slide) {
-            1 => Vec2::new(o, 0.0),
-            2 => Vec2::new(0.0, -o),
-            3 => Vec2::new(0.0, o),
-            4 => Vec2::ZERO,
-            _ => Vec2::new(-o, 0.0),
+            normal_map: normal_map.filter(|_| applied),
         }
     }
 
@@ -311,11 +329,21 @@ impl<'a> ModelReference<'a> {
         }
     }
 
-    fn bumped(&self, v: &Variant, n: Vec3, texel: Vec3) -> Vec3 {
-        if self.textures.color.is_some() && v.is(Knob::Combine, 2) {
-            return n;
-        }
+    /// The normal a fragment is lit with: unit (unless the variant says
+    /// otherwise), flipped on back faces where accepted, bumped by the
+    /// normal map.
+    fn fragment_normal(&self, v: &Variant, f: &Fragment) -> Vec3 {
+        let flip = Self::flip(v, f.front);
+        let Some(map) = self.normal_map else {
+            return Self::unit(v, f.normal) * flip;
+        };
+        let texel = rgb(map.sample_bilinear(f.uv.x, f.uv.y));
         let raw = (texel - Vec3::splat(0.5)) * 2.0;
+        if v.is(Knob::Bump, 5) {
+            let n = f.normal * flip;
+            return normalize_or(n + normalize_or(raw, Vec3::ZERO), n);
+        }
+        let n = Self::unit(v, f.normal) * flip;
         match v.get(Knob::Bump) {
             1 => normalize_or(n + raw, n),
             2 => n + normalize_or(raw, Vec3::ZERO),
@@ -325,92 +353,67 @@ impl<'a> ModelReference<'a> {
         }
     }
 
-    /// The lit colour of each vertex, front and back, for the per-vertex path.
-    fn vertex_colours(&self, v: &Variant) -> Vec<[Lit; 2]> {
+    /// The colour of each vertex, front and back, for the per-vertex
+    /// path: clamped at the vertex unless the variant interpolates it
+    /// unclamped.
+    fn vertex_colours(&self, v: &Variant) -> Vec<[Vec4; 2]> {
         self.scene
             .vertices
             .iter()
             .map(|vx| {
                 let n = Self::unit(v, vx.normal);
-                [n, n * Self::flip(v, false)]
-                    .map(|n| Lit::new(self.lights.shade(v, vx.pos, n)).at_vertex(v))
+                [n, n * Self::flip(v, false)].map(|n| {
+                    let (lit, shine) = self.lights.shade(v, &At::point(vx.pos), n);
+                    let total = lit + shine;
+                    if v.is(Knob::VertexClamp, 1) {
+                        total
+                    } else {
+                        total.clamp(Vec4::ZERO, Vec4::ONE)
+                    }
+                })
             })
             .collect()
     }
 
-    /// The colour of a fragment, or `None` where it is discarded.
-    fn fragment(&self, v: &Variant, f: &Fragment, vertices: Option<&[[Lit; 2]]>) -> Option<Vec4> {
-        let uv = self.slid(v, f.uv);
-        let normal_texel = self
-            .textures
-            .normal
-            .map(|t| rgb(t.sample_bilinear(uv.x, uv.y)));
-        let mut texel = self.textures.color.map(|t| t.sample_bilinear(uv.x, uv.y));
-        if let (Some(t), Some(n), true) = (&mut texel, normal_texel, v.is(Knob::Combine, 3)) {
-            *t = (Vec4::from(*t) * n.extend(1.0)).to_array();
-        }
-        if let Some(t) = texel {
-            let dark = rgb(t).length() < 0.5;
-            let discarded = match v.get(Knob::Discard) {
-                1 => false,
-                2 => !dark,
-                _ => dark,
-            };
-            if discarded {
-                return None;
-            }
-        }
-        let lit = match vertices {
+    fn fragment(&self, v: &Variant, f: &Fragment, colours: Option<&[[Vec4; 2]]>) -> Vec4 {
+        let total = match colours {
             Some(colours) => {
                 let side = usize::from(!f.front && v.is(Knob::BackFaces, 1));
-                Lit::mix(f.corners.map(|(i, w)| (colours[i as usize][side], w)))
+                f.corners.iter().fold(Vec4::ZERO, |acc, &(i, w)| {
+                    acc + colours[i as usize][side] * w
+                })
             }
             None => {
-                let mut n = Self::unit(v, f.normal) * Self::flip(v, f.front);
-                if let Some(t) = normal_texel {
-                    n = self.bumped(v, n, t);
-                }
-                Lit::new(self.lights.shade(v, f.pos, n))
+                let n = self.fragment_normal(v, f);
+                let corners = f
+                    .corners
+                    .map(|(i, w)| (self.scene.vertices[i as usize].pos, w));
+                let at = At {
+                    pos: f.pos,
+                    corners: Some(corners),
+                };
+                let (lit, shine) = self.lights.shade(v, &at, n);
+                lit + shine
             }
         };
-        let total = lit.total;
-        let clamp = |c: Vec4| c.clamp(Vec4::ZERO, Vec4::ONE);
-        let mut colour = match texel.map(Vec4::from) {
-            None => clamp(total),
-            Some(t) => match v.get(Knob::TextureLight) {
-                1 => clamp(total * t),
-                2 => clamp(clamp(lit.lit) * t + lit.shine),
-                3 => t,
-                4 => clamp(total),
-                _ => clamp(clamp(total) * t),
-            },
-        };
-        if let (Some(_), Some(n)) = (texel, normal_texel) {
-            if v.is(Knob::Combine, 1) {
-                colour = clamp(colour * n.extend(1.0));
-            }
-        }
-        Some(colour)
+        total.clamp(Vec4::ZERO, Vec4::ONE)
     }
 
     /// The picture under `v` and the pixels the model covers.
     pub(crate) fn picture(&self, v: &Variant) -> (Vec<[f32; 3]>, Vec<bool>) {
         let colours = self.per_vertex(v).then(|| self.vertex_colours(v));
-        let vertices = colours.as_deref();
         let back = background();
-        let pixels = self.scene.near.iter().enumerate().map(|(i, near)| {
-            let Some(f) = near else {
-                return (back, false);
-            };
-            let c = self.fragment(v, f, vertices).or_else(|| {
-                let behind = self.scene.behind.as_ref()?.get(i).copied().flatten()?;
-                (f.front).then_some(())?;
-                self.fragment(v, &behind, vertices)
-            });
-            (c.unwrap_or(back), true)
-        });
-        let (colours, covered): (Vec<Vec4>, Vec<bool>) = pixels.unzip();
-        (colours.iter().map(|c| [c.x, c.y, c.z]).collect(), covered)
+        self.scene
+            .near
+            .iter()
+            .map(|near| match near {
+                None => ([back.x, back.y, back.z], false),
+                Some(f) => {
+                    let c = self.fragment(v, f, colours.as_deref());
+                    ([c.x, c.y, c.z], true)
+                }
+            })
+            .unzip()
     }
 }
 
@@ -480,7 +483,7 @@ mod tests {
                 if grazing {
                     continue;
                 }
-                let (lit, shine) = ours.shade(&Variant::default(), pos, n);
+                let (lit, shine) = ours.shade(&Variant::default(), &At::point(pos), n);
                 let expected = theirs.shade_unclamped(pos, n);
                 // Float rounding, relative to the unclamped sum (up to ~6).
                 let tolerance = 1e-5 * expected.abs().max_element().max(1.0);
@@ -504,12 +507,36 @@ mod tests {
     fn a_knob_changes_the_colour_it_names() {
         let f = frame(false, false, false);
         let l = Lights::from_frame(&f, 0);
-        let pos = Vec3::new(0.0, 0.0, -25.0);
+        let at = At::point(Vec3::new(0.0, 0.0, -25.0));
         let n = normalize_or(Vec3::new(0.2, 0.3, 1.0), Vec3::Z);
-        let base = l.shade(&Variant::default(), pos, n);
-        let no_ambient = l.shade(&Variant::default().with(Knob::GlobalAmbient, 1), pos, n);
+        let base = l.shade(&Variant::default(), &at, n);
+        let no_ambient = l.shade(&Variant::default().with(Knob::GlobalAmbient, 1), &at, n);
         let d = base.0 - no_ambient.0;
         assert!((d.x - 0.06).abs() < 1e-6, "0.3 × 0.2 missing: {d}");
         assert_eq!(base.1, no_ambient.1);
+        let no_light_ambient = l.shade(&Variant::default().with(Knob::LightAmbient, 1), &at, n);
+        let d = base.0 - no_light_ambient.0;
+        assert!(
+            (d.x - 0.3 * 0.5).abs() < 1e-6,
+            "0.3 × (0.3 + 0.1 + 0.1): {d}"
+        );
+    }
+
+    #[test]
+    fn the_spot_stub_and_the_back_cut_darken_what_they_name() {
+        let f = frame(false, true, false);
+        let l = Lights::from_frame(&f, 0);
+        let v = Variant::default();
+        // D points from the lit surface back to the light, as L does.
+        let axis = -(l.view3 * l.lights[0].spot_world).normalize();
+        // On the spot's axis, facing the light: lit; facing away: cut.
+        assert!(l.spot_factor(&v, 0, axis, axis) > 0.99);
+        let cut = v.with(Knob::SpotBackCut, 1);
+        assert_eq!(l.spot_factor(&cut, 0, axis, -axis), 0.0);
+        assert!(l.spot_factor(&cut, 0, axis, axis) > 0.99);
+        assert_eq!(
+            l.spot_factor(&v.with(Knob::SpotStyle, 3), 0, axis, axis),
+            0.0
+        );
     }
 }

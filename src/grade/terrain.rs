@@ -1,22 +1,35 @@
-//! The CPU reference of the terrain under a [`Variant`]: the triangles the
-//! driver's tessellator makes (captured from lueur's own terrain at the
-//! same levels), each corner lifted by the heightmap as the variant says,
-//! put through the probe, and coloured by the height interpolated with
-//! the probe's weights (or read per fragment). The tessellator's pattern
-//! is symmetric, so the triangles do not depend on how a shader maps
-//! `gl_TessCoord` onto the patch's corners.
+//! E10: the terrain, judged on its geometry apart from its colour. What
+//! the student's evaluation shader emits is captured with transform
+//! feedback; each vertex is put back on the patch through the inverse of
+//! `matrProj · matrVisu · matrModel`, which gives where on the heightmap
+//! it stands and how high the student lifted it. So the heights (×5 of
+//! the heightmap's value at the interpolated texture coordinate, with
+//! every matrix applied after), the tessellation (the vertices lueur's
+//! own tessellation makes at the same inner and outer levels) and the
+//! colour (the height, on the student's own triangles) are three checks
+//! that cannot fail each other.
 
-use std::collections::HashMap;
+use std::collections::HashSet;
 
-use glam::{Vec2, Vec4};
-use lueur_gl::{Faces, Probe, ProbePixel};
+use glam::{Mat4, Vec2, Vec4};
+use lueur_gl::{Faces, TessPrimitives};
 use lueur_mesh::TextureData;
 
-use super::faults::{Knob, Variant, lookup};
-use super::scene::{TerrainScene, background};
+use super::faults::Kind;
+use super::plan::{Requirement, STATES, StateSpec, Subject};
+use super::scene::{Camera, background, is_background};
+use super::verdict::{Figure, Hypothesis, StateFinding, Verdict, describe, weigh};
+use crate::picture::Picture;
 
 /// The course's height for a texel of 1.
 const HEIGHT_SCALE: f32 = 5.0;
+
+/// Vertices may be this far, in pixels, from where a hypothesis puts
+/// them: float rounding of the transforms.
+const VERTEX_PIXELS: f32 = 0.75;
+
+/// Vertices beyond [`VERTEX_PIXELS`] a matching hypothesis may leave.
+const VERTEX_SHARE: f64 = 0.02;
 
 /// The heightmap's value at `(s, t)`, filtered bilinearly and clamped at
 /// the edges as the renderer's heightmap texture is (its red channel).
@@ -38,116 +51,498 @@ pub(crate) fn height_at(map: &TextureData, s: f32, t: f32) -> f32 {
         + a * b * texel(x1, y1)
 }
 
-/// One geometry of the terrain: what covers each pixel, and each
-/// corner's texture coordinates (where the heightmap was read) and height.
-struct Layer {
-    pixels: Vec<Option<ProbePixel>>,
-    st: Vec<Vec2>,
-    heights: Vec<f32>,
-}
+/// How each transformed heightmap lookup looks, by its index (see
+/// [`lookup`]).
+const LOOKUP_NAMES: [&str; 8] = [
+    "where it should be",
+    "transposed",
+    "mirrored left to right",
+    "mirrored top to bottom",
+    "turned half a turn",
+    "turned a quarter turn",
+    "turned a quarter turn the other way",
+    "transposed across the other diagonal",
+];
 
-/// The terrain's reference, drawing each geometry once.
-pub(crate) struct TerrainReference<'a> {
-    probe: &'a Probe,
-    scene: &'a TerrainScene,
-    heightmap: &'a TextureData,
-    size: u32,
-    layers: HashMap<(u8, u8, u8), Layer>,
-}
-
-impl<'a> TerrainReference<'a> {
-    /// The reference of `scene` at `size`² pixels.
-    pub(crate) fn new(
-        probe: &'a Probe,
-        scene: &'a TerrainScene,
-        heightmap: &'a TextureData,
-        size: u32,
-    ) -> Self {
-        Self {
-            probe,
-            scene,
-            heightmap,
-            size,
-            layers: HashMap::new(),
-        }
+/// The texture coordinates a lookup variant reads instead of `(s, t)`:
+/// the eight symmetries of the square, the identity first.
+pub fn lookup(value: u8, s: f32, t: f32) -> (f32, f32) {
+    match value {
+        1 => (t, s),
+        2 => (1.0 - s, t),
+        3 => (s, 1.0 - t),
+        4 => (1.0 - s, 1.0 - t),
+        5 => (1.0 - t, s),
+        6 => (t, 1.0 - s),
+        7 => (1.0 - t, 1.0 - s),
+        _ => (s, t),
     }
+}
 
-    fn layer(&self, v: &Variant) -> Result<Layer, String> {
-        let triangles = if v.is(Knob::TerrainLevels, 1) {
-            &self.scene.at_eight
+/// How the height lifts the terrain in a hypothesis.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Lift {
+    /// `y += k · height`, in the patch's space.
+    Scaled(f32),
+    /// `gl_Position.y += 5 · height`, after the projection.
+    Clip,
+}
+
+/// One hypothesis on the geometry.
+struct Geometry {
+    lookup: u8,
+    lift: Lift,
+}
+
+impl Geometry {
+    fn kind(&self) -> Kind {
+        if self.lookup == 0 && self.lift == Lift::Scaled(HEIGHT_SCALE) {
+            Kind::Reference
         } else {
-            &self.scene.triangles
-        };
-        let half = self.scene.half_size;
-        let mut st = Vec::with_capacity(triangles.len());
-        let mut heights = Vec::with_capacity(triangles.len());
-        let mut clip = Vec::with_capacity(triangles.len());
-        for &[s, t] in triangles {
-            let (ls, lt) = lookup(v.get(Knob::TerrainLookup), s, t);
-            let h = height_at(self.heightmap, ls, lt);
-            // The host's corners: s along +x, t along −z.
-            let (x, z) = (-half + 2.0 * half * s, half - 2.0 * half * t);
-            let lift = match v.get(Knob::TerrainHeight) {
-                1 => 2.0 * HEIGHT_SCALE,
-                2 => 1.0,
-                3 | 4 => 0.0,
-                _ => HEIGHT_SCALE,
-            } * h;
-            let mut c = self.scene.clip * Vec4::new(x, lift, z, 1.0);
-            if v.is(Knob::TerrainHeight, 4) {
-                c.y += HEIGHT_SCALE * h;
-            }
-            st.push(Vec2::new(ls, lt));
-            heights.push(h);
-            clip.push(c.to_array());
+            Kind::Mistake
         }
-        let pixels = self
-            .probe
-            .rasterise(&clip, self.size, self.size, Faces::Both)?;
-        Ok(Layer {
-            pixels,
-            st,
-            heights,
-        })
     }
 
-    /// The picture under `v` and the pixels the terrain covers.
-    pub(crate) fn picture(&mut self, v: &Variant) -> Result<(Vec<[f32; 3]>, Vec<bool>), String> {
-        let key = (
-            v.get(Knob::TerrainHeight),
-            v.get(Knob::TerrainLookup),
-            v.get(Knob::TerrainLevels),
-        );
-        if !self.layers.contains_key(&key) {
-            let layer = self.layer(v)?;
-            self.layers.insert(key, layer);
+    fn codes(&self) -> Vec<&'static str> {
+        let mut out = Vec::new();
+        if self.lookup != 0 {
+            out.push("heightmap-read-elsewhere");
         }
-        let layer = &self.layers[&key];
-        let back = background();
-        let per_fragment = v.is(Knob::TerrainColour, 1);
-        let (colours, covered) = layer
-            .pixels
-            .iter()
-            .map(|p| match p {
-                None => ([back.x, back.y, back.z], false),
-                Some(p) => {
-                    let corner = |k: usize| 3 * p.triangle as usize + k;
-                    let h = if per_fragment {
-                        let st = (0..3).fold(Vec2::ZERO, |acc, k| {
-                            acc + layer.st[corner(k)] * p.weights[k]
-                        });
-                        height_at(self.heightmap, st.x, st.y)
-                    } else {
-                        (0..3)
-                            .map(|k| layer.heights[corner(k)] * p.weights[k])
-                            .sum()
-                    };
-                    ([h; 3], true)
-                }
-            })
-            .unzip();
-        Ok((colours, covered))
+        match self.lift {
+            Lift::Scaled(k) if k == HEIGHT_SCALE => {}
+            Lift::Scaled(k) if k == 2.0 * HEIGHT_SCALE => out.push("heights-times-ten"),
+            Lift::Scaled(k) if k == 1.0 => out.push("heights-not-scaled"),
+            Lift::Scaled(_) => out.push("no-height"),
+            Lift::Clip => out.push("height-in-clip-space"),
+        }
+        out
     }
+
+    fn sentence(&self) -> String {
+        let mut parts = Vec::new();
+        match self.lift {
+            Lift::Scaled(k) if k == HEIGHT_SCALE => {}
+            Lift::Scaled(k) if k == 2.0 * HEIGHT_SCALE => {
+                parts.push("heights scaled ×10 instead of ×5".to_string())
+            }
+            Lift::Scaled(k) if k == 1.0 => parts.push("heights not scaled ×5".to_string()),
+            Lift::Scaled(_) => parts.push("the heightmap does not lift the terrain".to_string()),
+            Lift::Clip => {
+                parts.push("the height is added in clip space, after the projection".to_string())
+            }
+        }
+        if self.lookup != 0 {
+            parts.push(format!(
+                "the heightmap is read {} (gl_TessCoord instead of the interpolated texture \
+                 coordinate?)",
+                LOOKUP_NAMES[usize::from(self.lookup)]
+            ));
+        }
+        parts.join("; ")
+    }
+}
+
+/// A captured vertex put back on the patch.
+#[derive(Clone, Copy, Debug)]
+struct Placed {
+    /// Texture coordinates of where it stands.
+    st: Vec2,
+    /// Its clip position as captured.
+    clip: Vec4,
+}
+
+/// The window position, in pixels, of a clip position.
+fn window(c: Vec4, size: f32) -> Vec2 {
+    if c.w.abs() < 1e-12 || !c.is_finite() {
+        return Vec2::splat(f32::INFINITY);
+    }
+    Vec2::new(c.x / c.w, c.y / c.w) * 0.5 * size
+}
+
+/// Where a vertex stands on the patch, from its clip position under a
+/// lift: in the patch's space through the inverse transform, or (height
+/// added in clip space) from the components the lift leaves alone.
+fn stand(clip_of: &Mat4, inverse: &Mat4, half: f32, c: Vec4, lift: Lift) -> (f32, f32) {
+    let (x, z) = match lift {
+        Lift::Scaled(_) => {
+            let p = *inverse * c;
+            if p.w.abs() < 1e-12 {
+                return (f32::NAN, f32::NAN);
+            }
+            (p.x / p.w, p.z / p.w)
+        }
+        Lift::Clip => {
+            // c.x, c.z and c.w are rows 0, 2, 3 of clip_of · (x, 0, z, 1):
+            // least squares in x and z.
+            let (a, b, d) = (clip_of.x_axis, clip_of.z_axis, clip_of.w_axis);
+            let rows = [
+                (a.x, b.x, c.x - d.x),
+                (a.z, b.z, c.z - d.z),
+                (a.w, b.w, c.w - d.w),
+            ];
+            let (mut aa, mut ab, mut bb, mut ar, mut br) = (0.0, 0.0, 0.0, 0.0, 0.0);
+            for (p, q, r) in rows {
+                aa += p * p;
+                ab += p * q;
+                bb += q * q;
+                ar += p * r;
+                br += q * r;
+            }
+            let det = aa * bb - ab * ab;
+            if det.abs() < 1e-12 {
+                return (f32::NAN, f32::NAN);
+            }
+            ((ar * bb - br * ab) / det, (aa * br - ab * ar) / det)
+        }
+    };
+    ((x + half) / (2.0 * half), (half - z) / (2.0 * half))
+}
+
+/// Where a hypothesis puts the vertex standing at `(s, t)`.
+fn predict(clip_of: &Mat4, half: f32, map: &TextureData, g: &Geometry, s: f32, t: f32) -> Vec4 {
+    let (ls, lt) = lookup(g.lookup, s, t);
+    let h = height_at(map, ls, lt);
+    let (x, z) = (-half + 2.0 * half * s, half - 2.0 * half * t);
+    match g.lift {
+        Lift::Scaled(k) => *clip_of * Vec4::new(x, k * h, z, 1.0),
+        Lift::Clip => {
+            *clip_of * Vec4::new(x, 0.0, z, 1.0) + Vec4::new(0.0, HEIGHT_SCALE * h, 0.0, 0.0)
+        }
+    }
+}
+
+/// The share of vertices a hypothesis misplaces, and its vertices put
+/// back on the patch.
+fn misplaced(
+    clip: &[[f32; 4]],
+    clip_of: &Mat4,
+    half: f32,
+    map: &TextureData,
+    g: &Geometry,
+    size: f32,
+) -> (f64, Vec<Placed>) {
+    let inverse = clip_of.inverse();
+    let mut off = 0usize;
+    let placed: Vec<Placed> = clip
+        .iter()
+        .map(|c| {
+            let c = Vec4::from(*c);
+            let (s, t) = stand(clip_of, &inverse, half, c, g.lift);
+            let inside = (-0.01..=1.01).contains(&s) && (-0.01..=1.01).contains(&t);
+            let p = predict(clip_of, half, map, g, s.clamp(0.0, 1.0), t.clamp(0.0, 1.0));
+            if !inside || window(p, size).distance(window(c, size)) > VERTEX_PIXELS {
+                off += 1;
+            }
+            Placed {
+                st: Vec2::new(s, t),
+                clip: c,
+            }
+        })
+        .collect();
+    let share = if clip.is_empty() {
+        1.0
+    } else {
+        off as f64 / clip.len() as f64
+    };
+    (share, placed)
+}
+
+fn key(st: Vec2) -> (i32, i32) {
+    (
+        (st.x * 2048.0).round() as i32,
+        (st.y * 2048.0).round() as i32,
+    )
+}
+
+/// The points of a tessellation, as a set.
+fn points(st: impl Iterator<Item = Vec2>) -> HashSet<(i32, i32)> {
+    st.map(key).collect()
+}
+
+/// Whether two point sets are the same, up to rounding at a cell's edge.
+fn same_points(a: &HashSet<(i32, i32)>, b: &HashSet<(i32, i32)>) -> bool {
+    let near = |p: &(i32, i32), set: &HashSet<(i32, i32)>| {
+        (-1..=1).any(|dx| (-1..=1).any(|dy| set.contains(&(p.0 + dx, p.1 + dy))))
+    };
+    let missing =
+        a.iter().filter(|p| !near(p, b)).count() + b.iter().filter(|p| !near(p, a)).count();
+    missing as f64 <= 0.01 * (a.len() + b.len()) as f64
+}
+
+/// The heights a per-vertex colour interpolates, and what each pixel of
+/// the student's triangles is, for the colour check.
+fn colour_hypotheses(
+    camera: &Camera<'_>,
+    placed: &[Placed],
+    g: &Geometry,
+    map: &TextureData,
+    actual: &Picture,
+) -> Result<Vec<Hypothesis>, String> {
+    let clip: Vec<[f32; 4]> = placed.iter().map(|p| p.clip.to_array()).collect();
+    let size = camera.size;
+    let pixels = camera.probe.rasterise(&clip, size, size, Faces::Both)?;
+    let read = |st: Vec2| {
+        let (s, t) = lookup(g.lookup, st.x.clamp(0.0, 1.0), st.y.clamp(0.0, 1.0));
+        height_at(map, s, t)
+    };
+    let heights: Vec<f32> = placed.iter().map(|p| read(p.st)).collect();
+    let back = background();
+    let mut per_vertex = Vec::with_capacity(pixels.len());
+    let mut per_fragment = Vec::with_capacity(pixels.len());
+    let mut lifted = Vec::with_capacity(pixels.len());
+    for (p, a) in pixels.iter().zip(actual.rgb()) {
+        let Some(p) = p else {
+            let e = (!is_background(a)).then_some([back.x, back.y, back.z]);
+            per_vertex.push(e);
+            per_fragment.push(e);
+            lifted.push(e);
+            continue;
+        };
+        let corner = |k: usize| 3 * p.triangle as usize + k;
+        let h: f32 = (0..3).map(|k| heights[corner(k)] * p.weights[k]).sum();
+        let st = (0..3).fold(Vec2::ZERO, |acc, k| {
+            acc + placed[corner(k)].st * p.weights[k]
+        });
+        per_vertex.push(Some([h; 3]));
+        per_fragment.push(Some([read(st); 3]));
+        lifted.push(Some([(HEIGHT_SCALE * h).min(1.0); 3]));
+    }
+    Ok(vec![
+        Hypothesis {
+            code: "reference",
+            kind: Kind::Reference,
+            sentence: "coloured by the height".into(),
+            expected: per_vertex,
+        },
+        Hypothesis {
+            code: "height-per-fragment",
+            kind: Kind::Accepted,
+            sentence: "the height colour is read per fragment (accepted)".into(),
+            expected: per_fragment,
+        },
+        Hypothesis {
+            code: "colour-lifted-height",
+            kind: Kind::Mistake,
+            sentence: "the colour is the lifted height (×5), not the heightmap's value".into(),
+            expected: lifted,
+        },
+    ])
+}
+
+/// Judges E10 in its states.
+pub(crate) fn judge_terrain(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>, String> {
+    let mut findings = Vec::new();
+    let map = camera.assets.heightmap.clone();
+    for spec in STATES
+        .iter()
+        .filter(|s| s.graded.contains(&Requirement::E10))
+    {
+        findings.push(judge_state(camera, spec, &map)?);
+    }
+    Ok(findings)
+}
+
+fn judge_state(
+    camera: &mut Camera<'_>,
+    spec: &StateSpec,
+    map: &TextureData,
+) -> Result<StateFinding, String> {
+    let mut f = StateFinding::new(spec, spec.name, Requirement::E10);
+    let Subject::Terrain { inner, outer } = spec.subject else {
+        return Ok(f.with(Verdict::NotJudged, "not a terrain state"));
+    };
+    let shot = camera.shoot(spec, &super::scene::Shot::AS_IS)?;
+    f.pictures.push(("student".into(), shot.actual.clone()));
+    let captured = match camera.capture_terrain(spec) {
+        Ok(c) => c,
+        Err(e) => {
+            return Ok(f.with(
+                Verdict::Fail,
+                format!("its output could not be captured: {e}"),
+            ));
+        }
+    };
+    let Some(t) = shot.frame.terrain else {
+        return Ok(f.with(Verdict::NotJudged, "the terrain is not in the frame"));
+    };
+    let clip_of = shot.frame.projection * shot.frame.view * t.model;
+    let half = t.terrain.half_size;
+    let size = camera.size as f32;
+    if captured.clip.is_empty() {
+        f.mistakes.push("no-triangle");
+        return Ok(f.with(
+            Verdict::DrewNothing,
+            "the terrain program emits no triangle: tessellation levels of 0, negative or not a \
+             number discard the patch",
+        ));
+    }
+    match captured.primitives {
+        TessPrimitives::Triangles => {}
+        TessPrimitives::Lines => {
+            f.mistakes.push("isolines");
+            return Ok(f.with(
+                Verdict::Fail,
+                "the evaluation shader makes isolines: lines, not a surface (the terrain is \
+                 layout(quads))",
+            ));
+        }
+        TessPrimitives::Points => {
+            f.mistakes.push("point-mode");
+            return Ok(f.with(
+                Verdict::Fail,
+                "the evaluation shader makes points (point_mode), not a surface",
+            ));
+        }
+    }
+    // The geometry: which lift and lookup put every vertex where it is.
+    let mut tried = Vec::new();
+    for lift in [
+        Lift::Scaled(HEIGHT_SCALE),
+        Lift::Scaled(2.0 * HEIGHT_SCALE),
+        Lift::Scaled(1.0),
+        Lift::Scaled(0.0),
+        Lift::Clip,
+    ] {
+        for lookup in 0..8u8 {
+            let g = Geometry { lookup, lift };
+            let (share, placed) = misplaced(&captured.clip, &clip_of, half, map, &g, size);
+            tried.push((g, share, placed));
+        }
+    }
+    let explaining = tried
+        .iter()
+        .enumerate()
+        .filter(|(_, t)| t.1 <= VERTEX_SHARE)
+        .min_by(|a, b| {
+            (a.1.0.kind() != Kind::Reference)
+                .cmp(&(b.1.0.kind() != Kind::Reference))
+                .then(a.1.1.total_cmp(&b.1.1))
+        })
+        .map(|(i, _)| i);
+    let mut wrong: Vec<String> = Vec::new();
+    let mut unexplained: Vec<String> = Vec::new();
+    let geometry_figure;
+    let placed;
+    let g_used;
+    match explaining {
+        Some(i) => {
+            let (g, share, p) = tried.swap_remove(i);
+            geometry_figure = Figure::share("of the vertices misplaced", share, VERTEX_SHARE);
+            if g.kind() != Kind::Reference {
+                wrong.push(g.sentence());
+                f.mistakes.extend(g.codes());
+            }
+            placed = p;
+            g_used = g;
+        }
+        None => {
+            let (g, share, p) = tried.swap_remove(0);
+            geometry_figure = Figure::share("of the vertices misplaced", share, VERTEX_SHARE);
+            unexplained.push(format!(
+                "{:.0} % of the vertices are more than {VERTEX_PIXELS} pixels from where the \
+                 heightmap puts them",
+                100.0 * share
+            ));
+            placed = p;
+            g_used = g;
+        }
+    }
+    // The tessellation: the points lueur's tessellator makes at the
+    // levels, and at the levels of the usual mistakes.
+    let theirs = points(placed.iter().map(|p| p.st));
+    let triangles = placed.len() / 3;
+    let mut levels_known = false;
+    for (code, sentence, i, o) in [
+        ("reference", "", inner, outer),
+        (
+            "tess-levels-swapped",
+            "the tessellation levels are swapped: the inner level follows TessLevelOuter and \
+             the outer levels TessLevelInner",
+            outer,
+            inner,
+        ),
+        (
+            "tess-inner-only",
+            "the outer levels follow TessLevelInner too",
+            inner,
+            inner,
+        ),
+        (
+            "tess-outer-only",
+            "the inner level follows TessLevelOuter too",
+            outer,
+            outer,
+        ),
+    ] {
+        let ours = camera.tessellation(i, o)?;
+        let ours_set = points(ours.iter().map(|st| Vec2::from(*st)));
+        if ours.len() / 3 == triangles && same_points(&theirs, &ours_set) {
+            if code != "reference" {
+                wrong.push(sentence.to_string());
+                f.mistakes.push(code);
+            }
+            levels_known = true;
+            break;
+        }
+    }
+    if !levels_known && explaining.is_some() {
+        let expected = camera.tessellation(inner, outer)?.len() / 3;
+        wrong.push(format!(
+            "the tessellation does not follow TessLevelInner and TessLevelOuter ({triangles} \
+             triangles where levels {inner} and {outer} make {expected})"
+        ));
+        f.mistakes.push("tess-levels-ignored");
+    }
+    // The colour, on the student's own triangles.
+    let hypotheses = colour_hypotheses(camera, &placed, &g_used, map, &shot.actual)?;
+    let outcome = weigh(&shot.actual, hypotheses)?;
+    let colour_figure = Figure::pixels(
+        outcome
+            .explained
+            .as_ref()
+            .map_or(&outcome.reference, |m| &m.comparison),
+    );
+    let expected_rgb: Vec<[f32; 3]> = outcome.hypotheses
+        [outcome.explained.as_ref().map_or(0, |m| m.index)]
+    .expected
+    .iter()
+    .zip(shot.actual.rgb())
+    .map(|(e, a)| e.unwrap_or(*a))
+    .collect();
+    if let Ok(p) = Picture::new(shot.actual.width(), shot.actual.height(), expected_rgb) {
+        f.pictures.push(("expected".into(), p));
+    }
+    match &outcome.explained {
+        Some(m) => {
+            let h = &outcome.hypotheses[m.index];
+            match h.kind {
+                Kind::Accepted => f.accepted.push(h.sentence.clone()),
+                Kind::Mistake | Kind::Missing => {
+                    wrong.push(h.sentence.clone());
+                    f.mistakes.push(h.code);
+                }
+                Kind::Reference => {}
+            }
+        }
+        None => unexplained.push(format!(
+            "its colour {}",
+            describe(&shot.actual, &outcome.hypotheses[0].expected)
+        )),
+    }
+    f.figure = Some(if geometry_figure.within && !colour_figure.within {
+        colour_figure
+    } else {
+        geometry_figure
+    });
+    if !wrong.is_empty() || !unexplained.is_empty() {
+        f.verdict = Verdict::Fail;
+        f.sentence = wrong
+            .into_iter()
+            .chain(unexplained)
+            .collect::<Vec<_>>()
+            .join("; ");
+    }
+    Ok(f)
 }
 
 #[cfg(test)]
@@ -165,5 +560,39 @@ mod tests {
         assert_eq!(height_at(&map, 1.0, 0.5), 1.0);
         assert!((height_at(&map, 0.5, 0.5) - 0.5).abs() < 1e-6);
         assert!((height_at(&map, 0.375, 0.0) - 0.25).abs() < 1e-6);
+    }
+
+    #[test]
+    fn the_lookups_are_the_eight_symmetries_of_the_square() {
+        let corners = [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (0.25, 0.0)];
+        let mut images: Vec<Vec<(f32, f32)>> = (0..8)
+            .map(|v| corners.iter().map(|&(s, t)| lookup(v, s, t)).collect())
+            .collect();
+        assert_eq!(images[0], corners);
+        images.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        images.dedup();
+        assert_eq!(images.len(), 8, "all distinct");
+    }
+
+    #[test]
+    fn a_vertex_is_put_back_where_it_stands_under_either_lift() {
+        let clip_of = Mat4::perspective_rh_gl(0.8, 1.0, 1.0, 100.0)
+            * Mat4::look_at_rh(
+                glam::Vec3::new(3.0, 20.0, 25.0),
+                glam::Vec3::ZERO,
+                glam::Vec3::Y,
+            );
+        let inverse = clip_of.inverse();
+        let (s, t, half) = (0.3f32, 0.8f32, 10.0f32);
+        let (x, z) = (-half + 2.0 * half * s, half - 2.0 * half * t);
+        let lifted = clip_of * Vec4::new(x, 2.5, z, 1.0);
+        let (a, b) = stand(&clip_of, &inverse, half, lifted, Lift::Scaled(HEIGHT_SCALE));
+        assert!((a - s).abs() < 1e-4 && (b - t).abs() < 1e-4, "{a} {b}");
+        let clipped = clip_of * Vec4::new(x, 0.0, z, 1.0) + Vec4::new(0.0, 2.5, 0.0, 0.0);
+        let (a, b) = stand(&clip_of, &inverse, half, clipped, Lift::Clip);
+        assert!((a - s).abs() < 1e-4 && (b - t).abs() < 1e-4, "{a} {b}");
+        let p: HashSet<(i32, i32)> = points([Vec2::new(0.5, 0.25)].into_iter());
+        let q: HashSet<(i32, i32)> = points([Vec2::new(0.50001, 0.25)].into_iter());
+        assert!(same_points(&p, &q));
     }
 }

@@ -132,6 +132,21 @@ impl Probe {
         height: u32,
         faces: Faces,
     ) -> Result<Vec<Option<ProbePixel>>, String> {
+        self.rasterise_with_depth(clip, width, height, faces)
+            .map(|(pixels, _)| pixels)
+    }
+
+    /// [`Self::rasterise`], and the depth the rasteriser stored at each
+    /// pixel (window coordinates, 1 where nothing covers it): what a
+    /// shader drawing the same triangles without discarding leaves in its
+    /// depth buffer.
+    pub fn rasterise_with_depth(
+        &self,
+        clip: &[[f32; 4]],
+        width: u32,
+        height: u32,
+        faces: Faces,
+    ) -> Result<(Vec<Option<ProbePixel>>, Vec<f32>), String> {
         let gl = &self.gl;
         let spec = OffscreenSpec {
             color: ColorFormat::Rgba32F,
@@ -181,8 +196,9 @@ impl Probe {
             gl.bind_framebuffer(glow::FRAMEBUFFER, None);
         }
         let pixels = target.read_color_f32(gl);
+        let depth = target.read_depth(gl);
         target.delete(gl);
-        Ok(pixels
+        let pixels = pixels
             .into_iter()
             .map(|p| {
                 (p[0] >= 0.0).then(|| ProbePixel {
@@ -190,7 +206,8 @@ impl Probe {
                     weights: [p[1], p[2], p[3]],
                 })
             })
-            .collect())
+            .collect();
+        Ok((pixels, depth))
     }
 }
 

@@ -328,6 +328,39 @@ impl Offscreen {
         to_f32(self.read(gl, glow::COLOR_ATTACHMENT0, glow::FLOAT, 16))
     }
 
+    /// The depth buffer in window coordinates ([0, 1], 1 where nothing
+    /// was drawn), top row first; empty for a multisampled target, whose
+    /// depth samples cannot be read back as one value per pixel.
+    pub fn read_depth(&self, gl: &glow::Context) -> Vec<f32> {
+        if self.spec.samples > 1 {
+            return Vec::new();
+        }
+        let (w, h) = (
+            self.spec.width.max(1) as usize,
+            self.spec.height.max(1) as usize,
+        );
+        let mut out = vec![0u8; w * h * 4];
+        // SAFETY: `out` holds exactly w × h floats; pack alignment 1.
+        unsafe {
+            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(self.fbo));
+            gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
+            gl.read_pixels(
+                0,
+                0,
+                w as i32,
+                h as i32,
+                glow::DEPTH_COMPONENT,
+                glow::FLOAT,
+                glow::PixelPackData::Slice(Some(&mut out)),
+            );
+            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, None);
+        }
+        flip_rows(&out, w * 4)
+            .chunks_exact(4)
+            .map(|c| f32::from_ne_bytes([c[0], c[1], c[2], c[3]]))
+            .collect()
+    }
+
     /// An AOV attachment, top row first.
     pub fn read_aov(&self, gl: &glow::Context, aov: Aov) -> Vec<[f32; 4]> {
         if !self.spec.aov {

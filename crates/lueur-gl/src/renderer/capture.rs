@@ -46,7 +46,7 @@ pub(crate) struct Feedback {
 }
 
 impl Feedback {
-    fn new(gl: &Arc<glow::Context>, bytes: usize) -> Result<Self, ShaderError> {
+    pub(crate) fn new(gl: &Arc<glow::Context>, bytes: usize) -> Result<Self, ShaderError> {
         // SAFETY: allocates an uninitialised buffer of `bytes` bytes.
         unsafe {
             let buffer = gl.create_buffer().map_err(gl_err)?;
@@ -83,7 +83,7 @@ impl Feedback {
     }
 
     /// The primitives the last capture generated (waits for them).
-    fn primitives(&self) -> u32 {
+    pub(crate) fn primitives(&self) -> u32 {
         // SAFETY: the query has ended; reading its result waits for it.
         unsafe {
             self.gl
@@ -93,7 +93,7 @@ impl Feedback {
 
     /// # Safety
     /// `bytes` must not exceed the buffer's size.
-    unsafe fn read(&self, bytes: usize) -> Vec<u8> {
+    pub(crate) unsafe fn read(&self, bytes: usize) -> Vec<u8> {
         let mut out = vec![0u8; bytes];
         // SAFETY: the caller keeps `bytes` within the buffer.
         unsafe {
@@ -120,13 +120,13 @@ impl Drop for Feedback {
 /// A 1×1 framebuffer bound while capturing: a surfaceless context has no
 /// default framebuffer, and drawing with none bound is an error even with
 /// rasterisation off. Dropping it unbinds and frees it.
-struct CaptureTarget {
+pub(crate) struct CaptureTarget {
     gl: Arc<glow::Context>,
     target: Option<Offscreen>,
 }
 
 impl CaptureTarget {
-    fn bind(gl: &Arc<glow::Context>) -> Result<Self, ShaderError> {
+    pub(crate) fn bind(gl: &Arc<glow::Context>) -> Result<Self, ShaderError> {
         let t = Offscreen::new(gl, OffscreenSpec::rgba8(1, 1)).map_err(gl_err)?;
         // SAFETY: binds a complete framebuffer of this context.
         unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, Some(t.fbo)) };
@@ -149,7 +149,7 @@ impl Drop for CaptureTarget {
 
 /// Leaves no program or vertex array bound, as a frame does: a program
 /// in use when deleted would outlive the renderer.
-fn restore_bindings(gl: &glow::Context) {
+pub(crate) fn restore_bindings(gl: &glow::Context) {
     // SAFETY: plain state.
     unsafe {
         gl.bind_vertex_array(None);
@@ -157,7 +157,7 @@ fn restore_bindings(gl: &glow::Context) {
     }
 }
 
-fn f32_at(bytes: &[u8], i: usize) -> f32 {
+pub(crate) fn f32_at(bytes: &[u8], i: usize) -> f32 {
     f32::from_ne_bytes(bytes[i * 4..i * 4 + 4].try_into().unwrap_or([0; 4]))
 }
 

@@ -142,25 +142,40 @@ impl CourseHost {
         self.patch_half_size = Some(half);
     }
 
-    fn draw_terrain(&mut self, frame: &FrameData, store: &Store) -> u32 {
-        let Some(t) = &frame.terrain else { return 0 };
-        self.ensure_patch(t.terrain.half_size);
-        let Some(linked) = self
-            .programs
-            .get(&(CourseProgram::Terrain, frame.wireframe))
-        else {
-            return 0;
+    /// Makes `linked` current with everything the terrain's patch is
+    /// drawn with: the matrices, the blocks, the levels, the heightmap on
+    /// unit 0 and the patch's vertex array. `false` without a terrain.
+    pub(super) fn bind_terrain(
+        &mut self,
+        linked: &Linked,
+        frame: &FrameData,
+        store: &Store,
+    ) -> bool {
+        let Some(t) = &frame.terrain else {
+            return false;
         };
+        self.ensure_patch(t.terrain.half_size);
         let gl = &self.gl;
         let vars = frame.vars.get(t.slot as usize).copied().unwrap_or_default();
         self.set_matrices(linked, frame, t.model);
         self.bind_blocks(linked, frame, t.slot as usize);
         let u = &linked.uniforms;
-        // SAFETY: uniforms of the program in use; the patch's vertex array
-        // holds four corners.
+        let level = |gl: &glow::Context, at: &Option<(glow::UniformLocation, bool)>, v: f32| {
+            // SAFETY: a uniform of the program in use, set by its declared
+            // type (a student may declare a level `int`).
+            unsafe {
+                match at {
+                    Some((l, true)) => gl.uniform_1_i32(Some(l), v as i32),
+                    Some((l, false)) => gl.uniform_1_f32(Some(l), v),
+                    None => {}
+                }
+            }
+        };
+        level(gl, &u.tess_inner, vars.tess_level_inner);
+        level(gl, &u.tess_outer, vars.tess_level_outer);
+        // SAFETY: a texture of this context on unit 0; the patch's vertex
+        // array holds four corners.
         unsafe {
-            gl.uniform_1_f32(u.tess_inner.as_ref(), vars.tess_level_inner);
-            gl.uniform_1_f32(u.tess_outer.as_ref(), vars.tess_level_outer);
             gl.active_texture(glow::TEXTURE0);
             gl.bind_texture(
                 glow::TEXTURE_2D,
@@ -169,9 +184,22 @@ impl CourseHost {
             spread_height(gl);
             gl.bind_vertex_array(Some(self.patch.vao));
             gl.patch_parameter_i32(glow::PATCH_VERTICES, 4);
-            gl.draw_arrays(glow::PATCHES, 0, 4);
         }
-        1
+        true
+    }
+
+    fn draw_terrain(&mut self, frame: &FrameData, store: &Store) -> u32 {
+        let key = (CourseProgram::Terrain, frame.wireframe);
+        let Some(linked) = self.programs.remove(&key) else {
+            return 0;
+        };
+        let drawn = self.bind_terrain(&linked, frame, store);
+        if drawn {
+            // SAFETY: the patch's vertex array, bound above, holds four corners.
+            unsafe { self.gl.draw_arrays(glow::PATCHES, 0, 4) };
+        }
+        self.programs.insert(key, linked);
+        u32::from(drawn)
     }
 
     fn draw_meshes(&self, frame: &FrameData, store: &Store) -> (u32, Option<glow::Program>) {

@@ -11,7 +11,9 @@
 //! a reload replaces every program or none, so the last good ones keep
 //! drawing while a file has an error.
 
+mod capture;
 mod draw;
+mod interface;
 mod reflect;
 mod sources;
 
@@ -22,6 +24,7 @@ use std::sync::Arc;
 use glow::HasContext;
 use lueur_core::extract::FrameData;
 
+pub use capture::{CourseTerrainCapture, TessPrimitives};
 pub use sources::{COURSE_FILES, CourseProgram, CourseShaders};
 
 use super::Renderer;
@@ -45,8 +48,10 @@ struct Uniforms {
     matr_proj: Option<glow::UniformLocation>,
     /// `matrNormale`, and whether it is declared `mat4` rather than `mat3`.
     matr_normale: Option<(glow::UniformLocation, bool)>,
-    tess_inner: Option<glow::UniformLocation>,
-    tess_outer: Option<glow::UniformLocation>,
+    /// `TessLevelInner`, and whether it is declared an integer.
+    tess_inner: Option<(glow::UniformLocation, bool)>,
+    /// `TessLevelOuter`, and whether it is declared an integer.
+    tess_outer: Option<(glow::UniformLocation, bool)>,
     tex_coul: Option<glow::UniformLocation>,
     tex_norm: Option<glow::UniformLocation>,
 }
@@ -57,6 +62,8 @@ struct Linked {
     raw: glow::Program,
     reflection: Reflection,
     uniforms: Uniforms,
+    /// The plain uniforms and attributes the host cannot set or feed.
+    interface: Vec<String>,
 }
 
 impl Drop for Linked {
@@ -67,13 +74,15 @@ impl Drop for Linked {
     }
 }
 
-fn is_mat4(gl: &glow::Context, program: glow::Program, name: &str) -> bool {
+/// The declared type of the active plain uniform `name`, if any.
+fn uniform_type(gl: &glow::Context, program: glow::Program, name: &str) -> Option<u32> {
     // SAFETY: introspection of a linked program of this context.
     unsafe {
         let count = gl.get_active_uniforms(program);
         (0..count)
             .filter_map(|i| gl.get_active_uniform(program, i))
-            .any(|u| u.name == name && u.utype == glow::FLOAT_MAT4)
+            .find(|u| u.name == name)
+            .map(|u| u.utype)
     }
 }
 
@@ -83,6 +92,11 @@ fn build(
     which: CourseProgram,
 ) -> Result<Linked, ShaderError> {
     let raw = sources::link(gl, shaders, which)?;
+    Ok(wrap(gl, raw, which))
+}
+
+/// A linked program with what the host finds in it.
+fn wrap(gl: &Arc<glow::Context>, raw: glow::Program, which: CourseProgram) -> Linked {
     let reflection = reflect::reflect(gl, raw, which != CourseProgram::Terrain);
     if !reflection.missing.is_empty() {
         log::warn!(
@@ -91,6 +105,16 @@ fn build(
             reflection.missing.join(", ")
         );
     }
+    let interface = interface::check(gl, raw, which);
+    if !interface.is_empty() {
+        log::warn!("course {} program: {}", which.label(), interface.join("; "));
+    }
+    let integer = |name: &str| {
+        matches!(
+            uniform_type(gl, raw, name),
+            Some(glow::INT | glow::UNSIGNED_INT)
+        )
+    };
     // SAFETY: uniform lookups on the program just linked.
     let uniforms = unsafe {
         let loc = |n: &str| gl.get_uniform_location(raw, n);
@@ -98,19 +122,23 @@ fn build(
             matr_model: loc("matrModel"),
             matr_visu: loc("matrVisu"),
             matr_proj: loc("matrProj"),
-            matr_normale: loc("matrNormale").map(|l| (l, is_mat4(gl, raw, "matrNormale"))),
-            tess_inner: loc("TessLevelInner"),
-            tess_outer: loc("TessLevelOuter"),
+            matr_normale: loc("matrNormale").map(|l| {
+                let mat4 = uniform_type(gl, raw, "matrNormale") == Some(glow::FLOAT_MAT4);
+                (l, mat4)
+            }),
+            tess_inner: loc("TessLevelInner").map(|l| (l, integer("TessLevelInner"))),
+            tess_outer: loc("TessLevelOuter").map(|l| (l, integer("TessLevelOuter"))),
             tex_coul: loc("laTextureCoul"),
             tex_norm: loc("laTextureNorm"),
         }
     };
-    Ok(Linked {
+    Linked {
         gl: Arc::clone(gl),
         raw,
         reflection,
         uniforms,
-    })
+        interface,
+    }
 }
 
 /// What the host knows of one program it built.
@@ -121,6 +149,9 @@ pub struct CourseProgramReport {
     /// `Block.member` for each member (or `Block` for each block) the host
     /// looked for and could not find or fill.
     pub missing: Vec<String>,
+    /// The plain uniforms and attributes the host cannot set or feed
+    /// (a wrong type or location, a name it does not know), one line each.
+    pub interface: Vec<String>,
 }
 
 /// The course shaders in use and what the host found in them.
@@ -201,6 +232,7 @@ impl CourseHost {
                 programs.push(CourseProgramReport {
                     program: *program,
                     missing: linked.reflection.missing.clone(),
+                    interface: linked.interface.clone(),
                 });
             }
         }

@@ -202,6 +202,17 @@ pub(crate) fn link(
     shaders: &CourseShaders,
     which: CourseProgram,
 ) -> Result<glow::Program, ShaderError> {
+    link_with_feedback(gl, shaders, which, &[])
+}
+
+/// [`link`], with the outputs `feedback` captured by transform feedback
+/// (interleaved) when not empty.
+pub(crate) fn link_with_feedback(
+    gl: &Arc<glow::Context>,
+    shaders: &CourseShaders,
+    which: CourseProgram,
+    feedback: &[&str],
+) -> Result<glow::Program, ShaderError> {
     let mut compiled = Vec::new();
     let mut result = Ok(());
     for stage in which.stages() {
@@ -240,6 +251,9 @@ pub(crate) fn link(
         gl.bind_attrib_location(program, location::NORMAL, "Normal");
         gl.bind_attrib_location(program, location::TEXCOORD, "TexCoord");
         gl.bind_frag_data_location(program, 0, "FragColor");
+        if !feedback.is_empty() {
+            gl.transform_feedback_varyings(program, feedback, glow::INTERLEAVED_ATTRIBS);
+        }
         gl.link_program(program);
         for s in compiled {
             gl.detach_shader(program, s);
