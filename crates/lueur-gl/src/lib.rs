@@ -26,7 +26,7 @@ pub use context::{ContextProfile, DevicePreference, DriverInfo, GlVersion, MIN_G
 pub use context::{Headless, WindowContext, create_headless};
 pub use dialect::Dialect;
 pub use probe::{Faces, Probe, ProbePixel};
-pub use renderer::course::{CourseProgram, CourseReport, CourseShaders};
+pub use renderer::course::{CourseProgram, CourseReport, CourseShaders, FileState, SourceNote};
 pub use renderer::{
     BlockSizes, Features, Limits, Renderer, SrgbEncoding, TerrainVertex, shader_mode_for_driver,
 };

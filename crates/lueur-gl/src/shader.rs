@@ -102,6 +102,32 @@ pub enum ShaderError {
         /// The `#version` line.
         line: usize,
     },
+    /// A file a program needs does not exist.
+    #[error("{path}: no such file{}", found(.similar))]
+    Missing {
+        /// The file.
+        path: String,
+        /// Names beside it that may be the one meant.
+        similar: Vec<String>,
+    },
+    /// A file's text holds a NUL character, where a driver stops reading.
+    #[error("{path}:{line}: a NUL byte (character 0) in the text; a driver reads no further")]
+    NulByte {
+        /// The file.
+        path: String,
+        /// The NUL's line.
+        line: usize,
+    },
+    /// A course file does not start with its `#version` line.
+    #[error("{path}:{line}: {}", no_version(.found))]
+    NoVersion {
+        /// The file.
+        path: String,
+        /// The line of what comes first.
+        line: usize,
+        /// That line, or `None` when the file holds only comments.
+        found: Option<String>,
+    },
     /// The driver refused to compile a stage.
     #[error("compile error in {stage}:\n{log}")]
     Compile {
@@ -121,6 +147,22 @@ pub enum ShaderError {
     /// A GL object could not be created.
     #[error("{0}")]
     Gl(String),
+}
+
+fn found(similar: &[String]) -> String {
+    if similar.is_empty() {
+        String::new()
+    } else {
+        format!(" (found {}?)", similar.join(" or "))
+    }
+}
+
+fn no_version(found: &Option<String>) -> String {
+    let first = match found {
+        Some(line) => format!("`{line}` comes before any `#version` line"),
+        None => "no `#version` line, only comments".to_string(),
+    };
+    format!("{first}: the course's files start with `#version 410`")
 }
 
 /// The text of every shader file, and where it came from.

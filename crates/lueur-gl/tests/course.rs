@@ -200,3 +200,98 @@ fn dropping_the_renderer_frees_the_course_host_s_objects() {
     drop(r);
     assert_eq!(live(), before);
 }
+
+/// A folder holding the course set's `phong.*` as `encode` saves them.
+fn phong_saved_as(tag: &str, encode: impl Fn(&str) -> Vec<u8>) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("lueur-course-saved-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    for f in ["phong.sommets.glsl", "phong.fragments.glsl"] {
+        let text = std::fs::read_to_string(course_dir().join(f)).expect("a course file");
+        std::fs::write(dir.join(f), encode(&text)).unwrap();
+    }
+    dir
+}
+
+/// `text` with French comments after its `#version` line, CRLF line ends
+/// and Latin-1 bytes, as a Windows editor of the 2000s saves it.
+fn latin1_crlf(text: &str) -> Vec<u8> {
+    let accented = text.replacen(
+        '\n',
+        "\n// Éclairage de Phong : « à la française », 20 °, ç, è, ù\n",
+        1,
+    );
+    accented
+        .replace('\n', "\r\n")
+        .chars()
+        .map(|c| u8::try_from(u32::from(c)).expect("a Latin-1 character"))
+        .collect()
+}
+
+#[test]
+fn the_phong_program_builds_from_files_as_windows_editors_save_them() {
+    let ctx = context();
+    let mut r = Renderer::new(ctx.gl.clone(), ShaderLibrary::embedded()).unwrap();
+
+    let latin1 = phong_saved_as("latin1", latin1_crlf);
+    let shaders = CourseShaders::from_dir(&latin1).unwrap();
+    assert!(
+        shaders
+            .source("phong.sommets.glsl")
+            .unwrap()
+            .contains("« à la française »"),
+        "decoded as Windows-1252"
+    );
+    assert!(
+        shaders
+            .notes()
+            .iter()
+            .any(|n| n.file == "phong.fragments.glsl" && n.text.contains("Windows-1252")),
+        "{:?}",
+        shaders.notes()
+    );
+    r.set_course_shaders(Some(shaders)).unwrap();
+    r.build_course_program(CourseProgram::Phong)
+        .unwrap_or_else(|e| panic!("Latin-1 with CRLF: {e}"));
+
+    let bom = phong_saved_as("bom", |t| [b"\xEF\xBB\xBF", t.as_bytes()].concat());
+    r.set_course_shaders(Some(CourseShaders::from_dir(&bom).unwrap()))
+        .unwrap();
+    r.build_course_program(CourseProgram::Phong)
+        .unwrap_or_else(|e| panic!("a byte-order mark: {e}"));
+
+    // A driver's line numbers are the editor's: a mistake on line 6 of a
+    // Latin-1 CRLF file (its comment made line 2) is reported on line 6.
+    let broken = phong_saved_as("broken", |t| {
+        let mut lines: Vec<&str> = t.lines().collect();
+        lines.insert(4, "oops;");
+        latin1_crlf(&(lines.join("\n") + "\n"))
+    });
+    r.set_course_shaders(Some(CourseShaders::from_dir(&broken).unwrap()))
+        .unwrap();
+    let e = r
+        .build_course_program(CourseProgram::Phong)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("phong.sommets.glsl:6:"), "{e}");
+
+    // A NUL inside a file: refused before the driver, which would stop
+    // reading there, naming its line.
+    let nul = phong_saved_as("nul", |t| t.replacen("\n\n", "\n\0\n", 1).into_bytes());
+    r.set_course_shaders(Some(CourseShaders::from_dir(&nul).unwrap()))
+        .unwrap();
+    let e = r
+        .build_course_program(CourseProgram::Phong)
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        e,
+        format!(
+            "{}:2: a NUL byte (character 0) in the text; a driver reads no further",
+            nul.join("phong.sommets.glsl").display()
+        )
+    );
+    for dir in [latin1, bom, broken, nul] {
+        let _ = std::fs::remove_dir_all(dir);
+    }
+}

@@ -22,7 +22,9 @@ use std::sync::Arc;
 use glow::HasContext;
 use lueur_core::extract::FrameData;
 
-pub use sources::{COURSE_FILES, CourseProgram, CourseShaders};
+pub use sources::{
+    COURSE_FILES, CourseProgram, CourseShaders, FileState, SourceNote, course_folder_problem,
+};
 
 use super::Renderer;
 use crate::mesh::{FloatVertices, location};
@@ -378,7 +380,7 @@ impl Renderer {
 }
 
 /// Whether `dir` looks like a course shader folder: it holds at least one
-/// of the course's files.
+/// of the course's files (see [`course_folder_problem`] for why not).
 pub fn is_course_folder(dir: &Path) -> bool {
-    COURSE_FILES.iter().any(|f| dir.join(f).is_file())
+    course_folder_problem(dir).is_none()
 }
