@@ -62,6 +62,9 @@ pub struct CourseState {
     /// Each program built or failed so far (programs are built when first
     /// drawn with).
     pub programs: Vec<CourseProgramState>,
+    /// How the files were read, as `file: note` (a name in another letter
+    /// case, an encoding other than UTF-8, …).
+    pub notes: Vec<String>,
 }
 
 impl CourseState {
@@ -91,9 +94,20 @@ impl CourseState {
                     })
             })
             .collect();
+        let notes = app
+            .renderer
+            .course_shaders()
+            .map(|s| {
+                s.notes()
+                    .into_iter()
+                    .map(|n| format!("{}: {}", n.file, n.text))
+                    .collect()
+            })
+            .unwrap_or_default();
         Some(Self {
             dir: report.dir,
             programs,
+            notes,
         })
     }
 }

@@ -229,12 +229,8 @@ pub(crate) fn app_options(cli: &Cli) -> anyhow::Result<AppOptions> {
     // Checked before any window or context is made: a folder, a device or
     // a file too large to read is refused here, in one line.
     if let Some(dir) = &cli.course_shaders {
-        if !lueur_gl::renderer::course::is_course_folder(dir) {
-            bail!(
-                "--course-shaders {}: no course shader there (expected {})",
-                dir.display(),
-                lueur_gl::renderer::course::COURSE_FILES.join(", ")
-            );
+        if let Some(problem) = lueur_gl::renderer::course::course_folder_problem(dir) {
+            bail!("--course-shaders {problem}");
         }
         o.course_shaders = Some(dir.clone());
     }

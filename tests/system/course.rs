@@ -386,6 +386,71 @@ fn the_viewer_fails_on_a_course_folder_that_does_not_build() {
     let _ = std::fs::remove_file(png);
 }
 
+#[test]
+fn the_viewer_reports_how_the_course_files_were_read() {
+    let dir = course_copy("cli-notes");
+    let text = std::fs::read(dir.join("phong.sommets.glsl")).unwrap();
+    std::fs::write(
+        dir.join("phong.sommets.glsl"),
+        [b"\xEF\xBB\xBF".as_slice(), &text].concat(),
+    )
+    .unwrap();
+    std::fs::rename(
+        dir.join("phong.fragments.glsl"),
+        dir.join("Phong.fragments.glsl"),
+    )
+    .unwrap();
+    let png = temp_png("course-notes");
+    let state = state_of(&run_viewer(&[
+        "--headless",
+        "--software",
+        "--size",
+        "32x32",
+        "--course-shaders",
+        dir.to_str().unwrap(),
+        "--out",
+        png.to_str().unwrap(),
+        "--print-state",
+    ]));
+    let course = &state["shaders"]["course"];
+    assert_eq!(course["programs"][0]["program"], "phong");
+    assert_eq!(course["programs"][0]["built"], true, "{course}");
+    let notes: Vec<&str> = course["notes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n.as_str().unwrap())
+        .collect();
+    assert_eq!(notes.len(), 2, "{notes:?}");
+    assert!(
+        notes[0].starts_with("phong.sommets.glsl: starts with a UTF-8 byte-order mark"),
+        "{notes:?}"
+    );
+    assert!(
+        notes[1].starts_with("phong.fragments.glsl: read from Phong.fragments.glsl"),
+        "{notes:?}"
+    );
+
+    // The folder above the course's: refused, naming the one to give.
+    let above = std::env::temp_dir().join(format!("lueur-course-above-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&above);
+    std::fs::create_dir_all(&above).unwrap();
+    let nested = above.join("nuanceurs");
+    std::fs::rename(&dir, &nested).unwrap();
+    let out = run_viewer(&["--headless", "--course-shaders", above.to_str().unwrap()]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains(&format!(
+            "; they are in {}: give that folder",
+            nested.display()
+        )),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(above);
+    let _ = std::fs::remove_file(png);
+}
+
 fn check_binary() -> PathBuf {
     let viewer = crate::viewer_cli::viewer_binary();
     let check = viewer.with_file_name(format!("check{}", std::env::consts::EXE_SUFFIX));
