@@ -10,6 +10,7 @@
 
 mod budget;
 mod bump_spots;
+mod check_cli;
 mod course;
 mod docs;
 mod extremes;
