@@ -137,6 +137,9 @@ impl BuildError {
         };
         let problem = match e {
             ShaderError::Empty { .. } => BuildProblem::Empty,
+            ShaderError::Missing { similar, .. } => BuildProblem::Missing {
+                similar: !similar.is_empty(),
+            },
             _ => BuildProblem::Error,
         };
         Self {
@@ -274,7 +277,11 @@ pub fn grade(
     let size = options.size.clamp(*SIZES.start(), *SIZES.end());
     let mut app = App::new(Arc::clone(&gl), &app_options)?;
     let dir = shaders.dir().display().to_string();
-    let notes = Vec::new();
+    let notes = shaders
+        .notes()
+        .into_iter()
+        .map(|n| format!("{}: {}", n.file, n.text))
+        .collect();
     app.set_course_shaders(Some(shaders))?;
     let mut programs = Vec::new();
     for p in CourseProgram::ALL {

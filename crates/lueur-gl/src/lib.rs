@@ -27,7 +27,8 @@ pub use context::{Headless, WindowContext, create_headless};
 pub use dialect::Dialect;
 pub use probe::{Faces, Probe, ProbePixel};
 pub use renderer::course::{
-    CourseProgram, CourseReport, CourseShaders, CourseTerrainCapture, TessPrimitives,
+    CourseProgram, CourseReport, CourseShaders, CourseTerrainCapture, FileState, SourceNote,
+    TessPrimitives,
 };
 pub use renderer::{
     BlockSizes, Features, Limits, Renderer, SrgbEncoding, TerrainVertex, shader_mode_for_driver,

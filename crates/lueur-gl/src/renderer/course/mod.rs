@@ -25,7 +25,9 @@ use glow::HasContext;
 use lueur_core::extract::FrameData;
 
 pub use capture::{CourseTerrainCapture, TessPrimitives};
-pub use sources::{COURSE_FILES, CourseProgram, CourseShaders};
+pub use sources::{
+    COURSE_FILES, CourseProgram, CourseShaders, FileState, SourceNote, course_folder_problem,
+};
 
 use super::Renderer;
 use crate::mesh::{FloatVertices, location};
@@ -410,7 +412,7 @@ impl Renderer {
 }
 
 /// Whether `dir` looks like a course shader folder: it holds at least one
-/// of the course's files.
+/// of the course's files (see [`course_folder_problem`] for why not).
 pub fn is_course_folder(dir: &Path) -> bool {
-    COURSE_FILES.iter().any(|f| dir.join(f).is_file())
+    course_folder_problem(dir).is_none()
 }
