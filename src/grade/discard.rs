@@ -26,11 +26,14 @@ struct Rule {
     code: &'static str,
     kind: Kind,
     sentence: &'static str,
-    test: fn(&[f32; 4]) -> Option<(f32, f32, bool)>,
+    test: Test,
 }
 
-/// `(value, threshold, below)`: discards when `value < threshold` if
-/// `below`, when `value >= threshold` otherwise.
+/// What a rule tests of a texel: `(value, threshold, below)`, discarding
+/// when `value < threshold` if `below`, when `value >= threshold`
+/// otherwise.
+type Test = fn(&[f32; 4]) -> Option<(f32, f32, bool)>;
+
 const RULES: &[Rule] = &[
     Rule {
         code: "reference",

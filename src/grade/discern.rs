@@ -97,8 +97,7 @@ pub fn switches(gl: Arc<glow::Context>, options: &GradeOptions) -> Result<Vec<Sw
     let mut out = Vec::new();
     let gl_err = GradeError::Gl;
     for spec in STATES.iter().filter(|s| !s.terrain()) {
-        let mut pairs: Vec<(Requirement, Vec<(StateSpec, Shot)>, Vec<(StateSpec, Shot)>)> =
-            Vec::new();
+        let mut pairs: Vec<SwitchShots> = Vec::new();
         if spec.graded.contains(&Requirement::E11) {
             let flat = StateSpec {
                 normal: lueur_core::settings::NormalTexture::None,
@@ -233,6 +232,9 @@ fn shots_for(knob: Knob, spec: &StateSpec) -> Vec<(StateSpec, Shot)> {
     }
     out
 }
+
+/// A requirement's switch in one state: the shots with it on and off.
+type SwitchShots = (Requirement, Vec<(StateSpec, Shot)>, Vec<(StateSpec, Shot)>);
 
 /// How far each knob's choices are from the reference in the grader's
 /// states, drawn on the current context of `gl`.

@@ -212,6 +212,14 @@ impl Knob {
         }
     }
 
+    /// Whether a mistake in this decision can pass unseen: its effect is
+    /// below the match limits in every state (the direction to the eye
+    /// changes little across a triangle), so it is only named where it
+    /// helps explain a picture.
+    pub fn faint(self) -> bool {
+        self == Knob::ViewVertexUnit
+    }
+
     /// Whether this decision can change the picture of `state` drawn
     /// with `terms`.
     pub fn relevant(self, state: &StateSpec, terms: Terms) -> bool {

@@ -276,32 +276,46 @@ pub(crate) fn judge_lighting(
             ));
             continue;
         }
-        if flat(&s.taken.actual, &found.start[i].picture, &covered) {
-            let program = program_name(illumination);
-            let mut f = base.with(
-                Verdict::NotImplemented,
-                format!("the {program} program draws one flat colour: it does not light the model"),
-            );
-            f.pictures.push(("student".into(), s.taken.actual.clone()));
-            f.pictures
-                .push(("expected".into(), found.start[i].picture.clone()));
-            findings.push(f);
-            continue;
-        }
-        if requirement == Requirement::E3
-            && brightest(&s.taken.actual, &covered) <= 2.0 * STEP
-            && brightest(&found.start[i].picture, &covered) > 20.0 * STEP
-        {
-            let mut f = base.with(
-                Verdict::NotImplemented,
-                "no specular highlight at all: the specular term is missing",
-            );
-            f.mistakes.push("no-specular-term");
-            f.pictures.push(("student".into(), s.taken.actual.clone()));
-            f.pictures
-                .push(("expected".into(), found.start[i].picture.clone()));
-            findings.push(f);
-            continue;
+        let lighting_case = (0..shots.len())
+            .find(|&j| shots[j].scene == s.scene && shots[j].terms == Terms::NoSpecular);
+        let lighting_explained = lighting_case.is_some_and(|j| found.explained(j));
+        // A picture of one flat colour is not lit at all (a stub), even
+        // where saturating mistakes would draw it; a picture no variant
+        // explains may have no highlight where the lighting is right.
+        let black = brightest(&s.taken.actual, &covered) <= 2.0 * STEP;
+        let flat_colour = flat(&s.taken.actual, &found.start[i].picture, &covered) && !black;
+        if flat_colour || !explains(&fitted.comparison) {
+            let (verdict, sentence, code) = if flat_colour {
+                let program = program_name(illumination);
+                (
+                    Verdict::NotImplemented,
+                    format!(
+                        "the {program} program draws one flat colour: it does not light the model"
+                    ),
+                    "flat-colour",
+                )
+            } else if requirement == Requirement::E3
+                && black
+                && lighting_explained
+                && brightest(&found.start[i].picture, &covered) > 20.0 * STEP
+            {
+                (
+                    Verdict::NotImplemented,
+                    "no specular highlight at all: the specular term is missing".to_string(),
+                    "no-specular-term",
+                )
+            } else {
+                (Verdict::Pass, String::new(), "")
+            };
+            if verdict != Verdict::Pass {
+                let mut f = base.with(verdict, sentence);
+                f.mistakes.push(code);
+                f.pictures.push(("student".into(), s.taken.actual.clone()));
+                f.pictures
+                    .push(("expected".into(), found.start[i].picture.clone()));
+                findings.push(f);
+                continue;
+            }
         }
         // A lighting decision shows in the state's pictures, with or
         // without the highlight; a highlight decision in its own.
@@ -325,21 +339,17 @@ pub(crate) fn judge_lighting(
                 .filter(|d| d.0.owner(&s.spec) == requirement)
                 .collect()
         };
-        if !explains(&fitted.comparison) && requirement == Requirement::E3 {
-            let lighting_case = (0..shots.len())
-                .find(|&j| shots[j].scene == s.scene && shots[j].terms == Terms::NoSpecular);
-            if lighting_case.is_some_and(|j| !found.explained(j)) {
-                let mut f = base.with(
-                    Verdict::NotJudged,
-                    format!("hidden by the mistake in {}", own.label()),
-                );
-                f.hidden_by = Some(own);
-                f.figure = Some(Figure::pixels(&fitted.comparison));
-                f.pictures.push(("student".into(), s.taken.actual.clone()));
-                f.pictures.push(("expected".into(), fitted.picture.clone()));
-                findings.push(f);
-                continue;
-            }
+        if !explains(&fitted.comparison) && requirement == Requirement::E3 && !lighting_explained {
+            let mut f = base.with(
+                Verdict::NotJudged,
+                format!("hidden by the mistake in {}", own.label()),
+            );
+            f.hidden_by = Some(own);
+            f.figure = Some(Figure::pixels(&fitted.comparison));
+            f.pictures.push(("student".into(), s.taken.actual.clone()));
+            f.pictures.push(("expected".into(), fitted.picture.clone()));
+            findings.push(f);
+            continue;
         }
         let closest = if explains(&fitted.comparison) {
             None

@@ -261,7 +261,13 @@ fn unbuilt(spec: &plan::StateSpec, requirement: Requirement, e: &BuildError) -> 
         BuildProblem::Error => e.summary.clone(),
         _ => format!("the {program} program cannot be built: {}", e.summary),
     };
-    StateFinding::new(spec, spec.name, requirement).with(e.verdict(), sentence)
+    let mut f = StateFinding::new(spec, spec.name, requirement).with(e.verdict(), sentence);
+    f.mistakes.push(match e.problem {
+        BuildProblem::Empty => "empty-file",
+        BuildProblem::Missing { .. } => "no-such-file",
+        BuildProblem::Error => "does-not-build",
+    });
+    f
 }
 
 /// Grades the course shaders `shaders` on the current context of `gl`.
@@ -277,10 +283,23 @@ pub fn grade(
     let size = options.size.clamp(*SIZES.start(), *SIZES.end());
     let mut app = App::new(Arc::clone(&gl), &app_options)?;
     let dir = shaders.dir().display().to_string();
-    let notes = shaders
-        .notes()
+    // A note every file has is said once.
+    let mut notes: Vec<(Vec<&'static str>, String)> = Vec::new();
+    for n in shaders.notes() {
+        match notes.iter_mut().find(|(_, t)| *t == n.text) {
+            Some((files, _)) => files.push(n.file),
+            None => notes.push((vec![n.file], n.text)),
+        }
+    }
+    let notes = notes
         .into_iter()
-        .map(|n| format!("{}: {}", n.file, n.text))
+        .map(|(files, text)| {
+            if files.len() == lueur_gl::renderer::course::COURSE_FILES.len() {
+                format!("every file: {text}")
+            } else {
+                format!("{}: {text}", files.join(", "))
+            }
+        })
         .collect();
     app.set_course_shaders(Some(shaders))?;
     let mut programs = Vec::new();
@@ -378,11 +397,21 @@ pub fn grade(
                     }
                 }
             }
-            let figure = mine.iter().filter_map(|f| f.figure.clone()).max_by(|a, b| {
-                (!a.within)
-                    .cmp(&(!b.within))
-                    .then(a.magnitude.total_cmp(&b.magnitude))
-            });
+            // The states a verdict rests on: those not left out as hidden.
+            let judged: Vec<&StateFinding> = mine
+                .iter()
+                .copied()
+                .filter(|f| f.verdict != Verdict::NotJudged)
+                .collect();
+            let figures = if judged.is_empty() { &mine } else { &judged };
+            let figure = figures
+                .iter()
+                .filter_map(|f| f.figure.clone())
+                .max_by(|a, b| {
+                    (!a.within)
+                        .cmp(&(!b.within))
+                        .then(a.magnitude.total_cmp(&b.magnitude))
+                });
             let mut mistakes: Vec<&'static str> =
                 mine.iter().flat_map(|f| f.mistakes.clone()).collect();
             mistakes.sort_unstable();

@@ -315,8 +315,14 @@ pub const STATES: &[StateSpec] = &[
         ..LIT
     },
     StateSpec {
-        // A dull Blinn highlight reaches past the terminator, where only
-        // the N·L test keeps it off the unlit side.
+        // A dull highlight reaches past the terminator, where only the N·L
+        // test keeps it off the unlit side.
+        name: "phong-sphere-dull",
+        shininess: Some(4.0),
+        graded: &[E1, E3],
+        ..LIT
+    },
+    StateSpec {
         name: "phong-sphere-blinn-dull",
         specular: Specular::Blinn,
         shininess: Some(4.0),
@@ -341,6 +347,13 @@ pub const STATES: &[StateSpec] = &[
         name: "gouraud-torus",
         subject: Subject::Model(ModelKind::Torus),
         illumination: Illumination::Gouraud,
+        graded: &[E2, E3],
+        ..LIT
+    },
+    StateSpec {
+        name: "gouraud-sphere-dull",
+        illumination: Illumination::Gouraud,
+        shininess: Some(4.0),
         graded: &[E2, E3],
         ..LIT
     },

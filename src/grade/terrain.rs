@@ -80,12 +80,33 @@ pub fn lookup(value: u8, s: f32, t: f32) -> (f32, f32) {
 }
 
 /// How the height lifts the terrain in a hypothesis.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Lift {
-    /// `y += k · height`, in the patch's space.
-    Scaled(f32),
+    /// `y += 5 · height`: the spec's.
+    Five,
+    /// `y += 10 · height`.
+    Ten,
+    /// `y += height`.
+    One,
+    /// No lift at all.
+    Flat,
     /// `gl_Position.y += 5 · height`, after the projection.
     Clip,
+}
+
+impl Lift {
+    const ALL: [Lift; 5] = [Lift::Five, Lift::Ten, Lift::One, Lift::Flat, Lift::Clip];
+
+    /// The scale of a lift in the patch's space (none after the
+    /// projection).
+    fn scale(self) -> f32 {
+        match self {
+            Lift::Five => HEIGHT_SCALE,
+            Lift::Ten => 2.0 * HEIGHT_SCALE,
+            Lift::One => 1.0,
+            Lift::Flat | Lift::Clip => 0.0,
+        }
+    }
 }
 
 /// One hypothesis on the geometry.
@@ -96,7 +117,7 @@ struct Geometry {
 
 impl Geometry {
     fn kind(&self) -> Kind {
-        if self.lookup == 0 && self.lift == Lift::Scaled(HEIGHT_SCALE) {
+        if self.lookup == 0 && self.lift == Lift::Five {
             Kind::Reference
         } else {
             Kind::Mistake
@@ -109,10 +130,10 @@ impl Geometry {
             out.push("heightmap-read-elsewhere");
         }
         match self.lift {
-            Lift::Scaled(k) if k == HEIGHT_SCALE => {}
-            Lift::Scaled(k) if k == 2.0 * HEIGHT_SCALE => out.push("heights-times-ten"),
-            Lift::Scaled(k) if k == 1.0 => out.push("heights-not-scaled"),
-            Lift::Scaled(_) => out.push("no-height"),
+            Lift::Five => {}
+            Lift::Ten => out.push("heights-times-ten"),
+            Lift::One => out.push("heights-not-scaled"),
+            Lift::Flat => out.push("no-height"),
             Lift::Clip => out.push("height-in-clip-space"),
         }
         out
@@ -121,12 +142,10 @@ impl Geometry {
     fn sentence(&self) -> String {
         let mut parts = Vec::new();
         match self.lift {
-            Lift::Scaled(k) if k == HEIGHT_SCALE => {}
-            Lift::Scaled(k) if k == 2.0 * HEIGHT_SCALE => {
-                parts.push("heights scaled ×10 instead of ×5".to_string())
-            }
-            Lift::Scaled(k) if k == 1.0 => parts.push("heights not scaled ×5".to_string()),
-            Lift::Scaled(_) => parts.push("the heightmap does not lift the terrain".to_string()),
+            Lift::Five => {}
+            Lift::Ten => parts.push("heights scaled ×10 instead of ×5".to_string()),
+            Lift::One => parts.push("heights not scaled ×5".to_string()),
+            Lift::Flat => parts.push("the heightmap does not lift the terrain".to_string()),
             Lift::Clip => {
                 parts.push("the height is added in clip space, after the projection".to_string())
             }
@@ -164,7 +183,7 @@ fn window(c: Vec4, size: f32) -> Vec2 {
 /// added in clip space) from the components the lift leaves alone.
 fn stand(clip_of: &Mat4, inverse: &Mat4, half: f32, c: Vec4, lift: Lift) -> (f32, f32) {
     let (x, z) = match lift {
-        Lift::Scaled(_) => {
+        Lift::Five | Lift::Ten | Lift::One | Lift::Flat => {
             let p = *inverse * c;
             if p.w.abs() < 1e-12 {
                 return (f32::NAN, f32::NAN);
@@ -204,10 +223,10 @@ fn predict(clip_of: &Mat4, half: f32, map: &TextureData, g: &Geometry, s: f32, t
     let h = height_at(map, ls, lt);
     let (x, z) = (-half + 2.0 * half * s, half - 2.0 * half * t);
     match g.lift {
-        Lift::Scaled(k) => *clip_of * Vec4::new(x, k * h, z, 1.0),
         Lift::Clip => {
             *clip_of * Vec4::new(x, 0.0, z, 1.0) + Vec4::new(0.0, HEIGHT_SCALE * h, 0.0, 0.0)
         }
+        lift => *clip_of * Vec4::new(x, lift.scale() * h, z, 1.0),
     }
 }
 
@@ -396,13 +415,7 @@ fn judge_state(
     }
     // The geometry: which lift and lookup put every vertex where it is.
     let mut tried = Vec::new();
-    for lift in [
-        Lift::Scaled(HEIGHT_SCALE),
-        Lift::Scaled(2.0 * HEIGHT_SCALE),
-        Lift::Scaled(1.0),
-        Lift::Scaled(0.0),
-        Lift::Clip,
-    ] {
+    for lift in Lift::ALL {
         for lookup in 0..8u8 {
             let g = Geometry { lookup, lift };
             let (share, placed) = misplaced(&captured.clip, &clip_of, half, map, &g, size);
@@ -576,17 +589,14 @@ mod tests {
 
     #[test]
     fn a_vertex_is_put_back_where_it_stands_under_either_lift() {
-        let clip_of = Mat4::perspective_rh_gl(0.8, 1.0, 1.0, 100.0)
-            * Mat4::look_at_rh(
-                glam::Vec3::new(3.0, 20.0, 25.0),
-                glam::Vec3::ZERO,
-                glam::Vec3::Y,
-            );
+        let camera = lueur_core::Camera::default();
+        let clip_of = camera.projection(lueur_core::settings::Projection::Perspective, 100, 100)
+            * camera.view();
         let inverse = clip_of.inverse();
         let (s, t, half) = (0.3f32, 0.8f32, 10.0f32);
         let (x, z) = (-half + 2.0 * half * s, half - 2.0 * half * t);
         let lifted = clip_of * Vec4::new(x, 2.5, z, 1.0);
-        let (a, b) = stand(&clip_of, &inverse, half, lifted, Lift::Scaled(HEIGHT_SCALE));
+        let (a, b) = stand(&clip_of, &inverse, half, lifted, Lift::Five);
         assert!((a - s).abs() < 1e-4 && (b - t).abs() < 1e-4, "{a} {b}");
         let clipped = clip_of * Vec4::new(x, 0.0, z, 1.0) + Vec4::new(0.0, 2.5, 0.0, 0.0);
         let (a, b) = stand(&clip_of, &inverse, half, clipped, Lift::Clip);

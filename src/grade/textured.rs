@@ -48,23 +48,28 @@ fn unsaturated(p: &[f32; 3]) -> bool {
     p[0].max(p[1]).max(p[2]) < 254.0 * STEP
 }
 
-/// The pixels compared: kept by the student and by the spec, lit below
-/// saturation in `base`.
+/// The pixels compared: kept by the student and by the spec, and of
+/// those, the ones lit below saturation in `base` (where the lighting
+/// times the texel can be predicted).
 fn compared(
     scene: &ModelScene,
     taken: &Taken,
     texel: &[Option<[f32; 4]>],
     base: &Picture,
-) -> Vec<bool> {
+) -> (Vec<bool>, Vec<bool>) {
     let kept = scene.kept(&taken.depth);
-    (0..kept.len())
-        .map(|i| {
-            kept[i] == Some(true)
-                && texel[i].is_some_and(|t| surely_kept(&t))
-                && unsaturated(&base.rgb()[i])
-        })
-        .collect()
+    let both: Vec<bool> = (0..kept.len())
+        .map(|i| kept[i] == Some(true) && texel[i].is_some_and(|t| surely_kept(&t)))
+        .collect();
+    let lit = (0..kept.len())
+        .map(|i| both[i] && unsaturated(&base.rgb()[i]))
+        .collect();
+    (both, lit)
 }
+
+/// Pixels below this many the lighting's saturation leaves, nothing can
+/// be said of the texture's part.
+const FEWEST: usize = 50;
 
 /// A predicted picture from a per-pixel rule where `mask` is true.
 fn predict(mask: &[bool], rule: impl Fn(usize) -> [f32; 3]) -> Vec<Option<[f32; 3]>> {
@@ -95,6 +100,7 @@ fn conclude(
     actual: &Picture,
     outcome: super::verdict::Outcome,
     hidden: &[(&'static str, Requirement)],
+    saturated: Option<Requirement>,
 ) -> StateFinding {
     f.figure = Some(figure_of(&outcome));
     f.pictures.push(("student".into(), actual.clone()));
@@ -132,6 +138,15 @@ fn conclude(
                     f.mistakes.push(h.code);
                 }
             }
+        }
+        None if saturated.is_some() => {
+            let by = saturated.unwrap_or(Requirement::E1);
+            f.verdict = Verdict::NotJudged;
+            f.sentence = format!(
+                "hidden by the mistake in {}: the lighting saturates nearly every pixel",
+                by.label()
+            );
+            f.hidden_by = Some(by);
         }
         None => {
             f.verdict = Verdict::Fail;
@@ -248,9 +263,9 @@ pub(crate) fn judge_texture(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>
             continue;
         };
         let texel = texels(&scene, texture, 0.0);
-        let mask = compared(&scene, &shots.with, &texel, &shots.base.actual);
+        let (both, mask) = compared(&scene, &shots.with, &texel, &shots.base.actual);
         let kept = scene.kept(&shots.with.depth);
-        if !kept.iter().any(|k| *k == Some(true)) {
+        if !kept.contains(&Some(true)) {
             let mut f = base.with(
                 Verdict::NotJudged,
                 "hidden by the mistake in E9: every fragment is discarded",
@@ -259,7 +274,7 @@ pub(crate) fn judge_texture(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>
             findings.push(f);
             continue;
         }
-        if !differ(&shots.with.actual, &shots.base.actual, Some(&mask)) {
+        if !differ(&shots.with.actual, &shots.base.actual, Some(&both)) {
             let mut f = base.with(
                 Verdict::NotImplemented,
                 "the colour texture changes nothing in the student's picture",
@@ -280,7 +295,7 @@ pub(crate) fn judge_texture(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>
                 "texel-replaces-colour",
                 Kind::Mistake,
                 "the texel replaces the lit colour: textured objects are unlit",
-                predict(&mask, |i| {
+                predict(&both, |i| {
                     let x = t(i);
                     [x[0], x[1], x[2]]
                 }),
@@ -295,7 +310,13 @@ pub(crate) fn judge_texture(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>
             ),
         ];
         let outcome = weigh(&shots.with.actual, hypotheses)?;
-        findings.push(conclude(base, &shots.with.actual, outcome, &[]));
+        let lighting = if spec.gouraud() {
+            Requirement::E2
+        } else {
+            Requirement::E1
+        };
+        let saturated = (mask.iter().filter(|m| **m).count() < FEWEST).then_some(lighting);
+        findings.push(conclude(base, &shots.with.actual, outcome, &[], saturated));
     }
     Ok(findings)
 }
@@ -342,7 +363,7 @@ pub(crate) fn judge_both(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>, S
             continue;
         }
         let kept = scene.kept(&bumped.with.depth);
-        if !kept.iter().any(|k| *k == Some(true)) {
+        if !kept.contains(&Some(true)) {
             let mut f = base.with(
                 Verdict::NotJudged,
                 "hidden by the mistake in E9: every fragment is discarded",
@@ -351,7 +372,7 @@ pub(crate) fn judge_both(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>, S
             findings.push(f);
             continue;
         }
-        let mask = compared(&scene, &bumped.with, &texel, &bumped.base.actual);
+        let (both, mask) = compared(&scene, &bumped.with, &texel, &bumped.base.actual);
         let t = |i: usize| texel[i].unwrap_or([1.0; 4]);
         let n = |i: usize| normal_texel[i].unwrap_or([1.0; 4]);
         let flat_rgb = flat.actual.rgb();
@@ -385,18 +406,20 @@ pub(crate) fn judge_both(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>, S
                 "texel-replaces-colour",
                 Kind::Mistake,
                 "the texel replaces the lit colour",
-                predict(&mask, |i| {
+                predict(&both, |i| {
                     let x = t(i);
                     [x[0], x[1], x[2]]
                 }),
             ),
         ];
         let outcome = weigh(&bumped.with.actual, hypotheses)?;
+        let saturated = (mask.iter().filter(|m| **m).count() < FEWEST).then_some(Requirement::E11);
         findings.push(conclude(
             base,
             &bumped.with.actual,
             outcome,
             &[("texel-replaces-colour", Requirement::E7)],
+            saturated,
         ));
     }
     Ok(findings)

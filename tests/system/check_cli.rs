@@ -170,7 +170,7 @@ fn a_set_saved_as_latin1_with_crlf_is_graded_like_the_original() {
     assert!(
         stdout
             .lines()
-            .any(|l| l.contains("phong.fragments.glsl") && l.contains("Windows-1252")),
+            .any(|l| l.contains("every file: read as Windows-1252")),
         "{stdout}"
     );
 }

@@ -493,11 +493,25 @@ fn the_grader_prints_its_table_writes_its_report_and_exits_by_the_verdicts() {
     let html = std::fs::read_to_string(report.join("index.html")).unwrap();
     assert_eq!(html.matches("<section id=\"E").count(), 10);
     for s in lueur::grade::plan::STATES {
-        for suffix in ["expected", "actual", "diff"] {
-            let png = report.join(format!("{}-{suffix}.png", s.name));
-            assert!(png.exists(), "{}", png.display());
-            assert!(html.contains(&format!("{}-{suffix}.png", s.name)));
+        for r in s.graded {
+            // Every state shows the student's picture; the spots one per
+            // light that lights enough of the model.
+            let names: Vec<String> = match r {
+                lueur::grade::plan::Requirement::E13 => {
+                    (1..=3).map(|k| format!("light{k}-student")).collect()
+                }
+                _ => vec!["student".to_string()],
+            };
+            let shown = names.iter().any(|name| {
+                let png = format!("{}-{}-{name}.png", r.label(), s.name);
+                report.join(&png).exists() && html.contains(&png)
+            });
+            assert!(shown, "{} {}: no student picture", r.label(), s.name);
         }
+    }
+    for picture in ["expected", "difference"] {
+        let png = format!("E1-phong-sphere-{picture}.png");
+        assert!(report.join(&png).exists() && html.contains(&png), "{png}");
     }
 
     let dir = course_copy("cli-check");
