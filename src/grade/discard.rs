@@ -8,7 +8,7 @@ use super::faults::Kind;
 use super::plan::{Requirement, STATES};
 use super::scene::{Camera, Shot};
 use super::textured::{length, texels};
-use super::verdict::{Figure, StateFinding, Verdict, empty};
+use super::verdict::{Figure, StateFinding, Verdict, empty, for_mistakes};
 use crate::picture::Picture;
 
 /// Pixels discarded otherwise than a rule, at most: silhouette pixels
@@ -211,7 +211,7 @@ pub(crate) fn judge_discard(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>
             Some(i) => match RULES[i].kind {
                 Kind::Reference | Kind::Accepted => {}
                 Kind::Mistake => {
-                    f.verdict = Verdict::Fail;
+                    f.verdict = for_mistakes(&[RULES[i].code]);
                     f.sentence = RULES[i].sentence.to_string();
                     f.mistakes.push(RULES[i].code);
                 }
@@ -238,7 +238,12 @@ pub(crate) fn judge_discard(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>
                     }
                 }
                 let pct = |a: usize, b: usize| 100.0 * a as f64 / b.max(1) as f64;
-                f.verdict = Verdict::Fail;
+                // Most texels right: the rule is there, its threshold off.
+                f.verdict = if tallies[0].mismatch < 0.2 {
+                    Verdict::Partial
+                } else {
+                    Verdict::Fail
+                };
                 f.sentence = format!(
                     "{:.0} % of the dark texels are kept and {:.0} % of the bright ones \
                      discarded (the rule is length(rgb) < 0.5)",

@@ -62,8 +62,10 @@ pub enum Knob {
     SpotAxis,
     /// The spot's axis normalised.
     SpotAxisUnit,
-    /// The OpenGL spot's exponent applied.
+    /// The OpenGL spot's exponent applied (to OpenGL's factor only).
     SpotExponent,
+    /// Direct3D's outer cone: `cos(δ)^(1.01 + c/2)`.
+    SpotOuter,
     /// The spot factor on the ambient term or not.
     SpotAmbient,
     /// No spot light where the surface faces away from the spot's axis
@@ -102,7 +104,7 @@ pub enum Terms {
 
 impl Knob {
     /// Every knob.
-    pub const ALL: [Knob; 24] = [
+    pub const ALL: [Knob; 25] = [
         Knob::Interpolation,
         Knob::NormalUnit,
         Knob::LightSpace,
@@ -125,6 +127,7 @@ impl Knob {
         Knob::SpotAxis,
         Knob::SpotAxisUnit,
         Knob::SpotExponent,
+        Knob::SpotOuter,
         Knob::SpotAmbient,
         Knob::SpotBackCut,
     ];
@@ -153,13 +156,14 @@ impl Knob {
     ];
 
     /// The spot's knobs (E13).
-    pub const SPOT: [Knob; 8] = [
+    pub const SPOT: [Knob; 9] = [
         Knob::SpotStyle,
         Knob::SpotEdges,
         Knob::SpotAngle,
         Knob::SpotAxis,
         Knob::SpotAxisUnit,
         Knob::SpotExponent,
+        Knob::SpotOuter,
         Knob::SpotAmbient,
         Knob::SpotBackCut,
     ];
@@ -173,7 +177,11 @@ impl Knob {
             Knob::Bump => &[Reference, Mistake, Mistake, Mistake, Missing, Mistake],
             Knob::SpotAxis => &[Reference, Mistake, Mistake],
             Knob::SpecularModel => &[Reference, Mistake, Missing, Missing],
-            Knob::SpotStyle => &[Reference, Mistake, Missing, Missing],
+            Knob::NormalUnit | Knob::LightVertexUnit | Knob::ViewVertexUnit | Knob::HalfVector => {
+                &[Reference, Mistake, Mistake]
+            }
+            Knob::SpotStyle => &[Reference, Mistake, Missing, Missing, Missing, Missing],
+            Knob::SpotExponent => &[Reference, Mistake, Mistake],
             _ => &[Reference, Mistake],
         }
     }
@@ -207,6 +215,7 @@ impl Knob {
             | Knob::SpotAxis
             | Knob::SpotAxisUnit
             | Knob::SpotExponent
+            | Knob::SpotOuter
             | Knob::SpotAmbient
             | Knob::SpotBackCut => E13,
         }
@@ -248,8 +257,8 @@ impl Knob {
             Knob::SpotStyle | Knob::SpotAngle | Knob::SpotAxis | Knob::SpotAxisUnit => spots,
             Knob::SpotBackCut => spots,
             Knob::SpotAmbient => spots && ambient,
-            Knob::SpotEdges => direct3d,
-            Knob::SpotExponent => state.spots == Some(SpotStyle::OpenGl),
+            Knob::SpotEdges | Knob::SpotOuter => direct3d,
+            Knob::SpotExponent => spots,
         }
     }
 
@@ -258,12 +267,15 @@ impl Knob {
         match (self, value) {
             (_, 0) => "reference",
             (Knob::Interpolation, _) => "interpolation",
-            (Knob::NormalUnit, _) => "normal-not-normalised",
+            (Knob::NormalUnit, 1) => "normal-not-normalised",
+            (Knob::NormalUnit, _) => "normal-normalised-per-vertex",
             (Knob::LightSpace, _) => "lights-in-world-space",
             (Knob::ViewVector, _) => "constant-view-vector",
             (Knob::LightUnit, _) => "light-not-normalised",
-            (Knob::LightVertexUnit, _) => "light-normalised-per-vertex",
-            (Knob::ViewVertexUnit, _) => "eye-normalised-per-vertex",
+            (Knob::LightVertexUnit, 1) => "light-normalised-per-vertex",
+            (Knob::LightVertexUnit, _) => "light-normalised-per-vertex-only",
+            (Knob::ViewVertexUnit, 1) => "eye-normalised-per-vertex",
+            (Knob::ViewVertexUnit, _) => "eye-normalised-per-vertex-only",
             (Knob::GlobalAmbient, _) => "no-global-ambient",
             (Knob::LightAmbient, _) => "no-light-ambient",
             (Knob::BackFaces, _) => "back-faces-flipped",
@@ -271,7 +283,8 @@ impl Knob {
             (Knob::SpecularModel, 1) => "specular-models-swapped",
             (Knob::SpecularModel, 2) => "no-blinn",
             (Knob::SpecularModel, _) => "no-phong-specular",
-            (Knob::HalfVector, _) => "half-vector-not-normalised",
+            (Knob::HalfVector, 1) => "half-vector-not-normalised",
+            (Knob::HalfVector, _) => "half-vector-l-minus-o",
             (Knob::ReflectSign, _) => "reflect-sign",
             (Knob::SpecularGate, _) => "no-specular-gate",
             (Knob::Bump, 1) => "dn-not-normalised",
@@ -281,13 +294,17 @@ impl Knob {
             (Knob::Bump, _) => "bump-before-normalising",
             (Knob::SpotStyle, 1) => "spot-styles-swapped",
             (Knob::SpotStyle, 2) => "no-spot",
-            (Knob::SpotStyle, _) => "spot-stub",
+            (Knob::SpotStyle, 3) => "spot-stub",
+            (Knob::SpotStyle, 4) => "no-direct3d-spot",
+            (Knob::SpotStyle, _) => "no-opengl-spot",
             (Knob::SpotEdges, _) => "direct3d-edges-swapped",
             (Knob::SpotAngle, _) => "angle-as-radians",
             (Knob::SpotAxis, 1) => "spot-axis-not-negated",
             (Knob::SpotAxis, _) => "spot-axis-in-world-space",
             (Knob::SpotAxisUnit, _) => "spot-axis-not-normalised",
-            (Knob::SpotExponent, _) => "no-spot-exponent",
+            (Knob::SpotExponent, 1) => "no-spot-exponent",
+            (Knob::SpotExponent, _) => "spot-exponent-in-direct3d",
+            (Knob::SpotOuter, _) => "direct3d-outer-exponent",
             (Knob::SpotAmbient, _) => "spot-leaves-ambient",
             (Knob::SpotBackCut, _) => "spot-back-cut",
         }
@@ -307,18 +324,30 @@ impl Knob {
             (Knob::NormalUnit, _) if state.gouraud() => {
                 "the normal is not normalised after matrNormale"
             }
-            (Knob::NormalUnit, _) => "the normal is not normalised after interpolation",
+            (Knob::NormalUnit, 1) => "the normal is not normalised after interpolation",
+            (Knob::NormalUnit, _) => {
+                "the normal is normalised in the vertex shader only, not again after \
+                 interpolation"
+            }
             (Knob::LightSpace, _) => {
                 "the lights are placed in world space (matrVisu not applied to LightSource.position)"
             }
             (Knob::ViewVector, _) => "the direction to the eye is the constant (0, 0, 1), not −pos",
             (Knob::LightUnit, _) => "the direction to the light is not normalised",
-            (Knob::LightVertexUnit, _) => {
+            (Knob::LightVertexUnit, 1) => {
                 "the direction to the light is normalised in the vertex shader, then interpolated: \
                  wrong across large triangles"
             }
-            (Knob::ViewVertexUnit, _) => {
+            (Knob::LightVertexUnit, _) => {
+                "the direction to the light is normalised in the vertex shader only, not again \
+                 after interpolation"
+            }
+            (Knob::ViewVertexUnit, 1) => {
                 "the direction to the eye is normalised in the vertex shader, then interpolated"
+            }
+            (Knob::ViewVertexUnit, _) => {
+                "the direction to the eye is normalised in the vertex shader only, not again after \
+                 interpolation"
             }
             (Knob::GlobalAmbient, _) => {
                 "the global ambient term (FrontMaterial.ambient × LightModel.ambient) is missing"
@@ -339,7 +368,10 @@ impl Knob {
             (Knob::SpecularModel, _) => {
                 "Phong's highlight is not implemented: Blinn's is drawn whatever utiliseBlinn says"
             }
-            (Knob::HalfVector, _) => "Blinn's half vector L + O is not normalised",
+            (Knob::HalfVector, 1) => "Blinn's half vector L + O is not normalised",
+            (Knob::HalfVector, _) => {
+                "Blinn's half vector is normalize(L − O), not normalize(L + O)"
+            }
             (Knob::ReflectSign, _) => {
                 "reflect() is given L instead of −L: the highlight is on the wrong side"
             }
@@ -357,9 +389,16 @@ impl Knob {
             }
             (Knob::SpotStyle, 1) => "the spot's edge is hard in Direct3D style (OpenGL's formula)",
             (Knob::SpotStyle, 2) => "the lights are not spots: utiliseSpot changes nothing",
-            (Knob::SpotStyle, _) => {
+            (Knob::SpotStyle, 3) => {
                 "with spots on, no light reaches the model (the spot factor is 0: calculerSpot \
                  still a stub?)"
+            }
+            (Knob::SpotStyle, 4) => {
+                "the Direct3D spot is not implemented: utiliseDirect changes nothing (OpenGL's is \
+                 drawn)"
+            }
+            (Knob::SpotStyle, _) => {
+                "the OpenGL spot is not implemented: Direct3D's is drawn whatever utiliseDirect says"
             }
             (Knob::SpotEdges, _) => {
                 "Direct3D's smoothstep edges are swapped: dark inside the cone, lit outside"
@@ -372,7 +411,13 @@ impl Knob {
             (Knob::SpotAxisUnit, _) => {
                 "the spot's direction is not normalised (spotDirection is not a unit vector)"
             }
-            (Knob::SpotExponent, _) => "the OpenGL spot's exponent c is not applied",
+            (Knob::SpotExponent, 1) => "the OpenGL spot's exponent c is not applied",
+            (Knob::SpotExponent, _) => {
+                "the OpenGL exponent (cos γ)^c also multiplies Direct3D's smoothstep"
+            }
+            (Knob::SpotOuter, _) => {
+                "Direct3D's outer cone is cos(δ)^((1.01 + c)/2), not cos(δ)^(1.01 + c/2)"
+            }
             (Knob::SpotAmbient, _) => "the spot factor leaves the ambient term alone (accepted)",
             (Knob::SpotBackCut, _) => {
                 "no spot light where N faces away from the spot's axis, as the course's spot \

@@ -17,7 +17,9 @@ use super::fit::{Case, Fit, Fitted, closest_single, explains, fit, measure};
 use super::plan::{Requirement, STATES, StateSpec};
 use super::scene::{Camera, ModelScene, Shot, Taken};
 use super::shade::ModelReference;
-use super::verdict::{Figure, StateFinding, Verdict, describe, differ, empty};
+use super::verdict::{
+    Figure, StateFinding, Verdict, describe, differ, empty, for_difference, for_mistakes,
+};
 use crate::picture::{Picture, STEP};
 
 /// What a program's lighting was found to be.
@@ -162,7 +164,12 @@ fn finding_of(
             .map(|(k, v, _)| k.code(*v))
             .collect();
         if !wrong.is_empty() {
-            f.verdict = Verdict::Fail;
+            let codes: Vec<&str> = owned
+                .iter()
+                .filter(|(_, _, kind)| *kind == Kind::Mistake)
+                .map(|(k, v, _)| k.code(*v))
+                .collect();
+            f.verdict = for_mistakes(&codes);
             f.sentence = wrong.join("; ");
         } else if !missing.is_empty() {
             f.verdict = Verdict::NotImplemented;
@@ -170,7 +177,7 @@ fn finding_of(
         }
         return f;
     }
-    f.verdict = Verdict::Fail;
+    f.verdict = for_difference(&fitted.comparison);
     f.sentence = describe(actual, &fitted.expected);
     if let Some((what, c)) = closest {
         f.sentence = format!(
@@ -283,6 +290,10 @@ pub(crate) fn judge_lighting(
         // where saturating mistakes would draw it; a picture no variant
         // explains may have no highlight where the lighting is right.
         let black = brightest(&s.taken.actual, &covered) <= 2.0 * STEP;
+        // No highlight in either model: the term itself is missing.
+        let twin_black = (0..shots.len())
+            .filter(|&j| j != i && shots[j].scene == s.scene && shots[j].terms == s.terms)
+            .all(|j| brightest(&shots[j].taken.actual, &covered) <= 2.0 * STEP);
         let flat_colour = flat(&s.taken.actual, &found.start[i].picture, &covered) && !black;
         if flat_colour || !explains(&fitted.comparison) {
             let (verdict, sentence, code) = if flat_colour {
@@ -296,6 +307,7 @@ pub(crate) fn judge_lighting(
                 )
             } else if requirement == Requirement::E3
                 && black
+                && twin_black
                 && lighting_explained
                 && brightest(&found.start[i].picture, &covered) > 20.0 * STEP
             {

@@ -168,6 +168,8 @@ pub struct ProgramNotes {
     pub missing: Vec<String>,
     /// The plain uniforms and attributes it cannot set or feed.
     pub interface: Vec<String>,
+    /// Why nothing it writes can show, if so.
+    pub silent: Option<String>,
 }
 
 /// One program of the folder: what the host found in it, or why it did
@@ -312,6 +314,7 @@ pub fn grade(
                 .map(|x| ProgramNotes {
                     missing: x.missing,
                     interface: x.interface,
+                    silent: x.silent,
                 })
                 .unwrap_or_default()),
             Err(e) => Err(BuildError::new(&e, &dir)),
@@ -360,10 +363,24 @@ pub fn grade(
     for j in judged {
         findings.extend(j.map_err(GradeError::Gl)?);
     }
-    // A state drawn by a program that does not build says why.
+    // A state drawn by a program that does not build, or whose output
+    // cannot show, says why.
+    let silent = |p: CourseProgram| {
+        programs
+            .iter()
+            .find(|x| x.program == p)
+            .and_then(|x| x.outcome.as_ref().ok())
+            .and_then(|n| n.silent.clone())
+    };
     for f in &mut findings {
         if let Some(e) = failure(f.spec.program()) {
             *f = unbuilt(&f.spec, f.requirement, &e);
+        } else if let Some(why) = silent(f.spec.program()) {
+            let program = f.spec.program().label();
+            *f = StateFinding::new(&f.spec, &f.name, f.requirement).with(
+                Verdict::DrewNothing,
+                format!("the {program} program drew no pixel: {why}"),
+            );
         }
     }
     for spec in STATES {

@@ -193,6 +193,43 @@ impl Part {
     }
 }
 
+impl Part {
+    /// Several parts, as a sentence names them: one kind in both programs
+    /// is said so.
+    pub fn describe_all(parts: &[Part]) -> String {
+        let both = |a: Part, b: Part| parts.len() == 2 && parts.contains(&a) && parts.contains(&b);
+        use Illumination::{Gouraud, Phong};
+        for s in [Specular::Phong, Specular::Blinn] {
+            if both(Part::Highlight(Gouraud, s), Part::Highlight(Phong, s)) {
+                let model = if s == Specular::Phong {
+                    "Phong's"
+                } else {
+                    "Blinn's"
+                };
+                return format!("{model} highlight in both programs");
+            }
+        }
+        for s in [SpotStyle::OpenGl, SpotStyle::Direct3D] {
+            if both(Part::Spot(Gouraud, s), Part::Spot(Phong, s)) {
+                let style = if s == SpotStyle::OpenGl {
+                    "OpenGL"
+                } else {
+                    "Direct3D"
+                };
+                return format!("{style} spots in both programs");
+            }
+        }
+        if both(Part::Program(Gouraud), Part::Program(Phong)) {
+            return "both programs".into();
+        }
+        parts
+            .iter()
+            .map(|p| p.describe())
+            .collect::<Vec<_>>()
+            .join(" and ")
+    }
+}
+
 impl StateSpec {
     /// Whether it is lit per vertex.
     pub fn gouraud(&self) -> bool {

@@ -146,6 +146,9 @@ pub(crate) struct Shot {
     pub normal: Option<bool>,
     /// `tempsGlissement`, instead of the state's.
     pub slide: Option<f64>,
+    /// The spots turned to point the other way: what tells a cone that
+    /// points away from the model from a spot factor of 0.
+    pub reverse_spots: bool,
 }
 
 impl Shot {
@@ -159,6 +162,7 @@ impl Shot {
         rolled: None,
         normal: None,
         slide: None,
+        reverse_spots: false,
     };
 
     /// The state with only `terms` of its lighting.
@@ -460,6 +464,9 @@ impl<'a> Camera<'a> {
             if let Ok(mut sp) = app.world.get::<&mut Spot>(*e) {
                 sp.angle_deg = spec.spot_angle_deg.unwrap_or(sp.angle_deg);
                 sp.exponent = spec.spot_exponent.unwrap_or(sp.exponent);
+                if shot.reverse_spots {
+                    sp.direction = -sp.direction;
+                }
             }
         }
         Ok(())

@@ -128,11 +128,15 @@ impl Lights {
     /// The unit direction to light `j` at `at`.
     fn light_unit(&self, v: &Variant, j: usize, at: &At) -> Vec3 {
         match at.corners {
-            Some(corners) if v.is(Knob::LightVertexUnit, 1) => {
+            Some(corners) if !v.is(Knob::LightVertexUnit, 0) => {
                 let mixed = corners.iter().fold(Vec3::ZERO, |acc, &(p, w)| {
                     acc + normalize_or(self.to_light(v, j, p), Vec3::ZERO) * w
                 });
-                normalize_or(mixed, Vec3::ZERO)
+                if v.is(Knob::LightVertexUnit, 1) {
+                    normalize_or(mixed, Vec3::ZERO)
+                } else {
+                    mixed
+                }
             }
             _ => normalize_or(self.to_light(v, j, at.pos), Vec3::ZERO),
         }
@@ -147,7 +151,12 @@ impl Lights {
             3 => return 0.0,
             _ => {}
         }
-        let direct3d = self.direct3d != v.is(Knob::SpotStyle, 1);
+        let direct3d = match v.get(Knob::SpotStyle) {
+            1 => !self.direct3d,
+            4 => false,
+            5 => true,
+            _ => self.direct3d,
+        };
         let raw_axis = match v.get(Knob::SpotAxis) {
             1 => self.view3 * light.spot_world,
             2 => -light.spot_world,
@@ -170,18 +179,27 @@ impl Lights {
         let cos_inner = angle.cos().max(0.0);
         let c = self.exponent.max(0.0);
         if direct3d {
+            let exponent = if v.is(Knob::SpotOuter, 1) {
+                (1.01 + c) / 2.0
+            } else {
+                1.01 + c / 2.0
+            };
             let cos_outer = if cos_inner > 0.0 {
-                cos_inner.powf(1.01 + c / 2.0)
+                cos_inner.powf(exponent)
             } else {
                 0.0
             };
-            if cos_inner - cos_outer < lueur_shading::MIN_SMOOTHSTEP_WIDTH {
-                return if cos_gamma > cos_inner { 1.0 } else { 0.0 };
-            }
-            if v.is(Knob::SpotEdges, 1) {
+            let f = if cos_inner - cos_outer < lueur_shading::MIN_SMOOTHSTEP_WIDTH {
+                if cos_gamma > cos_inner { 1.0 } else { 0.0 }
+            } else if v.is(Knob::SpotEdges, 1) {
                 smoothstep_any(cos_inner, cos_outer, cos_gamma)
             } else {
                 smoothstep_any(cos_outer, cos_inner, cos_gamma)
+            };
+            if v.is(Knob::SpotExponent, 2) {
+                f * cos_gamma.max(0.0).powf(c)
+            } else {
+                f
             }
         } else if cos_gamma > cos_inner {
             if v.is(Knob::SpotExponent, 1) {
@@ -209,11 +227,15 @@ impl Lights {
         let pos = at.pos;
         let o = match at.corners {
             _ if v.is(Knob::ViewVector, 1) => Vec3::Z,
-            Some(corners) if v.is(Knob::ViewVertexUnit, 1) => {
+            Some(corners) if !v.is(Knob::ViewVertexUnit, 0) => {
                 let mixed = corners.iter().fold(Vec3::ZERO, |acc, &(p, w)| {
                     acc + normalize_or(-p, Vec3::Z) * w
                 });
-                normalize_or(mixed, Vec3::Z)
+                if v.is(Knob::ViewVertexUnit, 1) {
+                    normalize_or(mixed, Vec3::Z)
+                } else {
+                    mixed
+                }
             }
             _ => normalize_or(-pos, Vec3::Z),
         };
@@ -249,10 +271,10 @@ impl Lights {
             }
             if n_dot_l > 0.0 || v.is(Knob::SpecularGate, 1) {
                 let s = if blinn {
-                    let h = if v.is(Knob::HalfVector, 1) {
-                        l + o
-                    } else {
-                        normalize_or(l + o, n)
+                    let h = match v.get(Knob::HalfVector) {
+                        1 => l + o,
+                        2 => normalize_or(l - o, n),
+                        _ => normalize_or(l + o, n),
                     };
                     h.dot(n)
                 } else {
@@ -334,8 +356,19 @@ impl<'a> ModelReference<'a> {
     /// normal map.
     fn fragment_normal(&self, v: &Variant, f: &Fragment) -> Vec3 {
         let flip = Self::flip(v, f.front);
+        // Normalised at the corners only, then interpolated as it is.
+        let per_vertex = || {
+            f.corners.iter().fold(Vec3::ZERO, |acc, &(i, w)| {
+                acc + normalize_or(self.scene.vertices[i as usize].normal, Vec3::Z) * w
+            })
+        };
+        let unit = if v.is(Knob::NormalUnit, 2) {
+            per_vertex()
+        } else {
+            Self::unit(v, f.normal)
+        };
         let Some(map) = self.normal_map else {
-            return Self::unit(v, f.normal) * flip;
+            return unit * flip;
         };
         let texel = rgb(map.sample_bilinear(f.uv.x, f.uv.y));
         let raw = (texel - Vec3::splat(0.5)) * 2.0;
@@ -343,7 +376,7 @@ impl<'a> ModelReference<'a> {
             let n = f.normal * flip;
             return normalize_or(n + normalize_or(raw, Vec3::ZERO), n);
         }
-        let n = Self::unit(v, f.normal) * flip;
+        let n = unit * flip;
         match v.get(Knob::Bump) {
             1 => normalize_or(n + raw, n),
             2 => n + normalize_or(raw, Vec3::ZERO),

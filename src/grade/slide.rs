@@ -9,7 +9,10 @@
 use super::faults::Kind;
 use super::plan::{Requirement, SLIDE, STATES};
 use super::scene::{Camera, Shot, is_background};
-use super::verdict::{Hypothesis, StateFinding, Verdict, differ, empty, figure_of, weigh};
+use super::verdict::{
+    Hypothesis, StateFinding, Verdict, differ, empty, figure_of, for_difference, for_mistakes,
+    weigh,
+};
 
 /// The directions tried: the texel read at `(s, t)` is the texture's at
 /// `(s + ds·slide, t + dt·slide)`.
@@ -139,12 +142,12 @@ pub(crate) fn judge_slide(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>, 
             Some(m) if outcome.hypotheses[m.index].kind == Kind::Reference => {}
             Some(m) => {
                 let h = &outcome.hypotheses[m.index];
-                f.verdict = Verdict::Fail;
+                f.verdict = for_mistakes(&[h.code]);
                 f.sentence = h.sentence.clone();
                 f.mistakes.push(h.code);
             }
             None => {
-                f.verdict = Verdict::Fail;
+                f.verdict = for_difference(&outcome.reference);
                 f.sentence = "the texture moves with tempsGlissement, but not by tempsGlissement \
                               along s or t"
                     .to_string();

@@ -21,7 +21,9 @@ use super::lighting::ProgramFit;
 use super::plan::{Requirement, STATES, StateSpec};
 use super::scene::{Camera, ModelScene, Shot, Taken};
 use super::shade::{At, Lights, ModelReference};
-use super::verdict::{Figure, StateFinding, Verdict, describe, differ, empty};
+use super::verdict::{
+    Figure, StateFinding, Verdict, describe, differ, empty, for_difference, for_mistakes,
+};
 use crate::picture::{Picture, STEP};
 
 /// Fewest pixels a comparison needs.
@@ -76,6 +78,8 @@ fn predicted(
 struct Pair {
     /// Which light.
     light: usize,
+    /// Its spot turned the other way for the spot-on picture.
+    reversed: bool,
     on: Taken,
     off: Taken,
     /// Where its spot-off picture tells the factor.
@@ -132,6 +136,7 @@ fn shoot(camera: &mut Camera<'_>, spec: &'static StateSpec) -> Result<Option<Spo
         )?;
         pairs.push(Pair {
             light,
+            reversed: false,
             on,
             off,
             mask: Vec::new(),
@@ -146,6 +151,36 @@ fn shoot(camera: &mut Camera<'_>, spec: &'static StateSpec) -> Result<Option<Spo
         p.mask = informative(&p.off.actual, &covered);
     }
     Ok(Some(Spotted { spec, pairs, scene }))
+}
+
+/// Adds to `s` each light's spot-on picture with its spot turned the
+/// other way, beside the same spot-off picture.
+fn reverse(camera: &mut Camera<'_>, s: &mut Spotted) -> Result<(), String> {
+    let mut more = Vec::new();
+    for p in s.pairs.iter().filter(|p| !p.reversed) {
+        let on = camera.shoot(
+            s.spec,
+            &Shot {
+                only_light: Some(p.light),
+                spots: Some(true),
+                reverse_spots: true,
+                ..Shot::terms(Terms::Direct)
+            },
+        )?;
+        more.push(Pair {
+            light: p.light,
+            reversed: true,
+            on,
+            off: Taken {
+                actual: p.off.actual.clone(),
+                depth: p.off.depth.clone(),
+                frame: p.off.frame.clone(),
+            },
+            mask: p.mask.clone(),
+        });
+    }
+    s.pairs.extend(more);
+    Ok(())
 }
 
 /// The case of one light's spot-on picture: predicted from its spot-off
@@ -234,13 +269,24 @@ pub(crate) fn judge_spots(
         }
         // A switch that changes nothing in any state, or puts every light
         // out: the spot is not written.
-        let missing = if shots.iter().all(|s| !s.changes()) {
+        let mut missing = if shots.iter().all(|s| !s.changes()) {
             Some(2)
         } else if shots.iter().all(Spotted::dark) {
             Some(3)
         } else {
             None
         };
+        if missing == Some(3) {
+            // Every light out: a factor of 0, or cones that point away from
+            // the model. The spots turned the other way tell them apart,
+            // and join the evidence.
+            for s in &mut shots {
+                reverse(camera, s)?;
+            }
+            if !shots.iter().all(Spotted::dark) {
+                missing = None;
+            }
+        }
         if missing.is_none() && !per_vertex {
             // A light that lights too little of the model says nothing of
             // its factor.
@@ -346,6 +392,11 @@ fn judge_program(
         }
         for (p, fit) in s.pairs.iter().zip(&fitted) {
             let j = p.light + 1;
+            let j = if p.reversed {
+                format!("{j}-reversed")
+            } else {
+                j.to_string()
+            };
             f.pictures
                 .push((format!("light{j}-student"), p.on.actual.clone()));
             f.pictures
@@ -387,7 +438,12 @@ fn judge_program(
             let wrong = said(&[Kind::Mistake]);
             let missing = said(&[Kind::Missing]);
             if !wrong.is_empty() {
-                f.verdict = Verdict::Fail;
+                let codes: Vec<&str> = shown
+                    .iter()
+                    .filter(|d| d.2 == Kind::Mistake && Knob::SPOT.contains(&d.0))
+                    .map(|(k, v, _)| k.code(*v))
+                    .collect();
+                f.verdict = for_mistakes(&codes);
                 f.sentence = wrong.join("; ");
             } else if !missing.is_empty() {
                 f.verdict = Verdict::NotImplemented;
@@ -408,7 +464,6 @@ fn judge_program(
             findings.push(f);
             continue;
         }
-        f.verdict = Verdict::Fail;
         let worst = mine
             .iter()
             .copied()
@@ -420,6 +475,7 @@ fn judge_program(
                     .total_cmp(&found.cases[b].comparison.error.mean)
             })
             .unwrap_or(mine[0]);
+        f.verdict = for_difference(&found.cases[worst].comparison);
         let pair = &s.pairs[mine.iter().position(|&c| c == worst).unwrap_or(0)];
         f.sentence = format!(
             "with light {} alone, the spot {}",

@@ -18,7 +18,7 @@ use lueur_mesh::TextureData;
 use super::faults::Kind;
 use super::plan::{Requirement, STATES, StateSpec, Subject};
 use super::scene::{Camera, background, is_background};
-use super::verdict::{Figure, Hypothesis, StateFinding, Verdict, describe, weigh};
+use super::verdict::{Figure, Hypothesis, StateFinding, Verdict, describe, for_mistakes, weigh};
 use crate::picture::Picture;
 
 /// The course's height for a texel of 1.
@@ -348,69 +348,211 @@ fn colour_hypotheses(
     ])
 }
 
+/// The terrain as the spec draws it: lueur's tessellation at the
+/// levels, each corner lifted ×5 and coloured by its height.
+fn spec_picture(
+    camera: &mut Camera<'_>,
+    clip_of: &Mat4,
+    half: f32,
+    map: &TextureData,
+    inner: u32,
+    outer: u32,
+) -> Result<Option<Picture>, String> {
+    let st = camera.tessellation(inner, outer)?;
+    let g = Geometry {
+        lookup: 0,
+        lift: Lift::Five,
+    };
+    let clip: Vec<[f32; 4]> = st
+        .iter()
+        .map(|&[s, t]| predict(clip_of, half, map, &g, s, t).to_array())
+        .collect();
+    let heights: Vec<f32> = st.iter().map(|&[s, t]| height_at(map, s, t)).collect();
+    let size = camera.size;
+    let pixels = camera.probe.rasterise(&clip, size, size, Faces::Both)?;
+    let back = background();
+    let rgb = pixels
+        .iter()
+        .map(|p| match p {
+            None => [back.x, back.y, back.z],
+            Some(p) => {
+                let h: f32 = (0..3)
+                    .map(|k| heights[3 * p.triangle as usize + k] * p.weights[k])
+                    .sum();
+                [h; 3]
+            }
+        })
+        .collect();
+    Ok(Picture::new(size, size, rgb).ok())
+}
+
 /// Judges E10 in its states.
 pub(crate) fn judge_terrain(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>, String> {
-    let mut findings = Vec::new();
     let map = camera.assets.heightmap.clone();
+    let mut judged = Vec::new();
     for spec in STATES
         .iter()
         .filter(|s| s.graded.contains(&Requirement::E10))
     {
-        findings.push(judge_state(camera, spec, &map)?);
+        judged.push(judge_state(camera, spec, &map)?);
     }
-    Ok(findings)
+    // The levels are judged over every state: one shader makes them one
+    // way, and only states with the two levels apart can tell some ways.
+    let seen: Vec<&Levels> = judged.iter().filter_map(|j| j.levels.as_ref()).collect();
+    let joint = LEVELS
+        .iter()
+        .find(|(code, _)| !seen.is_empty() && seen.iter().all(|l| l.matches.contains(code)));
+    let fixed = seen.len() > 1 && seen.iter().all(|l| l.key == seen[0].key);
+    let levels: Option<(&'static str, &'static str)> = match joint {
+        Some(&("reference", _)) => None,
+        Some(&(code, sentence)) => Some((code, sentence)),
+        None if seen.is_empty() => None,
+        None if fixed => Some((
+            "tess-levels-fixed",
+            "the tessellation levels are fixed: they follow neither TessLevelInner nor \
+             TessLevelOuter",
+        )),
+        None => Some((
+            "tess-levels-ignored",
+            "the tessellation does not follow TessLevelInner and TessLevelOuter",
+        )),
+    };
+    Ok(judged.into_iter().map(|j| j.finish(levels)).collect())
+}
+
+/// The levels' ways a shader may take, each with the sentence that says
+/// it; the first is the spec's.
+const LEVELS: &[(&str, &str)] = &[
+    ("reference", ""),
+    (
+        "tess-levels-swapped",
+        "the tessellation levels are swapped: the inner level follows TessLevelOuter and the \
+         outer levels TessLevelInner",
+    ),
+    (
+        "tess-inner-only",
+        "the outer levels follow TessLevelInner too",
+    ),
+    (
+        "tess-outer-only",
+        "the inner level follows TessLevelOuter too",
+    ),
+];
+
+/// What a state's vertices say of the levels: the ways they match, and
+/// what they are (the triangles and the points), to tell fixed levels.
+struct Levels {
+    matches: Vec<&'static str>,
+    key: (usize, Vec<(i32, i32)>),
+}
+
+/// A terrain state as judged apart from the levels.
+struct Judged {
+    f: StateFinding,
+    /// Named mistakes' sentences.
+    wrong: Vec<String>,
+    /// What differs that nothing explains.
+    unexplained: Vec<String>,
+    /// Whether a known hypothesis places its vertices.
+    placed: bool,
+    /// What its vertices say of the levels, if it drew a surface.
+    levels: Option<Levels>,
+}
+
+impl Judged {
+    fn done(f: StateFinding) -> Self {
+        Self {
+            f,
+            wrong: Vec::new(),
+            unexplained: Vec::new(),
+            placed: true,
+            levels: None,
+        }
+    }
+
+    /// The finding, with the levels' mistake where this state shows it.
+    fn finish(mut self, levels: Option<(&'static str, &'static str)>) -> StateFinding {
+        if let (Some((code, sentence)), Some(l)) = (levels, &self.levels) {
+            if !l.matches.contains(&"reference") {
+                self.wrong.push(sentence.to_string());
+                self.f.mistakes.push(code);
+            }
+        }
+        let mut f = self.f;
+        if !self.wrong.is_empty() || !self.unexplained.is_empty() {
+            // A terrain drawn from the image with a detail wrong (a scale,
+            // a lookup, the levels, the colour) is partly right; one whose
+            // vertices no known mistake places is not.
+            f.verdict = if self.placed {
+                for_mistakes(&f.mistakes)
+            } else {
+                Verdict::Fail
+            };
+            f.sentence = self
+                .wrong
+                .into_iter()
+                .chain(self.unexplained)
+                .collect::<Vec<_>>()
+                .join("; ");
+        }
+        f
+    }
 }
 
 fn judge_state(
     camera: &mut Camera<'_>,
     spec: &StateSpec,
     map: &TextureData,
-) -> Result<StateFinding, String> {
+) -> Result<Judged, String> {
     let mut f = StateFinding::new(spec, spec.name, Requirement::E10);
     let Subject::Terrain { inner, outer } = spec.subject else {
-        return Ok(f.with(Verdict::NotJudged, "not a terrain state"));
+        return Ok(Judged::done(
+            f.with(Verdict::NotJudged, "not a terrain state"),
+        ));
     };
     let shot = camera.shoot(spec, &super::scene::Shot::AS_IS)?;
     f.pictures.push(("student".into(), shot.actual.clone()));
     let captured = match camera.capture_terrain(spec) {
         Ok(c) => c,
         Err(e) => {
-            return Ok(f.with(
+            return Ok(Judged::done(f.with(
                 Verdict::Fail,
                 format!("its output could not be captured: {e}"),
-            ));
+            )));
         }
     };
     let Some(t) = shot.frame.terrain else {
-        return Ok(f.with(Verdict::NotJudged, "the terrain is not in the frame"));
+        return Ok(Judged::done(
+            f.with(Verdict::NotJudged, "the terrain is not in the frame"),
+        ));
     };
     let clip_of = shot.frame.projection * shot.frame.view * t.model;
     let half = t.terrain.half_size;
     let size = camera.size as f32;
     if captured.clip.is_empty() {
         f.mistakes.push("no-triangle");
-        return Ok(f.with(
+        return Ok(Judged::done(f.with(
             Verdict::DrewNothing,
             "the terrain program emits no triangle: tessellation levels of 0, negative or not a \
              number discard the patch",
-        ));
+        )));
     }
     match captured.primitives {
         TessPrimitives::Triangles => {}
         TessPrimitives::Lines => {
             f.mistakes.push("isolines");
-            return Ok(f.with(
+            return Ok(Judged::done(f.with(
                 Verdict::Fail,
                 "the evaluation shader makes isolines: lines, not a surface (the terrain is \
                  layout(quads))",
-            ));
+            )));
         }
         TessPrimitives::Points => {
             f.mistakes.push("point-mode");
-            return Ok(f.with(
+            return Ok(Judged::done(f.with(
                 Verdict::Fail,
                 "the evaluation shader makes points (point_mode), not a surface",
-            ));
+            )));
         }
     }
     // The geometry: which lift and lookup put every vertex where it is.
@@ -460,51 +602,33 @@ fn judge_state(
             g_used = g;
         }
     }
-    // The tessellation: the points lueur's tessellator makes at the
-    // levels, and at the levels of the usual mistakes.
+    // The tessellation: which of the levels' ways make the points the
+    // student's vertices stand on (several, where the levels are equal).
     let theirs = points(placed.iter().map(|p| p.st));
     let triangles = placed.len() / 3;
-    let mut levels_known = false;
-    for (code, sentence, i, o) in [
-        ("reference", "", inner, outer),
-        (
-            "tess-levels-swapped",
-            "the tessellation levels are swapped: the inner level follows TessLevelOuter and \
-             the outer levels TessLevelInner",
-            outer,
-            inner,
-        ),
-        (
-            "tess-inner-only",
-            "the outer levels follow TessLevelInner too",
-            inner,
-            inner,
-        ),
-        (
-            "tess-outer-only",
-            "the inner level follows TessLevelOuter too",
-            outer,
-            outer,
-        ),
-    ] {
+    let mut matches = Vec::new();
+    for &(code, _) in LEVELS {
+        let (i, o) = match code {
+            "reference" => (inner, outer),
+            "tess-levels-swapped" => (outer, inner),
+            "tess-inner-only" => (inner, inner),
+            _ => (outer, outer),
+        };
         let ours = camera.tessellation(i, o)?;
         let ours_set = points(ours.iter().map(|st| Vec2::from(*st)));
         if ours.len() / 3 == triangles && same_points(&theirs, &ours_set) {
-            if code != "reference" {
-                wrong.push(sentence.to_string());
-                f.mistakes.push(code);
-            }
-            levels_known = true;
-            break;
+            matches.push(code);
         }
     }
-    if !levels_known && explaining.is_some() {
-        let expected = camera.tessellation(inner, outer)?.len() / 3;
-        wrong.push(format!(
-            "the tessellation does not follow TessLevelInner and TessLevelOuter ({triangles} \
-             triangles where levels {inner} and {outer} make {expected})"
-        ));
-        f.mistakes.push("tess-levels-ignored");
+    let mut key: Vec<(i32, i32)> = theirs.iter().copied().collect();
+    key.sort_unstable();
+    let levels = explaining.is_some().then_some(Levels {
+        matches,
+        key: (triangles, key),
+    });
+    // The terrain the spec gives, beside the student's, for the teacher.
+    if let Some(p) = spec_picture(camera, &clip_of, half, map, inner, outer)? {
+        f.pictures.push(("spec".into(), p));
     }
     // The colour, on the student's own triangles.
     let hypotheses = colour_hypotheses(camera, &placed, &g_used, map, &shot.actual)?;
@@ -547,15 +671,13 @@ fn judge_state(
     } else {
         geometry_figure
     });
-    if !wrong.is_empty() || !unexplained.is_empty() {
-        f.verdict = Verdict::Fail;
-        f.sentence = wrong
-            .into_iter()
-            .chain(unexplained)
-            .collect::<Vec<_>>()
-            .join("; ");
-    }
-    Ok(f)
+    Ok(Judged {
+        f,
+        wrong,
+        unexplained,
+        placed: explaining.is_some(),
+        levels,
+    })
 }
 
 #[cfg(test)]

@@ -17,7 +17,8 @@ use super::faults::{Kind, Terms};
 use super::plan::{Requirement, STATES, StateSpec};
 use super::scene::{Camera, ModelScene, Shot, Taken};
 use super::verdict::{
-    Hypothesis, StateFinding, Verdict, describe, differ, empty, figure_of, weigh,
+    Hypothesis, StateFinding, Verdict, describe, differ, empty, figure_of, for_difference,
+    for_mistakes, weigh,
 };
 use crate::picture::{Picture, STEP};
 
@@ -128,7 +129,7 @@ fn conclude(
                 Kind::Reference => {}
                 Kind::Accepted => f.accepted.push(h.sentence.clone()),
                 Kind::Mistake => {
-                    f.verdict = Verdict::Fail;
+                    f.verdict = for_mistakes(&[h.code]);
                     f.sentence = h.sentence.clone();
                     f.mistakes.push(h.code);
                 }
@@ -149,7 +150,7 @@ fn conclude(
             f.hidden_by = Some(by);
         }
         None => {
-            f.verdict = Verdict::Fail;
+            f.verdict = for_difference(&outcome.reference);
             f.sentence = describe(actual, &outcome.hypotheses[0].expected);
             if let Some(c) = &outcome.closest {
                 let h = &outcome.hypotheses[c.index];

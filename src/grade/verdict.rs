@@ -57,6 +57,55 @@ impl Verdict {
 pub const POINTS_RULE: &str =
     "a pass earns the requirement's points, a partial half of them, anything else none";
 
+/// The mistakes that leave a requirement's feature not working at all:
+/// a state that shows one fails. Any other mistake named is a detail of
+/// a formula otherwise right (a normalisation, a term, a scale, a rule's
+/// threshold), which a teacher takes points off for: a partial.
+const GRAVE: &[&str] = &[
+    "interpolation",
+    "specular-models-swapped",
+    "texel-replaces-colour",
+    "texel-added",
+    "slide-west",
+    "slide-along-t",
+    "discard-all",
+    "discard-bright",
+    "no-height",
+    "isolines",
+    "point-mode",
+    "bump-ignored-with-colour",
+    "spot-styles-swapped",
+    "angle-as-radians",
+    "spot-axis-not-negated",
+    "spot-axis-in-world-space",
+    "spot-axis-not-normalised",
+    "direct3d-edges-swapped",
+    "reflect-sign",
+    "half-vector-l-minus-o",
+];
+
+/// The verdict a state earns for the mistakes named in it (their stable
+/// codes): a fail when one leaves the feature not working, a partial
+/// when each is a detail of a formula otherwise right.
+pub(crate) fn for_mistakes(codes: &[&str]) -> Verdict {
+    if codes.iter().any(|c| GRAVE.contains(c)) {
+        Verdict::Fail
+    } else {
+        Verdict::Partial
+    }
+}
+
+/// The verdict of a difference no known mistake explains: a partial when
+/// it is small (under a fifth of the pixels, under 5 steps on average: the
+/// feature is there, a detail differs), a fail otherwise.
+pub(crate) fn for_difference(c: &Comparison) -> Verdict {
+    if c.beyond_fraction() < 0.2 && c.error.mean * 255.0 < 5.0 {
+        Verdict::Partial
+    } else {
+        Verdict::Fail
+    }
+}
+
 /// An error, with the bound it is held to.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Figure {
@@ -306,11 +355,14 @@ fn unique(out: &mut Vec<String>, s: &str) {
     }
 }
 
-/// A part's verdict from its states.
+/// A part's verdict from its states: its worst mistake, as any state
+/// shows it.
 fn part_verdict(states: &[&StateFinding]) -> Verdict {
     let any = |v: Verdict| states.iter().any(|s| s.verdict == v);
-    if any(Verdict::Fail) || any(Verdict::Partial) {
+    if any(Verdict::Fail) {
         Verdict::Fail
+    } else if any(Verdict::Partial) {
+        Verdict::Partial
     } else if any(Verdict::DrewNothing) {
         Verdict::DrewNothing
     } else if any(Verdict::NotImplemented) {
@@ -360,7 +412,7 @@ pub(crate) fn summarise(findings: &[&StateFinding]) -> Summary {
     let any = |v: Verdict| judged.iter().any(|(_, x, _)| *x == v);
     let verdict = if all(Verdict::Pass) {
         Verdict::Pass
-    } else if any(Verdict::Pass) {
+    } else if any(Verdict::Pass) || any(Verdict::Partial) {
         Verdict::Partial
     } else if any(Verdict::Fail) {
         Verdict::Fail
@@ -373,14 +425,14 @@ pub(crate) fn summarise(findings: &[&StateFinding]) -> Summary {
     // What each part that does not pass says, its states' sentences split
     // into their clauses, each said once; parts that say the same are
     // named together.
-    let mut said_by: Vec<(String, Vec<String>)> = Vec::new();
+    let mut said_by: Vec<(String, Vec<Part>)> = Vec::new();
     for (p, v, states) in &judged {
         if *v == Verdict::Pass {
             continue;
         }
         let mut said = Vec::new();
         for s in states {
-            let counts = s.verdict == *v || (*v == Verdict::Fail && s.verdict == Verdict::Partial);
+            let counts = !matches!(s.verdict, Verdict::Pass | Verdict::NotJudged);
             if counts {
                 for clause in s.sentence.split("; ") {
                     unique(&mut said, clause);
@@ -392,8 +444,8 @@ pub(crate) fn summarise(findings: &[&StateFinding]) -> Summary {
         }
         let text = said.join("; ");
         match said_by.iter_mut().find(|(t, _)| *t == text) {
-            Some((_, parts)) => parts.push(p.describe()),
-            None => said_by.push((text, vec![p.describe()])),
+            Some((_, parts)) => parts.push(*p),
+            None => said_by.push((text, vec![*p])),
         }
     }
     // Parts that all say the same need no naming.
@@ -401,7 +453,10 @@ pub(crate) fn summarise(findings: &[&StateFinding]) -> Summary {
     let mut sentences = Vec::new();
     for (text, parts) in said_by {
         if named && !everywhere {
-            unique(&mut sentences, &format!("{}: {text}", parts.join(" and ")));
+            unique(
+                &mut sentences,
+                &format!("{}: {text}", Part::describe_all(&parts)),
+            );
         } else {
             unique(&mut sentences, &text);
         }
@@ -487,7 +542,7 @@ mod tests {
     }
 
     #[test]
-    fn a_mistake_shown_in_one_state_of_a_part_fails_the_part() {
+    fn a_grave_mistake_shown_in_one_state_of_a_part_fails_the_part() {
         let a = finding("terrain-8", Requirement::E10, Verdict::Pass, "");
         let b = finding(
             "terrain-3-12",

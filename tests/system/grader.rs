@@ -232,6 +232,88 @@ fn a_barely_started_skeleton_is_not_implemented_where_it_is_not() {
 }
 
 #[test]
+fn a_student_who_normalised_per_vertex_only_is_partly_right() {
+    student_set(
+        "equipe04",
+        &[
+            (
+                E1,
+                &[
+                    "light-normalised-per-vertex-only",
+                    "normal-normalised-per-vertex",
+                ],
+            ),
+            (E13, &["spot-exponent-in-direct3d"]),
+        ],
+    );
+}
+
+#[test]
+fn a_compact_student_is_graded_on_its_three_mistakes() {
+    student_set(
+        "equipe11",
+        &[
+            (E3, &["half-vector-l-minus-o"]),
+            (E8, &["slide-west"]),
+            (E11, &["bump-before-normalising"]),
+        ],
+    );
+}
+
+#[test]
+fn a_student_who_wrote_everything_in_defines_passes() {
+    student_set("equipe17", &[]);
+}
+
+#[test]
+fn a_terse_student_with_a_reversed_spot_axis_fails_e13() {
+    student_set(
+        "equipe29",
+        &[
+            (E9, &["no-discard"]),
+            (E10, &["tess-inner-only"]),
+            (E13, &["spot-axis-not-negated"]),
+        ],
+    );
+}
+
+#[test]
+fn a_student_with_fixed_levels_and_no_direct3d_spot_is_partly_right() {
+    student_set(
+        "a-temps",
+        &[(E10, &["tess-levels-fixed"]), (E13, &["no-direct3d-spot"])],
+    );
+}
+
+#[test]
+fn a_careful_student_is_graded_on_its_two_slips() {
+    student_set(
+        "soigne",
+        &[
+            (E3, &["half-vector-not-normalised"]),
+            (E13, &["direct3d-outer-exponent"]),
+        ],
+    );
+}
+
+#[test]
+fn a_student_who_copied_between_programs_is_partly_right_in_each() {
+    student_set(
+        "copie-colle",
+        &[
+            (E8, &["slide-along-t"]),
+            (E9, &["no-discard"]),
+            (E13, &["no-spot"]),
+        ],
+    );
+}
+
+#[test]
+fn a_student_in_tutorial_style_passes() {
+    student_set("tutorial", &[]);
+}
+
+#[test]
 fn the_course_set_passes_every_requirement() {
     let report = graded(own_set());
     assert_verdicts(&report, &[]);
@@ -318,7 +400,7 @@ mutant!(
         from: "* NdotL;\n",
         to: "* NdotL;\n    }\n    {\n",
     }],
-    [(E3, Fail, &["no-specular-gate"])]
+    [(E3, Partial, &["no-specular-gate"])]
 );
 
 mutant!(
@@ -328,7 +410,7 @@ mutant!(
         from: "vec3 N = unitaire(AttribsIn.normale, vec3(0.0, 0.0, 1.0));",
         to: "vec3 N = AttribsIn.normale;",
     }],
-    [(E1, Fail, &["normal-not-normalised"])]
+    [(E1, Partial, &["normal-not-normalised"])]
 );
 
 mutant!(
@@ -338,7 +420,7 @@ mutant!(
         from: "(matrVisu * LightSource.position[j]).xyz - pos",
         to: "LightSource.position[j].xyz - pos",
     }],
-    [(E1, Fail, &["lights-in-world-space"])]
+    [(E1, Partial, &["lights-in-world-space"])]
 );
 
 mutant!(
@@ -348,7 +430,7 @@ mutant!(
         from: "vec3 N = unitaire(matrNormale * Normal, vec3(0.0, 0.0, 1.0));",
         to: "vec3 N = matrNormale * Normal;",
     }],
-    [(E2, Fail, &["normal-not-normalised"])]
+    [(E2, Partial, &["normal-not-normalised"])]
 );
 
 mutant!(
@@ -399,7 +481,7 @@ mutant!(
         from: "texture(laTextureHauteur, st)",
         to: "texture(laTextureHauteur, gl_TessCoord.xy)",
     }],
-    [(E10, Fail, &["heightmap-read-elsewhere"])]
+    [(E10, Partial, &["heightmap-read-elsewhere"])]
 );
 
 mutant!(
@@ -409,7 +491,7 @@ mutant!(
         from: "p.y += 5.0 * h;",
         to: "p.y += 10.0 * h;"
     }],
-    [(E10, Fail, &["heights-times-ten"])]
+    [(E10, Partial, &["heights-times-ten"])]
 );
 
 mutant!(
@@ -419,7 +501,7 @@ mutant!(
         from: "p.y += 5.0 * h;\n    gl_Position = matrProj * matrVisu * matrModel * p;",
         to: "gl_Position = matrProj * matrVisu * matrModel * p;\n    gl_Position.y += 5.0 * h;",
     }],
-    [(E10, Fail, &["height-in-clip-space"])]
+    [(E10, Partial, &["height-in-clip-space"])]
 );
 
 mutant!(
@@ -436,7 +518,7 @@ mutant!(
             to: "gl_TessLevelOuter[0] = interne;\n        gl_TessLevelOuter[1] = interne;\n        gl_TessLevelOuter[2] = interne;\n        gl_TessLevelOuter[3] = interne;",
         },
     ],
-    [(E10, Fail, &["tess-levels-swapped"])]
+    [(E10, Partial, &["tess-levels-swapped"])]
 );
 
 mutant!(
@@ -446,7 +528,7 @@ mutant!(
         from: "return unitaire(N + dN, N);",
         to: "return N + dN;"
     }],
-    [(E11, Fail, &["bumped-normal-not-normalised"])]
+    [(E11, Partial, &["bumped-normal-not-normalised"])]
 );
 
 mutant!(
@@ -456,7 +538,7 @@ mutant!(
         from: "N = modifierNormale(N, st);",
         to: "N = modifierNormale(AttribsIn.normale, st);",
     }],
-    [(E11, Fail, &["bump-before-normalising"])]
+    [(E11, Partial, &["bump-before-normalising"])]
 );
 
 mutant!(
@@ -467,7 +549,7 @@ mutant!(
         to: "texelCoul = texture(laTextureCoul, st) \
              * (iTexNorm != 0 ? texture(laTextureNorm, st) : vec4(1.0));",
     }],
-    [(E12, Fail, &["normal-texel-in-colour"])]
+    [(E12, Partial, &["normal-texel-in-colour"])]
 );
 
 mutant!(
@@ -497,7 +579,7 @@ mutant!(
         from: "vec4 coul = FrontMaterial.ambient * LightSource.ambient[j];",
         to: "vec4 coul = vec4(0.0);",
     }],
-    [(E1, Fail, &["no-light-ambient"])]
+    [(E1, Partial, &["no-light-ambient"])]
 );
 
 mutant!(
@@ -507,7 +589,7 @@ mutant!(
         from: "if (length(texel",
         to: "if (dot(vec3(1.0 / 3.0), texel",
     }],
-    [(E9, Fail, &["discard-by-mean"])]
+    [(E9, Partial, &["discard-by-mean"])]
 );
 
 // Two mistakes in two requirements: each found in its own, nothing else
@@ -548,7 +630,7 @@ mutant!(
         },
     ],
     [
-        (E1, Fail, &["no-light-ambient"]),
+        (E1, Partial, &["no-light-ambient"]),
         (E13, Partial, &["direct3d-edges-swapped"]),
     ]
 );
@@ -568,8 +650,8 @@ mutant!(
         },
     ],
     [
-        (E1, Fail, &["lights-in-world-space"]),
-        (E10, Fail, &["heights-times-ten"]),
+        (E1, Partial, &["lights-in-world-space"]),
+        (E10, Partial, &["heights-times-ten"]),
     ]
 );
 
@@ -588,8 +670,8 @@ mutant!(
         },
     ],
     [
-        (E9, Fail, &["discard-by-mean"]),
-        (E11, Fail, &["bumped-normal-not-normalised"]),
+        (E9, Partial, &["discard-by-mean"]),
+        (E11, Partial, &["bumped-normal-not-normalised"]),
     ]
 );
 
@@ -608,7 +690,7 @@ mutant!(
         },
     ],
     [
-        (E1, Fail, &["light-normalised-per-vertex"]),
+        (E1, Partial, &["light-normalised-per-vertex"]),
         (E13, Fail, &["angle-as-radians"]),
     ]
 );
@@ -1101,4 +1183,15 @@ fn every_state_shows_its_requirement_s_switch() {
             100.0 * s.changed
         );
     }
+}
+
+#[test]
+fn a_fragment_output_at_another_location_draws_nothing_and_is_named() {
+    let report = graded(mutate(&[Edit {
+        files: PHONG_FS,
+        from: "out vec4 FragColor;",
+        to: "layout(location = 1) out vec4 FragColor;",
+    }]));
+    assert_verdicts(&report, PHONG_DREW_NOTHING);
+    assert_noted(&report, "phong", "FragColor is at location 1");
 }

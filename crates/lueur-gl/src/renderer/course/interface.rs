@@ -119,6 +119,16 @@ fn fed(which: CourseProgram) -> String {
         .join(", ")
 }
 
+/// Why nothing `program` writes can show, if so: its `FragColor` is not
+/// output 0, the one the host draws into.
+pub(crate) fn silent(gl: &glow::Context, program: glow::Program) -> Option<String> {
+    // SAFETY: introspection of a linked program of this context.
+    let location = unsafe { gl.get_frag_data_location(program, "FragColor") };
+    (location > 0).then(|| {
+        format!("FragColor is at location {location}: the host reads output 0, so nothing it writes shows")
+    })
+}
+
 /// What the host cannot set or feed in `program`, one line each.
 pub(crate) fn check(
     gl: &glow::Context,
@@ -160,6 +170,11 @@ pub(crate) fn check(
                     glsl_type(u.utype)
                 )),
             }
+        }
+        // The host draws output 0; a FragColor placed elsewhere draws
+        // nothing the host reads.
+        if let Some(why) = silent(gl, program) {
+            out.push(why);
         }
         let fed_here = attributes(which);
         for i in 0..gl.get_active_attributes(program) {

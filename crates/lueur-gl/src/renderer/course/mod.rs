@@ -66,6 +66,8 @@ struct Linked {
     uniforms: Uniforms,
     /// The plain uniforms and attributes the host cannot set or feed.
     interface: Vec<String>,
+    /// Why nothing it writes can show, if so.
+    silent: Option<String>,
 }
 
 impl Drop for Linked {
@@ -108,6 +110,7 @@ fn wrap(gl: &Arc<glow::Context>, raw: glow::Program, which: CourseProgram) -> Li
         );
     }
     let interface = interface::check(gl, raw, which);
+    let silent = interface::silent(gl, raw);
     if !interface.is_empty() {
         log::warn!("course {} program: {}", which.label(), interface.join("; "));
     }
@@ -140,6 +143,7 @@ fn wrap(gl: &Arc<glow::Context>, raw: glow::Program, which: CourseProgram) -> Li
         reflection,
         uniforms,
         interface,
+        silent,
     }
 }
 
@@ -154,6 +158,9 @@ pub struct CourseProgramReport {
     /// The plain uniforms and attributes the host cannot set or feed
     /// (a wrong type or location, a name it does not know), one line each.
     pub interface: Vec<String>,
+    /// Why nothing the program writes can show, if so (its output is not
+    /// the one the host draws into).
+    pub silent: Option<String>,
 }
 
 /// The course shaders in use and what the host found in them.
@@ -235,6 +242,7 @@ impl CourseHost {
                     program: *program,
                     missing: linked.reflection.missing.clone(),
                     interface: linked.interface.clone(),
+                    silent: linked.silent.clone(),
                 });
             }
         }

@@ -1,0 +1,148 @@
+#version 410
+
+// ----- Illumination de PHONG : tout le calcul se fait ici, au fragment -----
+
+/*
+ * ============================================================
+ *  Blocs de variables uniformes (UBO) fournis par l'application
+ * ============================================================
+ */
+#define NB_LUMIERES 3
+
+layout (std140) uniform LightSourceParameters
+{
+    vec4  ambient[NB_LUMIERES];
+    vec4  diffuse[NB_LUMIERES];
+    vec4  specular[NB_LUMIERES];
+    vec4  position[NB_LUMIERES];      // repère du monde
+    vec3  spotDirection[NB_LUMIERES]; // repère du monde (non normalisé)
+    float spotExponent;               // c
+    float spotAngleOuverture;         // delta, en degrés
+    float constantAttenuation;
+    float linearAttenuation;
+    float quadraticAttenuation;
+} LightSource;
+
+layout (std140) uniform MaterialParameters
+{
+    vec4  emission;
+    vec4  ambient;
+    vec4  diffuse;
+    vec4  specular;
+    float shininess;
+} FrontMaterial;
+
+layout (std140) uniform LightModelParameters
+{
+    vec4 ambient;
+    bool twoSide;
+} LightModel;
+
+layout (std140) uniform varsUnif
+{
+    int   typeIllumination;
+    bool  utiliseSpot;
+    bool  utiliseBlinn;
+    bool  utiliseDirect;
+    bool  afficheNormales;
+    float tempsGlissement;
+    int   iTexCoul;
+    int   iTexNorm;
+};
+
+uniform mat4 matrModel;
+uniform mat4 matrVisu;
+uniform mat4 matrProj;
+uniform mat3 matrNormale;
+
+/*
+ * ============================================================
+ *  Macros de l'illumination (annexe D)
+ * ============================================================
+ */
+#define SATURER(x)          clamp( (x), 0.0, 1.0 )
+// D.1 : Phong = R.O, Blinn = B.N
+#define TERME_SPEC(L,N,O)   ( utiliseBlinn ? dot( normalize( (L) + (O) ), (N) ) \
+                                           : dot( reflect( -(L), (N) ), (O) ) )
+// D.3 : cos(delta), et cos(theta_outer) = cos(delta)^(1.01 + c/2)
+#define COS_DELTA           max( cos( radians( LightSource.spotAngleOuverture ) ), 0.0 )
+#define COS_OUTER           pow( COS_DELTA, 1.01 + LightSource.spotExponent / 2.0 )
+// texture qui glisse selon s (la Terre tourne vers l'est)
+#define GLISSEMENT(st)      ( (st) - vec2( tempsGlissement, 0.0 ) )
+// un texel foncé devient transparent
+#define TEXEL_FONCE(t)      ( length( (t).rgb ) < 0.5 )
+
+// ce que chaque source apporte, séparé en deux pour la texture
+struct Apport
+{
+    vec4 ambDiff;   // ambiant + diffus (sera multiplié par le texel)
+    vec4 spec;      // spéculaire (ajouté après la texture)
+};
+
+uniform sampler2D laTextureCoul;
+uniform sampler2D laTextureNorm;
+
+in vec3 pN;
+in vec3 pO;
+in vec3 pL[NB_LUMIERES];
+in vec2 pCoordTex;
+flat in vec3 pD[NB_LUMIERES];
+
+out vec4 FragColor;
+
+void main( void )
+{
+    // --- texture de couleur (et rejet des texels foncés) ---
+    vec4 texel = ( iTexCoul != 0 ) ? texture( laTextureCoul, pCoordTex ) : vec4( 1.0 );
+    if ( TEXEL_FONCE( texel ) ) discard;
+
+    // --- normale : interpolée, normalisée, retournée pour les faces arrière ---
+    vec3 N = normalize( pN );
+    if ( !gl_FrontFacing ) N = -N;
+    vec3 O = normalize( pO );
+
+    // --- placage de relief (D.2) ---
+    if ( iTexNorm != 0 )
+    {
+        vec3 dN = normalize( ( texture( laTextureNorm, pCoordTex ).rgb - 0.5 ) * 2.0 );
+        N = normalize( N + dN );
+    }
+
+    Apport total;
+    total.ambDiff = FrontMaterial.emission + FrontMaterial.ambient * LightModel.ambient;
+    total.spec    = vec4( 0.0 );
+
+    for ( int j = 0; j < NB_LUMIERES; j++ )
+    {
+        vec3 L = normalize( pL[j] );
+
+        float facteur = 1.0;
+        if ( utiliseSpot )
+        {
+            float cosGamma = dot( L, normalize( pD[j] ) );
+            facteur = utiliseDirect
+                    ? smoothstep( COS_OUTER, COS_DELTA, cosGamma )
+                    : ( cosGamma > COS_DELTA ? pow( cosGamma, LightSource.spotExponent ) : 0.0 );
+        }
+
+        Apport a;
+        a.ambDiff = FrontMaterial.ambient * LightSource.ambient[j];
+        a.spec    = vec4( 0.0 );
+        float NL  = dot( N, L );
+        if ( NL > 0.0 )
+        {
+            a.ambDiff += FrontMaterial.diffuse * LightSource.diffuse[j] * NL;
+            float s = TERME_SPEC( L, N, O );
+            if ( s > 0.0 )
+                a.spec = FrontMaterial.specular * LightSource.specular[j] * pow( s, FrontMaterial.shininess );
+        }
+
+        total.ambDiff += facteur * a.ambDiff;
+        total.spec    += facteur * a.spec;
+    }
+
+    // texel x (ambiant + diffus) + spéculaire, puis saturation
+    vec4 couleur = SATURER( texel * SATURER( total.ambDiff ) + total.spec );
+
+    FragColor = afficheNormales ? vec4( 0.5 * N + 0.5, 1.0 ) : couleur;
+}
