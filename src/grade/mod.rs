@@ -30,6 +30,7 @@ mod discern;
 pub mod faults;
 mod fit;
 mod lighting;
+mod model;
 pub mod plan;
 mod report;
 mod scene;
@@ -38,6 +39,7 @@ mod slide;
 mod spots;
 mod terrain;
 mod textured;
+mod textures;
 mod verdict;
 
 use std::path::PathBuf;

@@ -8,124 +8,24 @@
 //! depth).
 
 use std::collections::HashMap;
-use std::path::Path;
 use std::sync::Arc;
 
-use glam::{Mat3, Vec2, Vec3, Vec4};
+use glam::Vec4;
 use hecs::Entity;
 use lueur_core::extract::FrameData;
-use lueur_core::settings::{ColorTexture, ModelKind, NormalTexture, Settings, Specular, SpotStyle};
+use lueur_core::settings::{ColorTexture, NormalTexture, Settings, Specular, SpotStyle};
 use lueur_core::{Light, Material, Spot, TextureId, TextureSet};
-use lueur_gl::{Faces, Offscreen, OffscreenSpec, Probe, ProbePixel, Target};
-use lueur_mesh::{CubeUv, MeshData, TextureData};
+use lueur_gl::{Offscreen, OffscreenSpec, Probe, Target};
+use lueur_mesh::TextureData;
 
 pub(crate) use super::faults::Terms;
+use super::model::model_scene;
+pub(crate) use super::model::{Fragment, ModelScene};
 use super::plan::{StateSpec, Subject};
+pub(crate) use super::textures::Assets;
+use super::textures::{rolled, short_normals};
 use crate::app::App;
-use crate::assets::{
-    HEIGHTMAP_FILE, MeshDetail, color_texture_file, load_or_fallback, model_mesh,
-    normal_texture_file,
-};
-use crate::files::Files;
 use crate::picture::Picture;
-
-/// The textures as the CPU samples them.
-pub(crate) struct Assets {
-    colors: Vec<Option<TextureData>>,
-    normals: Vec<Option<TextureData>>,
-    /// The terrain's heightmap.
-    pub heightmap: TextureData,
-}
-
-impl Assets {
-    /// Reads what the TP catalog reads, with the same fallbacks.
-    pub(crate) fn load(dir: &Path) -> Self {
-        // The app loading the same files has reported any that is missing.
-        let mut ignored = Vec::new();
-        let disk = Files::disk();
-        let mut read =
-            |file: Option<&str>| file.map(|f| load_or_fallback(&disk, dir, f, &mut ignored));
-        Self {
-            colors: ColorTexture::ALL
-                .iter()
-                .map(|t| read(color_texture_file(*t)))
-                .collect(),
-            normals: NormalTexture::ALL
-                .iter()
-                .map(|t| read(normal_texture_file(*t)))
-                .collect(),
-            heightmap: load_or_fallback(&disk, dir, HEIGHTMAP_FILE, &mut ignored),
-        }
-    }
-
-    /// The colour texture of a state.
-    pub(crate) fn color(&self, t: ColorTexture) -> Option<&TextureData> {
-        self.colors.get(t.index()).and_then(Option::as_ref)
-    }
-
-    /// The normal texture of a state.
-    pub(crate) fn normal(&self, t: NormalTexture) -> Option<&TextureData> {
-        self.normals.get(t.index()).and_then(Option::as_ref)
-    }
-}
-
-/// `texture` with its texels moved by `(dx, dy)`: what it samples at
-/// `(u, v)` is what `texture` samples at `(u + dx / width, v + dy / height)`,
-/// exactly, with the TP's repeating wrap.
-pub(crate) fn rolled(texture: &TextureData, dx: i32, dy: i32) -> TextureData {
-    let (w, h) = (texture.width as i64, texture.height as i64);
-    let mut pixels = vec![0u8; texture.pixels.len()];
-    for y in 0..h {
-        for x in 0..w {
-            let (sx, sy) = (
-                (x + i64::from(dx)).rem_euclid(w),
-                (y + i64::from(dy)).rem_euclid(h),
-            );
-            let from = ((sy * w + sx) * 4) as usize;
-            let to = ((y * w + x) * 4) as usize;
-            if let (Some(src), true) = (texture.pixels.get(from..from + 4), to + 4 <= pixels.len())
-            {
-                pixels[to..to + 4].copy_from_slice(src);
-            }
-        }
-    }
-    TextureData {
-        width: texture.width,
-        height: texture.height,
-        pixels,
-    }
-}
-
-/// The grader's own normal map, for states whose mistakes unit normals
-/// hide: the encoded normals lean every way and are 0.4 to 0.8 long, as a
-/// map a student paints may be, so a shader that does not normalise dN
-/// (or decodes the texel wrongly) draws a visibly other relief.
-pub(crate) fn short_normals() -> TextureData {
-    const SIDE: u32 = 256;
-    let tau = std::f32::consts::TAU;
-    let mut pixels = Vec::with_capacity((SIDE * SIDE * 4) as usize);
-    for y in 0..SIDE {
-        for x in 0..SIDE {
-            let (u, v) = (x as f32 / SIDE as f32, y as f32 / SIDE as f32);
-            let lean = Vec3::new(
-                0.7 * (tau * 3.0 * u).sin(),
-                0.7 * (tau * 2.0 * v).cos(),
-                1.0,
-            );
-            let length = 0.4 + 0.4 * (0.5 + 0.5 * (tau * 4.0 * (u + v)).sin());
-            let n = lean.normalize() * length;
-            for c in [n.x, n.y, n.z] {
-                pixels.push(((0.5 + 0.5 * c) * 255.0).round().clamp(0.0, 255.0) as u8);
-            }
-            pixels.push(255);
-        }
-    }
-    TextureData {
-        width: SIDE,
-        height: SIDE,
-        pixels,
-    }
-}
 
 /// What a shot changes of its state.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -183,81 +83,6 @@ pub(crate) struct Taken {
     /// The frame as extracted (blocks, matrices).
     pub frame: FrameData,
 }
-
-/// A vertex as the student's vertex shader sees it, in camera space.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct VertexIn {
-    /// `matrVisu · matrModel · Vertex`.
-    pub pos: Vec3,
-    /// `matrNormale · Normal`, not normalised.
-    pub normal: Vec3,
-    /// `TexCoord`.
-    pub uv: Vec2,
-}
-
-/// A fragment as the student's fragment shader sees it: the vertex data
-/// interpolated with the probe's weights.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Fragment {
-    /// Camera-space position.
-    pub pos: Vec3,
-    /// Camera-space normal, not normalised.
-    pub normal: Vec3,
-    /// Texture coordinates.
-    pub uv: Vec2,
-    /// `gl_FrontFacing`.
-    pub front: bool,
-    /// The triangle's vertices and their weights.
-    pub corners: [(u32, f32); 3],
-}
-
-/// The model of a state, ready for the CPU reference.
-pub(crate) struct ModelScene {
-    /// Its vertices.
-    pub vertices: Vec<VertexIn>,
-    /// The nearest fragment of each pixel.
-    pub near: Vec<Option<Fragment>>,
-    /// The depth of the nearest fragment (1 where none).
-    pub near_depth: Vec<f32>,
-    /// The depth of the nearest back face (1 where none): what a
-    /// discarded front fragment of a convex model shows.
-    pub back_depth: Vec<f32>,
-}
-
-impl ModelScene {
-    /// The pixels the model covers.
-    pub(crate) fn covered(&self) -> Vec<bool> {
-        self.near.iter().map(Option::is_some).collect()
-    }
-
-    /// For each pixel the model covers, whether `depth` (a shot's) holds
-    /// the nearest fragment (the student's shader kept it) or something
-    /// behind it (discarded); `None` where it cannot tell: outside the
-    /// model, and where what lies behind is as near as the rounding of
-    /// the transforms (a silhouette, a cube's edge).
-    pub(crate) fn kept(&self, depth: &[f32]) -> Vec<Option<bool>> {
-        (0..self.near.len())
-            .map(|i| {
-                self.near[i]?;
-                let (front, d) = (self.near_depth[i], *depth.get(i)?);
-                let behind = self.back_depth.get(i).copied().unwrap_or(1.0).max(front);
-                let gap = behind - front;
-                if (d - front).abs() <= DEPTH_MATCH && gap > 4.0 * DEPTH_MATCH {
-                    Some(true)
-                } else if d > front + 0.5 * gap.max(4.0 * DEPTH_MATCH) {
-                    Some(false)
-                } else {
-                    None
-                }
-            })
-            .collect()
-    }
-}
-
-/// How far a student's depth may be from the probe's for the same
-/// fragment: the same triangles rasterised twice differ only by the
-/// rounding of their transforms, far less than any model's thickness.
-const DEPTH_MATCH: f32 = 1e-4;
 
 /// The lights', the material's and the light model's values as the app
 /// has them, restored before each shot.
@@ -538,95 +363,6 @@ impl<'a> Camera<'a> {
     }
 }
 
-/// The mesh the TP draws for a model: the world-map cube with the Earth.
-fn mesh_of(model: ModelKind, color: ColorTexture) -> MeshData {
-    if model == ModelKind::Cube && color == ColorTexture::Earth {
-        lueur_mesh::cube(CubeUv::WorldMap)
-    } else {
-        model_mesh(model, MeshDetail::default())
-    }
-}
-
-fn fragments(
-    layer: &[Option<ProbePixel>],
-    triangles: &[[u32; 3]],
-    front: &[bool],
-    vertices: &[VertexIn],
-) -> Vec<Option<Fragment>> {
-    layer
-        .iter()
-        .map(|p| {
-            let p = (*p)?;
-            let t = *triangles.get(p.triangle as usize)?;
-            let corners = [0, 1, 2].map(|k| (t[k], p.weights[k]));
-            let mix = |f: &dyn Fn(&VertexIn) -> Vec3| {
-                corners.iter().fold(Vec3::ZERO, |acc, &(i, w)| {
-                    acc + f(&vertices[i as usize]) * w
-                })
-            };
-            Some(Fragment {
-                pos: mix(&|v| v.pos),
-                normal: mix(&|v| v.normal),
-                uv: mix(&|v| v.uv.extend(0.0)).truncate(),
-                front: front[p.triangle as usize],
-                corners,
-            })
-        })
-        .collect()
-}
-
-fn model_scene(
-    probe: &Probe,
-    frame: &FrameData,
-    spec: &StateSpec,
-    model: ModelKind,
-    size: u32,
-) -> Result<ModelScene, String> {
-    let draw = frame
-        .draws
-        .first()
-        .ok_or("the TP's model is not in the frame")?;
-    let mesh = mesh_of(model, spec.color);
-    let view_model = frame.view * draw.model;
-    let clip_of = frame.projection * view_model;
-    let normal: Mat3 = draw.normal_matrix;
-    let vertices: Vec<VertexIn> = (0..mesh.positions.len())
-        .map(|i| VertexIn {
-            pos: view_model.transform_point3(Vec3::from(mesh.positions[i])),
-            normal: normal * Vec3::from(mesh.normals.get(i).copied().unwrap_or([0.0, 0.0, 1.0])),
-            uv: Vec2::from(mesh.uvs.get(i).copied().unwrap_or([0.0, 0.0])),
-        })
-        .collect();
-    let triangles: Vec<[u32; 3]> = mesh
-        .indices
-        .chunks_exact(3)
-        .map(|t| [t[0], t[1], t[2]])
-        .collect();
-    let clip: Vec<[f32; 4]> = triangles
-        .iter()
-        .flatten()
-        .map(|&i| (clip_of * Vec3::from(mesh.positions[i as usize]).extend(1.0)).to_array())
-        .collect();
-    // Counter-clockwise in normalised device coordinates is the front.
-    let front: Vec<bool> = clip
-        .chunks_exact(3)
-        .map(|c| {
-            let ndc = |p: &[f32; 4]| Vec2::new(p[0], p[1]) / p[3];
-            let (a, b, c) = (ndc(&c[0]), ndc(&c[1]), ndc(&c[2]));
-            (b - a).perp_dot(c - a) > 0.0
-        })
-        .collect();
-    let (near, near_depth) = probe.rasterise_with_depth(&clip, size, size, Faces::Both)?;
-    // Drawn mirrored, the back faces are the other winding.
-    let (_, back_depth) = probe.rasterise_with_depth(&clip, size, size, Faces::Back)?;
-    Ok(ModelScene {
-        near: fragments(&near, &triangles, &front, &vertices),
-        near_depth,
-        back_depth,
-        vertices,
-    })
-}
-
 /// The background's colour.
 pub(crate) fn background() -> Vec4 {
     Vec4::from(lueur_core::extract::CLEAR_COLOR)
@@ -636,27 +372,4 @@ pub(crate) fn background() -> Vec4 {
 pub(crate) fn is_background(p: &[f32; 3]) -> bool {
     let back = background();
     (0..3).all(|c| (p[c] - back[c]).abs() < 0.5 * crate::picture::STEP)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_rolled_texture_samples_as_the_original_slid() {
-        let t = TextureData {
-            width: 4,
-            height: 2,
-            pixels: (0..32).map(|i| (i * 7 % 251) as u8).collect(),
-        };
-        let r = rolled(&t, 1, -1);
-        for (u, v) in [(0.1f32, 0.2f32), (0.6, 0.9), (0.95, 0.05)] {
-            let a = r.sample_bilinear(u, v);
-            let b = t.sample_bilinear(u + 1.0 / 4.0, v - 1.0 / 2.0);
-            for c in 0..4 {
-                assert!((a[c] - b[c]).abs() < 1e-5, "{u} {v}: {a:?} {b:?}");
-            }
-        }
-        assert_eq!(rolled(&t, 4, 2).pixels, t.pixels, "a whole turn");
-    }
 }
