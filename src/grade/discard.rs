@@ -207,6 +207,36 @@ pub(crate) fn judge_discard(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>
         }
         let what = "of the pixels discarded otherwise than the rule";
         f.figure = Some(Figure::share(what, tallies[shown].mismatch, MISMATCH));
+        // Nothing discarded may be a test on the whole texel, alpha
+        // included, which the TP's opaque textures never pass: the same
+        // texture with its alpha at 0 tells it from no test at all.
+        let explaining = match explaining {
+            Some(i) if RULES[i].code == "no-discard" => {
+                let clear = camera.shoot(
+                    spec,
+                    &Shot {
+                        transparent: true,
+                        ..Shot::AS_IS
+                    },
+                )?;
+                let kept = scene.kept(&clear.depth);
+                let student: Vec<bool> = kept.iter().map(|k| *k == Some(false)).collect();
+                let known: Vec<Option<[f32; 4]>> =
+                    (0..texel.len()).map(|j| kept[j].and(texel[j])).collect();
+                if tally(&RULES[0], &known, &student).mismatch <= MISMATCH {
+                    f.verdict = Verdict::Fail;
+                    f.sentence = "texels are discarded by the length of the whole texel, alpha \
+                                  included (length(texel) rather than length(texel.rgb)): the \
+                                  TP's opaque textures lose none"
+                        .to_string();
+                    f.mistakes.push("discard-with-alpha");
+                    findings.push(f);
+                    continue;
+                }
+                Some(i)
+            }
+            other => other,
+        };
         match explaining {
             Some(i) => match RULES[i].kind {
                 Kind::Reference | Kind::Accepted => {}

@@ -23,7 +23,7 @@ use super::model::model_scene;
 pub(crate) use super::model::{Fragment, ModelScene};
 use super::plan::{StateSpec, Subject};
 pub(crate) use super::textures::Assets;
-use super::textures::{rolled, short_normals};
+use super::textures::{rolled, short_normals, transparent};
 use crate::app::App;
 use crate::picture::Picture;
 
@@ -42,6 +42,8 @@ pub(crate) struct Shot {
     pub no_color: bool,
     /// The colour texture shifted by these texels on the CPU.
     pub rolled: Option<[i32; 2]>,
+    /// The colour texture with every alpha at 0.
+    pub transparent: bool,
     /// The normal texture on or off, instead of the state's.
     pub normal: Option<bool>,
     /// `tempsGlissement`, instead of the state's.
@@ -60,6 +62,7 @@ impl Shot {
         specular: None,
         no_color: false,
         rolled: None,
+        transparent: false,
         normal: None,
         slide: None,
         reverse_spots: false,
@@ -103,7 +106,8 @@ pub(crate) struct Camera<'a> {
     /// Side of the pictures.
     pub size: u32,
     originals: Originals,
-    rolled: HashMap<(ColorTexture, i32, i32), TextureId>,
+    /// The colour textures the grader made: shifted, or transparent.
+    made: HashMap<(ColorTexture, i32, i32, bool), TextureId>,
     short_normals: Option<(TextureData, TextureId)>,
 }
 
@@ -139,7 +143,7 @@ impl<'a> Camera<'a> {
                 material,
                 ambient,
             },
-            rolled: HashMap::new(),
+            made: HashMap::new(),
             short_normals: None,
         }
     }
@@ -172,16 +176,27 @@ impl<'a> Camera<'a> {
         self.assets.color(spec.color)
     }
 
-    fn rolled_texture(&mut self, t: ColorTexture, [dx, dy]: [i32; 2]) -> Result<TextureId, String> {
-        if let Some(id) = self.rolled.get(&(t, dx, dy)) {
+    /// The colour texture `t` shifted by `[dx, dy]` texels, its alpha at 0
+    /// when `clear`, uploaded once.
+    fn made_texture(
+        &mut self,
+        t: ColorTexture,
+        [dx, dy]: [i32; 2],
+        clear: bool,
+    ) -> Result<TextureId, String> {
+        if let Some(id) = self.made.get(&(t, dx, dy, clear)) {
             return Ok(*id);
         }
         let data = self
             .assets
             .color(t)
             .ok_or_else(|| format!("no {} texture", t.label()))?;
-        let id = self.app.renderer.add_texture(&rolled(data, dx, dy))?;
-        self.rolled.insert((t, dx, dy), id);
+        let mut made = rolled(data, dx, dy);
+        if clear {
+            made = transparent(&made);
+        }
+        let id = self.app.renderer.add_texture(&made)?;
+        self.made.insert((t, dx, dy, clear), id);
         Ok(id)
     }
 
@@ -229,11 +244,12 @@ impl<'a> Camera<'a> {
         s.clamp_tess_levels();
         app.res.settings = s;
         app.step(0.0);
-        let rolled = match shot.rolled {
-            Some(by) if spec.color != ColorTexture::None && !shot.no_color => {
-                Some(self.rolled_texture(spec.color, by)?)
-            }
-            _ => None,
+        let made = shot.rolled.is_some() || shot.transparent;
+        let rolled = if made && spec.color != ColorTexture::None && !shot.no_color {
+            let by = shot.rolled.unwrap_or([0, 0]);
+            Some(self.made_texture(spec.color, by, shot.transparent)?)
+        } else {
+            None
         };
         let short = if spec.short_normals && shot.normal != Some(false) {
             Some(self.short_normals_id()?)

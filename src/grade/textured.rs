@@ -167,6 +167,17 @@ fn conclude(
     f
 }
 
+/// A state whose every fragment the student discards says nothing of how
+/// the texel combines: E9's mistake hides it.
+fn hidden_by_discards(base: StateFinding) -> StateFinding {
+    let mut f = base.with(
+        Verdict::NotJudged,
+        "hidden by the mistake in E9: every fragment is discarded",
+    );
+    f.hidden_by = Some(Requirement::E9);
+    f
+}
+
 /// Shots of a textured state: as it is, and the colour texture off,
 /// with and without the highlight.
 struct Textured {
@@ -267,12 +278,7 @@ pub(crate) fn judge_texture(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>
         let (both, mask) = compared(&scene, &shots.with, &texel, &shots.base.actual);
         let kept = scene.kept(&shots.with.depth);
         if !kept.contains(&Some(true)) {
-            let mut f = base.with(
-                Verdict::NotJudged,
-                "hidden by the mistake in E9: every fragment is discarded",
-            );
-            f.hidden_by = Some(Requirement::E9);
-            findings.push(f);
+            findings.push(hidden_by_discards(base));
             continue;
         }
         if !differ(&shots.with.actual, &shots.base.actual, Some(&both)) {
@@ -365,12 +371,7 @@ pub(crate) fn judge_both(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>, S
         }
         let kept = scene.kept(&bumped.with.depth);
         if !kept.contains(&Some(true)) {
-            let mut f = base.with(
-                Verdict::NotJudged,
-                "hidden by the mistake in E9: every fragment is discarded",
-            );
-            f.hidden_by = Some(Requirement::E9);
-            findings.push(f);
+            findings.push(hidden_by_discards(base));
             continue;
         }
         let (both, mask) = compared(&scene, &bumped.with, &texel, &bumped.base.actual);

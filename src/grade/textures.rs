@@ -79,6 +79,21 @@ pub(crate) fn rolled(texture: &TextureData, dx: i32, dy: i32) -> TextureData {
     }
 }
 
+/// `texture` with every texel's alpha 0: a shader that tests the length
+/// of the whole texel, alpha included, discards its dark texels as the
+/// TP's opaque textures never let it.
+pub(crate) fn transparent(texture: &TextureData) -> TextureData {
+    let mut pixels = texture.pixels.clone();
+    for texel in pixels.chunks_exact_mut(4) {
+        texel[3] = 0;
+    }
+    TextureData {
+        width: texture.width,
+        height: texture.height,
+        pixels,
+    }
+}
+
 /// The grader's own normal map, for states whose mistakes unit normals
 /// hide: the encoded normals lean every way and are 0.4 to 0.8 long, as a
 /// map a student paints may be, so a shader that does not normalise dN

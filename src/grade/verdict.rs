@@ -63,6 +63,8 @@ pub const POINTS_RULE: &str =
 /// threshold), which a teacher takes points off for: a partial.
 const GRAVE: &[&str] = &[
     "interpolation",
+    "lights-in-world-space",
+    "discard-with-alpha",
     "specular-models-swapped",
     "texel-replaces-colour",
     "texel-added",

@@ -314,6 +314,78 @@ fn a_student_in_tutorial_style_passes() {
 }
 
 #[test]
+fn a_student_who_called_one_function_per_light_is_graded_on_its_three_mistakes() {
+    student_set(
+        "bouchard",
+        &[
+            (E2, &["normal-not-normalised"]),
+            (E3, &["reflect-sign"]),
+            (E9, &["no-discard"]),
+        ],
+    );
+}
+
+#[test]
+fn a_student_of_macros_loses_the_bump_under_a_colour_texture() {
+    student_set(
+        "gagnon",
+        &[
+            (E10, &["tess-inner-only"]),
+            (E12, &["bump-ignored-with-colour"]),
+        ],
+    );
+}
+
+#[test]
+fn a_student_of_structs_is_graded_on_its_two_mistakes() {
+    student_set(
+        "nguyen",
+        &[(E8, &["slide-west"]), (E13, &["direct3d-edges-swapped"])],
+    );
+}
+
+#[test]
+fn a_student_close_to_the_skeleton_with_long_comments_passes() {
+    student_set("tremblay", &[]);
+}
+
+#[test]
+fn a_student_who_stopped_halfway_is_not_implemented_where_it_stopped() {
+    student_set(
+        "equipe07",
+        &[
+            (E2, &["normal-not-normalised"]),
+            (E10, &["heightmap-read-elsewhere"]),
+            (E11, &["no-bump"]),
+            (E12, &["no-bump"]),
+            (E13, &["no-spot"]),
+        ],
+    );
+}
+
+#[test]
+fn a_student_with_one_lighting_function_of_eleven_parameters_passes() {
+    student_set("equipe12", &[]);
+}
+
+#[test]
+fn a_student_whose_discard_tests_the_alpha_too_fails_e9() {
+    student_set(
+        "equipe23",
+        &[
+            (E7, &["texel-replaces-colour"]),
+            (E9, &["discard-with-alpha"]),
+            (E13, &["direct3d-edges-swapped"]),
+        ],
+    );
+}
+
+#[test]
+fn a_phong_lighting_in_two_spaces_fails_e1_alone() {
+    student_set("equipe31", &[(E1, &["lights-in-world-space"])]);
+}
+
+#[test]
 fn the_course_set_passes_every_requirement() {
     let report = graded(own_set());
     assert_verdicts(&report, &[]);
@@ -420,7 +492,7 @@ mutant!(
         from: "(matrVisu * LightSource.position[j]).xyz - pos",
         to: "LightSource.position[j].xyz - pos",
     }],
-    [(E1, Partial, &["lights-in-world-space"])]
+    [(E1, Fail, &["lights-in-world-space"])]
 );
 
 mutant!(
@@ -650,7 +722,7 @@ mutant!(
         },
     ],
     [
-        (E1, Partial, &["lights-in-world-space"]),
+        (E1, Fail, &["lights-in-world-space"]),
         (E10, Partial, &["heights-times-ten"]),
     ]
 );

@@ -1,0 +1,13 @@
+#version 410
+
+in Attribs {
+    float hauteur;
+} AttribsIn;
+
+out vec4 FragColor;
+
+void main( void )
+{
+    // la couleur est la hauteur lue dans l'image
+    FragColor = vec4( vec3( AttribsIn.hauteur ), 1.0 );
+}

@@ -1,0 +1,23 @@
+#version 410
+
+layout(vertices = 4) out;
+
+uniform float TessLevelInner;
+uniform float TessLevelOuter;
+
+in Attribs {
+    vec2 texCoord;
+} AttribsIn[];
+
+out Attribs {
+    vec2 texCoord;
+} AttribsOut[];
+
+void main( void )
+{
+    gl_out[gl_InvocationID].gl_Position = gl_in[gl_InvocationID].gl_Position;
+    AttribsOut[gl_InvocationID].texCoord = AttribsIn[gl_InvocationID].texCoord;
+
+    gl_TessLevelInner[0] = gl_TessLevelInner[1] = TessLevelInner;
+    gl_TessLevelOuter[0] = gl_TessLevelOuter[1] = gl_TessLevelOuter[2] = gl_TessLevelOuter[3] = TessLevelOuter;
+}

@@ -1,0 +1,34 @@
+#version 410
+
+// Nuanceur de tessellation de contrôle : un patch de 4 sommets
+
+layout(vertices = 4) out;
+
+uniform float TessLevelInner;
+uniform float TessLevelOuter;
+
+in Attribs {
+    vec2 texCoord;
+} AttribsIn[];
+
+out Attribs {
+    vec2 texCoord;
+} AttribsOut[];
+
+void main( void )
+{
+    // copier la position et les coordonnées de texture du sommet
+    gl_out[gl_InvocationID].gl_Position = gl_in[gl_InvocationID].gl_Position;
+    AttribsOut[gl_InvocationID].texCoord = AttribsIn[gl_InvocationID].texCoord;
+
+    // les niveaux de tessellation sont les mêmes pour tout le patch : une seule invocation suffit
+    if ( gl_InvocationID == 0 )
+    {
+        gl_TessLevelInner[0] = TessLevelInner;
+        gl_TessLevelInner[1] = TessLevelInner;
+        gl_TessLevelOuter[0] = TessLevelOuter;
+        gl_TessLevelOuter[1] = TessLevelOuter;
+        gl_TessLevelOuter[2] = TessLevelOuter;
+        gl_TessLevelOuter[3] = TessLevelOuter;
+    }
+}
