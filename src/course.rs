@@ -50,6 +50,8 @@ pub struct CourseProgramState {
     pub built: bool,
     /// The block members the host looked for and could not find or fill.
     pub missing: Vec<String>,
+    /// The plain uniforms and attributes the host cannot set or feed.
+    pub interface: Vec<String>,
     /// Why it did not build.
     pub error: Option<String>,
 }
@@ -79,6 +81,7 @@ impl CourseState {
                         program: p.label(),
                         built: true,
                         missing: built.missing.clone(),
+                        interface: built.interface.clone(),
                         error: None,
                     });
                 }
@@ -90,6 +93,7 @@ impl CourseState {
                         program: p.label(),
                         built: false,
                         missing: Vec::new(),
+                        interface: Vec::new(),
                         error: Some(e.clone()),
                     })
             })

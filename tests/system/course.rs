@@ -359,6 +359,42 @@ fn the_viewer_runs_a_course_folder_headless_and_says_so() {
 }
 
 #[test]
+fn the_state_names_the_plain_uniforms_the_host_cannot_set() {
+    let dir = course_copy("cli-interface");
+    let f = dir.join("phong.sommets.glsl");
+    let text = std::fs::read_to_string(&f).unwrap();
+    std::fs::write(&f, text.replace("matrProj", "matrProjection")).unwrap();
+    let png = temp_png("course-interface");
+    let out = run_viewer(&[
+        "--headless",
+        "--size",
+        "64x64",
+        "--course-shaders",
+        dir.to_str().unwrap(),
+        "--out",
+        png.to_str().unwrap(),
+        "--print-state",
+    ]);
+    let state = state_of(&out);
+    let programs = state["shaders"]["course"]["programs"].as_array().unwrap();
+    let phong = programs.iter().find(|p| p["program"] == "phong").unwrap();
+    let interface: Vec<&str> = phong["interface"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|n| n.as_str())
+        .collect();
+    assert!(
+        interface
+            .iter()
+            .any(|n| n.contains("uniform matrProjection (mat4) is not one the host sets")),
+        "{interface:?}"
+    );
+    let _ = std::fs::remove_file(png);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
 fn the_viewer_fails_on_a_course_folder_that_does_not_build() {
     let dir = course_copy("cli-broken");
     std::fs::write(
