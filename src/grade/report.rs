@@ -8,6 +8,7 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
+use super::plan::Requirement;
 use super::verdict::POINTS_RULE;
 use super::{Report, RequirementResult, Verdict};
 use crate::picture::{DIFF_GAIN, Picture, PictureError};
@@ -186,6 +187,53 @@ fn difference(pictures: &[(String, Picture)]) -> Option<Picture> {
     Picture::new(a.width(), a.height(), rgb).ok()
 }
 
+/// How a requirement's states are drawn and compared, for the report's
+/// reader.
+fn how(r: Requirement) -> &'static str {
+    use Requirement::*;
+    match r {
+        E1 | E2 => {
+            "drawn with every specular colour at zero: the lighting's own part, against the CPU \
+             reference"
+        }
+        E3 => {
+            "the specular term alone (everything else at zero), with each model, against the CPU \
+             reference"
+        }
+        E7 => {
+            "with the colour texture, against the student's own picture without it times the \
+             texel, where both keep the fragment and the lighting is not saturated"
+        }
+        E8 => {
+            "at tempsGlissement 37/128, against the student's own pictures at 0 of the texture \
+             shifted on the CPU by as much (still: the picture at 0)"
+        }
+        E9 => {
+            "which fragments the depth buffer says the student discarded (discarded: grey where \
+             the student and the rule agree, red where only the student discards, blue where \
+             only the rule does)"
+        }
+        E10 => {
+            "the vertices its evaluation shader emits, captured and put back on the patch; \
+             expected: the height colour on the student's own triangles; spec: the terrain the \
+             spec gives"
+        }
+        E11 => {
+            "without the specular term, the normal texture on (without: off), against the CPU \
+             reference lit as the program's own pictures established"
+        }
+        E12 => {
+            "with both textures, against the student's own picture with the normal texture alone \
+             times the colour texel"
+        }
+        E13 => {
+            "each light alone, without any ambient term, spots on, against the student's own \
+             spots-off picture times the spot factor (the phong program) or the CPU reference \
+             (a program lighting per vertex)"
+        }
+    }
+}
+
 fn requirement_section(h: &mut String, r: &RequirementResult) {
     let _ = writeln!(
         h,
@@ -198,6 +246,11 @@ fn requirement_section(h: &mut String, r: &RequirementResult) {
         earned = points(r.points),
         pts = r.requirement.points(),
         sentence = escape(&r.sentence),
+    );
+    let _ = writeln!(
+        h,
+        "<p class=\"note\">Each state: {}.</p>",
+        how(r.requirement)
     );
     for s in &r.states {
         let _ = write!(
