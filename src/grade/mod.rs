@@ -36,6 +36,7 @@ mod scene;
 mod shade;
 mod slide;
 mod spots;
+pub mod summary;
 mod terrain;
 mod textured;
 mod verdict;
