@@ -11,11 +11,15 @@
 //! scripts every front door plays, [`files`] where the files are read,
 //! [`stats`] the frame-time statistics the viewer prints and the bench
 //! reads back, [`picture`] the picture comparison the tests and the bench
-//! measure pictures with, [`course`] the viewer on a course shader folder
-//! and [`grade`] the grader of such a folder against the reference.
+//! measure pictures with, [`course`] the viewer on a course shader folder,
+//! [`grade`] the grader of such a folder against the reference and
+//! `class` the grader of a whole class's submissions (native only: it
+//! reads zips and starts processes).
 
 pub mod app;
 pub mod assets;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod class;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod course;
