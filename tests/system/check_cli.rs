@@ -10,7 +10,8 @@ use std::process::{Command, Output};
 
 use lueur_gl::renderer::course::COURSE_FILES;
 
-fn check_binary() -> PathBuf {
+/// The grader example, which `cargo test` builds beside the tests.
+pub fn check_binary() -> PathBuf {
     let viewer = crate::viewer_cli::viewer_binary();
     let check = viewer.with_file_name(format!("check{}", std::env::consts::EXE_SUFFIX));
     assert!(

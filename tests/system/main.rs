@@ -11,6 +11,7 @@
 mod budget;
 mod bump_spots;
 mod check_cli;
+mod class;
 mod course;
 mod docs;
 mod extremes;
