@@ -4,21 +4,24 @@
 //! in a window, against their floor (the same geometry and textures with
 //! a fragment shader that writes only the texel) without and with 4×
 //! multisampling, and what sRGB-correct lighting costs them and changes in
-//! their pictures; and how the frame cost scales with entities,
-//! resolution and lights.
+//! their pictures; how the frame cost scales with entities,
+//! resolution and lights; and what grading a generated class of 30
+//! submissions takes at 1 and 2 processes (the `check` binary beside the
+//! bench, one process per submission; 6 to 10 minutes of its own).
 //!
-//! Run it (5 to 10 minutes on 2 cores with llvmpipe):
+//! Run it (12 to 20 minutes on 2 cores with llvmpipe):
 //!     cargo build --release --examples && cargo run --release --example bench -- --out bench/
 //! It writes `bench/results.md` (every table), `bench/results.csv` (one
 //! line per configuration), `bench/pareto.svg` (cost against error, one
 //! panel per knob) and rewrites the README's section between
 //! `<!-- bench:start -->` and `<!-- bench:end -->`. `--quick` is a smoke
-//! run of a minute (it leaves the README alone), `--frames N` sets the
+//! run of a minute without the class (it leaves the README alone), `--frames N` sets the
 //! frames timed after warm-up (60), `--no-window` skips the viewer under
 //! Xvfb, `--no-profile` the `perf` samples of the budget states, `--only
 //! budgets,density` runs some sections and `--shaders DIR` measures another
 //! shader folder (both leave the README alone). The window numbers come
-//! from `target/release/examples/viewer`, which `cargo build --release
+//! from `target/release/examples/viewer` and the class's from
+//! `target/release/examples/check`, which `cargo build --release
 //! --examples` builds. The pure functions are tested by `cargo test
 //! --example bench`.
 //!

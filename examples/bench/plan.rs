@@ -7,7 +7,7 @@ use lueur_core::settings::{ModelKind, NormalTexture};
 
 use crate::Cli;
 use crate::measure::Runs;
-use crate::sections::Part;
+use crate::sections::{CLASS_SIZE, PROCESSES, Part};
 
 /// Width and height of every budget and knob frame (the TP's window).
 pub const SIZE: (u32, u32) = (900, 600);
@@ -113,13 +113,21 @@ pub struct Plan {
     /// program's figures were taken the same way).
     pub floor_rounds: usize,
     pub only: Vec<Part>,
+    /// The bench runs on Mesa's software rasteriser by request, and so
+    /// do the class's graders.
+    pub software: bool,
+    pub quick: bool,
 }
 
 impl Plan {
-    /// Whether `part` runs: asked for (or nothing asked for), and the
-    /// window only when it is not skipped.
+    /// Whether `part` runs: asked for (or nothing asked for), the window
+    /// only when it is not skipped, and the class (minutes) in a quick
+    /// run only when asked for.
     pub fn runs(&self, part: Part) -> bool {
-        (part != Part::Window || self.window) && (self.only.is_empty() || self.only.contains(&part))
+        let asked = self.only.contains(&part);
+        (part != Part::Window || self.window)
+            && (part != Part::Class || !self.quick || asked)
+            && (self.only.is_empty() || asked)
     }
 
     pub fn new(cli: &Cli) -> Self {
@@ -195,6 +203,8 @@ impl Plan {
             profile: !cli.no_profile && !quick,
             floor_rounds: if quick { 1 } else { 2 },
             only: cli.only.clone(),
+            software: cli.software,
+            quick,
         }
     }
 
@@ -228,6 +238,7 @@ impl Plan {
                 Part::Entities => self.entities.len(),
                 Part::Resolution => 2 * self.resolutions.len(),
                 Part::Lights => self.lights.len(),
+                Part::Class => CLASS_SIZE * PROCESSES.len(),
             } as u64)
             .sum()
     }

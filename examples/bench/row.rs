@@ -43,6 +43,8 @@ pub enum Section {
     Resolution,
     /// Frame cost against the number of lights.
     Lights,
+    /// A class graded, per submission and whole, by processes.
+    Class,
 }
 
 impl Section {
@@ -64,6 +66,7 @@ impl Section {
             Self::Entities => "entities",
             Self::Resolution => "resolution",
             Self::Lights => "lights",
+            Self::Class => "class",
         }
     }
 }
@@ -104,6 +107,8 @@ pub struct Row {
     pub note: String,
     /// Where the CPU time went, from perf.
     pub profile: Option<Profile>,
+    /// The peak resident memory of a process, MiB.
+    pub peak_mib: Option<f64>,
 }
 
 impl Row {

@@ -58,6 +58,7 @@ struct Line<'a> {
     perf_vertex_pct: Fixed,
     perf_driver_pct: Fixed,
     perf_lueur_pct: Fixed,
+    peak_mib: Fixed,
 }
 
 impl<'a> Line<'a> {
@@ -103,6 +104,7 @@ impl<'a> Line<'a> {
             perf_vertex_pct: perf(|p| p.vertex),
             perf_driver_pct: perf(|p| p.driver),
             perf_lueur_pct: perf(|p| p.app),
+            peak_mib: Fixed(r.peak_mib),
         }
     }
 }
@@ -136,9 +138,10 @@ mod tests {
         let text = csv(&rows).unwrap();
         let mut reader = csv::Reader::from_reader(text.as_bytes());
         let header = reader.headers().unwrap().clone();
-        assert_eq!(header.len(), 37);
+        assert_eq!(header.len(), 38);
         assert_eq!(&header[0], "section");
         assert_eq!(&header[36], "perf_lueur_pct");
+        assert_eq!(&header[37], "peak_mib");
         let lines: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
         assert_eq!(lines.len(), 2);
         let cell = |line: &csv::StringRecord, name: &str| {

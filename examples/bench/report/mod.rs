@@ -2,6 +2,7 @@
 //! printed at the end, and the README section between its markers, with
 //! the machine they were measured on.
 
+mod class;
 mod csv;
 mod findings;
 mod machine;
@@ -451,6 +452,7 @@ impl Report<'_> {
             ("Scaling: entities (cube grid)", self.entities_table()),
             ("Scaling: resolution", self.resolution_table()),
             ("Scaling: lights", self.lights_table()),
+            ("Grading a class", self.class_table()),
         ];
         for (title, table) in sections {
             let _ = write!(s, "\n## {title}\n\n{table}");
@@ -493,11 +495,12 @@ impl Report<'_> {
         s.push_str(&self.notes_md());
         let _ = write!(
             s,
-            "\n{}\n{}\n{}\n{}\n![Cost against error, one panel per knob; filled points are on the Pareto front]({dir}/pareto.svg)\n\n{}\n",
+            "\n{}\n{}\n{}\n{}{}\n![Cost against error, one panel per knob; filled points are on the Pareto front]({dir}/pareto.svg)\n\n{}\n",
             self.floor_table(),
             self.miss_table(),
             self.budget_table(),
             self.cpu_lines(),
+            self.class_line(),
             self.findings()
         );
         s

@@ -2,6 +2,7 @@
 
 mod budgets;
 mod bump;
+mod class;
 mod density;
 mod filtering;
 pub mod floor;
@@ -14,6 +15,7 @@ pub mod window;
 
 use clap::ValueEnum;
 
+pub use class::{CLASS_SIZE, LIMITS as CLASS_LIMITS, PROCESSES, WHOLE};
 pub use tessellation::GRID_VARIANT;
 
 use crate::context::Bench;
@@ -48,6 +50,8 @@ pub enum Part {
     Resolution,
     /// Frame cost against the number of lights.
     Lights,
+    /// A generated class graded at 1 and 2 processes.
+    Class,
 }
 
 impl Part {
@@ -72,6 +76,7 @@ impl Part {
             Self::Entities => scaling::entities(b),
             Self::Resolution => scaling::resolution(b),
             Self::Lights => scaling::lights(b),
+            Self::Class => class::class(b),
         }
     }
 }
@@ -101,7 +106,8 @@ mod tests {
                 "srgb",
                 "entities",
                 "resolution",
-                "lights"
+                "lights",
+                "class"
             ]
         );
         assert_eq!(Part::from_str("msaa", false), Ok(Part::Msaa));
