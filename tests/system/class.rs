@@ -271,23 +271,23 @@ fn a_class_is_graded_each_submission_isolated_the_same_every_time() {
     let empty = ",".repeat(22);
     assert_eq!(
         row(&csv, "empty"),
-        format!("empty{empty},no shaders found: the entry is empty")
+        format!("empty{empty}no shaders found: the entry is empty")
     );
     assert_eq!(
         row(&csv, "nothing"),
-        format!("nothing{empty},\"no shaders found: it holds 2 files: rapport.txt, src/main.cpp\"")
+        format!("nothing{empty}\"no shaders found: it holds 2 files: rapport.txt, src/main.cpp\"")
     );
     assert_eq!(
         row(&csv, "hang"),
         format!(
-            "hang{empty},\"timed out: stopped at the 30 s limit while drawing and judging the \
+            "hang{empty}\"timed out: stopped at the 30 s limit while drawing and judging the \
              requirements (built: gouraud, phong, terrain)\""
         )
     );
     let hog = row(&csv, "hog");
     assert!(
         hog.starts_with(&format!(
-            "hog{empty},\"out of memory: stopped past the 400 MiB limit while"
+            "hog{empty}\"out of memory: stopped past the 400 MiB limit while"
         )),
         "{hog}"
     );
