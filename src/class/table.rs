@@ -333,10 +333,14 @@ pub(super) mod tests {
             lines[2],
             "bob,5,5,0,3,2,2,0,3,3,5,28,pass,pass,fail,pass,pass,pass,not implemented,pass,pass,pass,"
         );
+        // Every cell between the name and the notes is empty.
         assert_eq!(
             lines[3],
-            "\"eve, \"\"the late\"\"\",,,,,,,,,,,,,,,,,,,,,,,\"timed out: stopped at the 3 s limit \
-             while building the phong program (built: gouraud)\""
+            format!(
+                "\"eve, \"\"the late\"\"\"{}timed out: stopped at the 3 s limit while building \
+                 the phong program (built: gouraud)",
+                ",".repeat(22)
+            )
         );
         assert_eq!(lines.len(), 4);
     }
