@@ -49,11 +49,12 @@ pub use similar::{Fingerprint, LISTED_FROM, Pair, SHINGLE, similar_pairs, tokens
 pub use tree::{MAX_FOLDER_DEPTH, MAX_ITEMS};
 
 /// The wall-clock limit of one submission's grade by default, seconds:
-/// a grade takes 5 to 15 s on two cores with llvmpipe.
+/// at the default size a grade takes 13 to 30 s on two cores with
+/// llvmpipe in a debug build with its shader cache off.
 pub const DEFAULT_TIME_LIMIT_SECS: u64 = 120;
 
 /// The memory limit of one submission's grade by default, MiB: a grade
-/// peaks near 300 MiB with llvmpipe.
+/// peaks at 300 to 650 MiB with llvmpipe at the default size.
 pub const DEFAULT_MEMORY_LIMIT_MIB: u64 = 2048;
 
 /// The grader of one folder, as a command: `program DIR --out REPORT

@@ -25,12 +25,13 @@ pub const CLASS_SIZE: usize = 30;
 /// Processes the class is graded with.
 pub const PROCESSES: [usize; 2] = [1, 2];
 
-/// The bench's limits: a grade takes 5 to 15 s here, so the hanging ones
-/// are stopped at 30 s rather than the default 120 s, and the memory
-/// limit of 1 GiB (against the default 2 GiB) stops the large arrays'
-/// compile before the clock does.
+/// The bench's limits: a grade at the default size takes 13 to 30 s
+/// here in a debug build with the cache off (less in release), so the
+/// hanging ones are stopped at 60 s rather than the default 120 s, and
+/// the memory limit of 1 GiB (against the default 2 GiB; a grade peaks
+/// at 300 to 650 MiB) stops the large arrays' compile before the clock.
 pub const LIMITS: Limits = Limits {
-    time: Duration::from_secs(30),
+    time: Duration::from_secs(60),
     memory_bytes: 1 << 30,
 };
 
