@@ -37,6 +37,7 @@ mod scene;
 mod shade;
 mod slide;
 mod spots;
+pub mod summary;
 mod terrain;
 mod textured;
 mod textures;
