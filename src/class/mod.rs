@@ -347,6 +347,15 @@ fn grade_one(options: &ClassOptions, dir: &Path) -> Result<(Outcome, Run), Strin
         .stdin(Stdio::null())
         .stdout(log)
         .stderr(err);
+    // llvmpipe starts a thread per core in each child: N children at once
+    // share the cores rather than each taking them all.
+    if std::env::var_os("LP_NUM_THREADS").is_none() {
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+        command.env(
+            "LP_NUM_THREADS",
+            (cores / options.jobs.max(1)).max(1).to_string(),
+        );
+    }
     let run = run_limited(command, &options.limits).map_err(|e| {
         format!(
             "{}: the grader cannot be started: {e}",

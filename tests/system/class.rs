@@ -6,9 +6,10 @@
 //! runs for minutes (timed out) and one whose fragment shader the driver
 //! takes gigabytes to compile (out of memory) — first as a folder, then
 //! as a zip into the same report, then with one student fixed. The
-//! children run with Mesa's shader cache off, so the slow shaders are
-//! slow on every run whatever ran before. One test, run as one process
-//! tree; the children make their own contexts.
+//! slow shaders stay slow on every run whatever Mesa's shader cache
+//! holds: the endless loop runs, and the huge array's compile is stopped
+//! at the memory limit before it ends, so it is never cached. One test,
+//! run as one process tree; the children make their own contexts.
 
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
@@ -175,7 +176,6 @@ fn grade(submissions: &Path, out: &Path) -> String {
         .arg(out)
         .args(["--size", "64", "--software", "--jobs", "2"])
         .args(["--time-limit", "30", "--memory-limit", "400"])
-        .env("MESA_SHADER_CACHE_DISABLE", "true")
         .output()
         .expect("the grader starts");
     let stdout = String::from_utf8_lossy(&output.stdout).into_owned();
