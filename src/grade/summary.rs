@@ -123,6 +123,7 @@ mod tests {
                     outcome: Ok(ProgramNotes {
                         missing: vec!["LightSource.spotExponent".into()],
                         interface: vec![],
+                        silent: None,
                     }),
                 },
                 ProgramResult {
