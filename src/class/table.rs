@@ -168,9 +168,16 @@ pub fn mistakes(students: &[Student]) -> Vec<Mistake> {
                 line.mistakes.clone()
             };
             for what in whats {
+                // A named mistake in its own words; a verdict without one
+                // in the requirement's sentence.
+                let sentence = line
+                    .said
+                    .iter()
+                    .find(|[code, _]| *code == what)
+                    .map_or_else(|| line.sentence.clone(), |[_, s]| s.clone());
                 let e = seen.entry((rank, what)).or_default();
                 e.0.push(s.id.clone());
-                *e.1.entry(line.sentence.clone()).or_default() += 1;
+                *e.1.entry(sentence).or_default() += 1;
             }
         }
     }
@@ -263,6 +270,11 @@ pub(super) mod tests {
                         vec![]
                     } else {
                         vec![mistake.into()]
+                    },
+                    said: if mistake.is_empty() {
+                        vec![]
+                    } else {
+                        vec![[mistake.into(), format!("{mistake} said")]]
                     },
                 }
             })
@@ -358,7 +370,9 @@ pub(super) mod tests {
         assert_eq!(m[0].requirement, "E3");
         assert_eq!(m[0].what, "half-vector-not-normalised");
         assert_eq!(m[0].students, ["ada", "bob"]);
-        assert_eq!(m[0].sentence, "fail of bob");
+        // The mistake's own sentence, not the verdict's (which differ
+        // between a partial and a fail).
+        assert_eq!(m[0].sentence, "half-vector-not-normalised said");
         assert_eq!(m[1].requirement, "E10");
         assert_eq!(m[1].what, "not implemented");
         assert_eq!(m[1].students, ["bob"]);

@@ -229,7 +229,8 @@ pub(crate) fn judge_discard(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>
                                   included (length(texel) rather than length(texel.rgb)): the \
                                   TP's opaque textures lose none"
                         .to_string();
-                    f.mistakes.push("discard-with-alpha");
+                    let said = f.sentence.clone();
+                    f.name("discard-with-alpha", said);
                     findings.push(f);
                     continue;
                 }
@@ -243,12 +244,12 @@ pub(crate) fn judge_discard(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>
                 Kind::Mistake => {
                     f.verdict = for_mistakes(&[RULES[i].code]);
                     f.sentence = RULES[i].sentence.to_string();
-                    f.mistakes.push(RULES[i].code);
+                    f.name(RULES[i].code, RULES[i].sentence);
                 }
                 Kind::Missing => {
                     f.verdict = Verdict::NotImplemented;
                     f.sentence = RULES[i].sentence.to_string();
-                    f.mistakes.push(RULES[i].code);
+                    f.name(RULES[i].code, RULES[i].sentence);
                 }
             },
             None => {

@@ -158,11 +158,11 @@ fn finding_of(
         let wrong = sentences(&spec, owned, &[Kind::Mistake]);
         let missing = sentences(&spec, owned, &[Kind::Missing]);
         f.accepted = sentences(&spec, owned, &[Kind::Accepted]);
-        f.mistakes = owned
-            .iter()
-            .filter(|(_, _, kind)| matches!(kind, Kind::Mistake | Kind::Missing))
-            .map(|(k, v, _)| k.code(*v))
-            .collect();
+        for (k, v, kind) in owned {
+            if matches!(kind, Kind::Mistake | Kind::Missing) {
+                f.name(k.code(*v), k.sentence(*v, &spec));
+            }
+        }
         if !wrong.is_empty() {
             let codes: Vec<&str> = owned
                 .iter()
@@ -321,7 +321,8 @@ pub(crate) fn judge_lighting(
             };
             if verdict != Verdict::Pass {
                 let mut f = base.with(verdict, sentence);
-                f.mistakes.push(code);
+                let said = f.sentence.clone();
+                f.name(code, said);
                 f.pictures.push(("student".into(), s.taken.actual.clone()));
                 f.pictures
                     .push(("expected".into(), found.start[i].picture.clone()));
@@ -422,7 +423,7 @@ pub(crate) fn judge_bump(
                 Verdict::NotImplemented,
                 "the normal texture changes nothing in the student's picture",
             );
-            f.mistakes.push("no-bump");
+            f.name("no-bump", "the normal texture changes nothing");
             f.pictures.push(("student".into(), on.actual.clone()));
             f.pictures.push(("without".into(), off.actual.clone()));
             findings.push(f);

@@ -200,6 +200,8 @@ pub struct RequirementResult {
     pub figure: Option<Figure>,
     /// The mistakes named, by their stable codes.
     pub mistakes: Vec<&'static str>,
+    /// Each mistake named and what it means (the first state's words).
+    pub said: Vec<(&'static str, String)>,
     /// The requirement whose mistake hides it, when not judged.
     pub hidden_by: Option<Requirement>,
     /// What each of its states said.
@@ -267,11 +269,13 @@ fn unbuilt(spec: &plan::StateSpec, requirement: Requirement, e: &BuildError) -> 
         _ => format!("the {program} program cannot be built: {}", e.summary),
     };
     let mut f = StateFinding::new(spec, spec.name, requirement).with(e.verdict(), sentence);
-    f.mistakes.push(match e.problem {
+    let code = match e.problem {
         BuildProblem::Empty => "empty-file",
         BuildProblem::Missing { .. } => "no-such-file",
         BuildProblem::Error => "does-not-build",
-    });
+    };
+    let said = f.sentence.clone();
+    f.name(code, said);
     f
 }
 
@@ -436,6 +440,13 @@ pub fn grade(
                 mine.iter().flat_map(|f| f.mistakes.clone()).collect();
             mistakes.sort_unstable();
             mistakes.dedup();
+            let mut said: Vec<(&'static str, String)> = Vec::new();
+            for (code, sentence) in mine.iter().flat_map(|f| f.said.iter()) {
+                if !said.iter().any(|(c, _)| c == code) {
+                    said.push((code, sentence.clone()));
+                }
+            }
+            said.sort_by_key(|(c, _)| *c);
             RequirementResult {
                 requirement: r,
                 verdict: s.verdict,
@@ -443,6 +454,7 @@ pub fn grade(
                 points: s.verdict.share() * f64::from(r.points()),
                 figure,
                 mistakes,
+                said,
                 hidden_by: s.hidden_by,
                 states: mine.into_iter().cloned().collect(),
             }

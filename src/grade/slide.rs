@@ -94,7 +94,7 @@ pub(crate) fn judge_slide(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>, 
                 Verdict::NotImplemented,
                 "the texture does not slide: tempsGlissement changes nothing",
             );
-            f.mistakes.push("no-slide");
+            f.name("no-slide", "the texture does not slide");
             f.pictures.push(("student".into(), slid.actual.clone()));
             findings.push(f);
             continue;
@@ -144,7 +144,7 @@ pub(crate) fn judge_slide(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>, 
                 let h = &outcome.hypotheses[m.index];
                 f.verdict = for_mistakes(&[h.code]);
                 f.sentence = h.sentence.clone();
-                f.mistakes.push(h.code);
+                f.name(h.code, h.sentence.clone());
             }
             None => {
                 f.verdict = for_difference(&outcome.reference);

@@ -315,7 +315,10 @@ pub(crate) fn judge_spots(
                     Verdict::NotImplemented,
                     Knob::SpotStyle.sentence(value, s.spec),
                 );
-                f.mistakes.push(Knob::SpotStyle.code(value));
+                f.name(
+                    Knob::SpotStyle.code(value),
+                    Knob::SpotStyle.sentence(value, s.spec),
+                );
                 f.pictures
                     .push(("student".into(), s.pairs[0].on.actual.clone()));
                 f.pictures
@@ -428,13 +431,11 @@ fn judge_program(
         };
         if fitted.iter().all(|x| explains(&x.comparison)) {
             f.accepted = said(&[Kind::Accepted]);
-            f.mistakes = shown
-                .iter()
-                .filter(|d| {
-                    matches!(d.2, Kind::Mistake | Kind::Missing) && Knob::SPOT.contains(&d.0)
-                })
-                .map(|(k, v, _)| k.code(*v))
-                .collect();
+            for (k, v, kind) in &shown {
+                if matches!(kind, Kind::Mistake | Kind::Missing) && Knob::SPOT.contains(k) {
+                    f.name(k.code(*v), k.sentence(*v, s.spec));
+                }
+            }
             let wrong = said(&[Kind::Mistake]);
             let missing = said(&[Kind::Missing]);
             if !wrong.is_empty() {

@@ -26,6 +26,9 @@ pub struct RequirementSummary {
     pub sentence: String,
     /// The mistakes named, by their stable codes.
     pub mistakes: Vec<String>,
+    /// Each mistake named and what it means: `[code, sentence]`.
+    #[serde(default)]
+    pub said: Vec<[String; 2]>,
 }
 
 /// What a [`Report`] says, without its pictures and states.
@@ -69,6 +72,11 @@ impl Summary {
                     verdict: r.verdict.label().to_string(),
                     sentence: r.sentence.clone(),
                     mistakes: r.mistakes.iter().map(|m| m.to_string()).collect(),
+                    said: r
+                        .said
+                        .iter()
+                        .map(|(c, s)| [c.to_string(), s.clone()])
+                        .collect(),
                 })
                 .collect(),
         }
@@ -107,6 +115,11 @@ mod tests {
                 vec![]
             } else {
                 vec!["half-vector-not-normalised"]
+            },
+            said: if verdict == Verdict::Pass {
+                vec![]
+            } else {
+                vec![("half-vector-not-normalised", "L + O not normalised".into())]
             },
             hidden_by: None,
             states: vec![],

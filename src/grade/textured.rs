@@ -131,12 +131,12 @@ fn conclude(
                 Kind::Mistake => {
                     f.verdict = for_mistakes(&[h.code]);
                     f.sentence = h.sentence.clone();
-                    f.mistakes.push(h.code);
+                    f.name(h.code, h.sentence.clone());
                 }
                 Kind::Missing => {
                     f.verdict = Verdict::NotImplemented;
                     f.sentence = h.sentence.clone();
-                    f.mistakes.push(h.code);
+                    f.name(h.code, h.sentence.clone());
                 }
             }
         }
@@ -286,7 +286,7 @@ pub(crate) fn judge_texture(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>
                 Verdict::NotImplemented,
                 "the colour texture changes nothing in the student's picture",
             );
-            f.mistakes.push("no-colour-texture");
+            f.name("no-colour-texture", "the colour texture changes nothing");
             f.pictures
                 .push(("student".into(), shots.with.actual.clone()));
             findings.push(f);
@@ -363,7 +363,7 @@ pub(crate) fn judge_both(camera: &mut Camera<'_>) -> Result<Vec<StateFinding>, S
                 Verdict::NotImplemented,
                 "the normal texture changes nothing in the student's picture",
             );
-            f.mistakes.push("no-bump");
+            f.name("no-bump", "the normal texture changes nothing");
             f.pictures
                 .push(("student".into(), bumped.with.actual.clone()));
             findings.push(f);

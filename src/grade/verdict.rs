@@ -165,6 +165,8 @@ pub struct StateFinding {
     pub accepted: Vec<String>,
     /// The mistakes named, by their stable codes.
     pub mistakes: Vec<&'static str>,
+    /// Each mistake named and what it means, said of the student's code.
+    pub said: Vec<(&'static str, String)>,
     /// The error the verdict rests on, with its bound.
     pub figure: Option<Figure>,
     /// The requirement whose mistake hides this one, for "not judged".
@@ -184,6 +186,7 @@ impl StateFinding {
             sentence: String::new(),
             accepted: Vec::new(),
             mistakes: Vec::new(),
+            said: Vec::new(),
             figure: None,
             hidden_by: None,
             pictures: Vec::new(),
@@ -195,6 +198,14 @@ impl StateFinding {
         self.verdict = verdict;
         self.sentence = sentence.into();
         self
+    }
+
+    /// Names a mistake: its code, and what it means.
+    pub fn name(&mut self, code: &'static str, sentence: impl Into<String>) {
+        if !self.mistakes.contains(&code) {
+            self.mistakes.push(code);
+            self.said.push((code, sentence.into()));
+        }
     }
 
     /// The part of its requirement it shows.

@@ -1,5 +1,6 @@
 //! Grading a class: a generated class of [`CLASS_SIZE`] submissions —
-//! `shaders/course`, the student sets of `tests/students/`, mutants of
+//! `shaders/course`, the first [`STUDENT_SETS`] student sets of
+//! `tests/students/`, mutants of
 //! `shaders/course` with one mistake each, two whose fragment shader runs
 //! for minutes and two that llvmpipe takes gigabytes to compile, an empty
 //! entry and one without shaders — graded by the `check` binary beside
@@ -21,6 +22,9 @@ use crate::row::{Row, Section};
 
 /// Submissions in the generated class.
 pub const CLASS_SIZE: usize = 30;
+
+/// Student sets of `tests/students/` taken into the class.
+pub const STUDENT_SETS: usize = 8;
 
 /// Processes the class is graded with.
 pub const PROCESSES: [usize; 2] = [1, 2];
@@ -129,6 +133,9 @@ pub fn make_class(dir: &Path) -> anyhow::Result<usize> {
         .filter(|p| p.is_dir())
         .collect();
     sets.sort();
+    // The class's size stays fixed as student sets are added: the first
+    // ones, in name order.
+    sets.truncate(STUDENT_SETS);
     for set in sets {
         let name = set
             .file_name()

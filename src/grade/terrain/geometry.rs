@@ -113,40 +113,45 @@ impl Geometry {
         }
     }
 
-    pub(super) fn codes(&self) -> Vec<&'static str> {
+    /// Each mistake of the hypothesis: its code and what it means.
+    pub(super) fn named(&self) -> Vec<(&'static str, String)> {
         let mut out = Vec::new();
-        if self.lookup != 0 {
-            out.push("heightmap-read-elsewhere");
-        }
         match self.lift {
             Lift::Five => {}
-            Lift::Ten => out.push("heights-times-ten"),
-            Lift::One => out.push("heights-not-scaled"),
-            Lift::Flat => out.push("no-height"),
-            Lift::Clip => out.push("height-in-clip-space"),
+            Lift::Ten => out.push((
+                "heights-times-ten",
+                "heights scaled ×10 instead of ×5".into(),
+            )),
+            Lift::One => out.push(("heights-not-scaled", "heights not scaled ×5".into())),
+            Lift::Flat => out.push((
+                "no-height",
+                "the heightmap does not lift the terrain".into(),
+            )),
+            Lift::Clip => out.push((
+                "height-in-clip-space",
+                "the height is added in clip space, after the projection".into(),
+            )),
+        }
+        if self.lookup != 0 {
+            out.push((
+                "heightmap-read-elsewhere",
+                format!(
+                    "the heightmap is read {} (gl_TessCoord instead of the interpolated texture \
+                     coordinate?)",
+                    LOOKUP_NAMES[usize::from(self.lookup)]
+                ),
+            ));
         }
         out
     }
 
+    /// What the hypothesis's mistakes mean, in one sentence.
     pub(super) fn sentence(&self) -> String {
-        let mut parts = Vec::new();
-        match self.lift {
-            Lift::Five => {}
-            Lift::Ten => parts.push("heights scaled ×10 instead of ×5".to_string()),
-            Lift::One => parts.push("heights not scaled ×5".to_string()),
-            Lift::Flat => parts.push("the heightmap does not lift the terrain".to_string()),
-            Lift::Clip => {
-                parts.push("the height is added in clip space, after the projection".to_string())
-            }
-        }
-        if self.lookup != 0 {
-            parts.push(format!(
-                "the heightmap is read {} (gl_TessCoord instead of the interpolated texture \
-                 coordinate?)",
-                LOOKUP_NAMES[usize::from(self.lookup)]
-            ));
-        }
-        parts.join("; ")
+        self.named()
+            .into_iter()
+            .map(|(_, s)| s)
+            .collect::<Vec<_>>()
+            .join("; ")
     }
 }
 

@@ -213,7 +213,7 @@ impl Judged {
         if let (Some((code, sentence)), Some(l)) = (levels, &self.levels) {
             if !l.matches.contains(&"reference") {
                 self.wrong.push(sentence.to_string());
-                self.f.mistakes.push(code);
+                self.f.name(code, sentence);
             }
         }
         let mut f = self.f;
@@ -268,7 +268,7 @@ fn judge_state(
     let half = t.terrain.half_size;
     let size = camera.size as f32;
     if captured.clip.is_empty() {
-        f.mistakes.push("no-triangle");
+        f.name("no-triangle", "the terrain program emits no triangle");
         return Ok(Judged::done(f.with(
             Verdict::DrewNothing,
             "the terrain program emits no triangle: tessellation levels of 0, negative or not a \
@@ -278,7 +278,10 @@ fn judge_state(
     match captured.primitives {
         TessPrimitives::Triangles => {}
         TessPrimitives::Lines => {
-            f.mistakes.push("isolines");
+            f.name(
+                "isolines",
+                "the evaluation shader makes isolines, not a surface",
+            );
             return Ok(Judged::done(f.with(
                 Verdict::Fail,
                 "the evaluation shader makes isolines: lines, not a surface (the terrain is \
@@ -286,7 +289,10 @@ fn judge_state(
             )));
         }
         TessPrimitives::Points => {
-            f.mistakes.push("point-mode");
+            f.name(
+                "point-mode",
+                "the evaluation shader makes points, not a surface",
+            );
             return Ok(Judged::done(f.with(
                 Verdict::Fail,
                 "the evaluation shader makes points (point_mode), not a surface",
@@ -323,7 +329,9 @@ fn judge_state(
             geometry_figure = Figure::share("of the vertices misplaced", share, VERTEX_SHARE);
             if g.kind() != Kind::Reference {
                 wrong.push(g.sentence());
-                f.mistakes.extend(g.codes());
+                for (code, said) in g.named() {
+                    f.name(code, said);
+                }
             }
             placed = p;
             g_used = g;
@@ -394,7 +402,7 @@ fn judge_state(
                 Kind::Accepted => f.accepted.push(h.sentence.clone()),
                 Kind::Mistake | Kind::Missing => {
                     wrong.push(h.sentence.clone());
-                    f.mistakes.push(h.code);
+                    f.name(h.code, h.sentence.clone());
                 }
                 Kind::Reference => {}
             }
