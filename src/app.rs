@@ -110,13 +110,16 @@ pub enum SceneSource {
 const OBJ_FIT_RADIUS: f32 = 7.0;
 
 /// The scene of `--obj`: the model under the TP's three lights (a
-/// scene's default).
+/// scene's default). Its object names the file relative to the file's
+/// own folder, the folder a scene's files are looked for in first, so a
+/// path is found where it was given (`obj/model.obj`, `../x/model.obj`).
 fn obj_scene(path: &std::path::Path) -> SceneDesc {
+    let file = path.file_name().unwrap_or(path.as_os_str());
     SceneDesc {
         objects: vec![ObjectDesc {
             name: None,
             mesh: MeshDesc::Obj {
-                path: path.display().to_string(),
+                path: std::path::Path::new(file).display().to_string(),
                 fit: Some(OBJ_FIT_RADIUS),
             },
             material: None,
@@ -219,6 +222,7 @@ impl App {
                     model: Some(tp.model),
                     lights: tp.lights.to_vec(),
                     terrain: tp.terrain,
+                    left_out: Vec::new(),
                 }
             }
             Some(source) => {
@@ -238,20 +242,36 @@ impl App {
                     .parent()
                     .map(std::path::Path::to_path_buf)
                     .unwrap_or_default();
+                // A scene's files are its own first, then the assets'; a
+                // model named by itself is only where it was named.
+                let dirs = match source {
+                    SceneSource::File(_) => vec![scene_dir, options.assets_dir.clone()],
+                    SceneSource::Obj(_) => vec![scene_dir],
+                };
                 // A scene pays only for what it declares: programs are
                 // specialised to the features its entities use.
                 shader_mode = ShaderMode::Specialized;
                 split = desc.split.clone();
-                load_scene(
+                let entities = load_scene(
                     &mut world,
                     &mut res,
                     &mut renderer,
                     &desc,
                     &options.files,
-                    vec![scene_dir, options.assets_dir.clone()],
+                    dirs,
                     &mut messages,
                 )
-                .map_err(|e| AppError::Scene(format!("{}: {e}", path.display())))?
+                .map_err(|e| AppError::Scene(format!("{}: {e}", path.display())))?;
+                // The model was all that was asked for: without it there
+                // is nothing to show, and saying why is the answer.
+                if let (SceneSource::Obj(_), None) = (source, entities.model) {
+                    let why = match entities.left_out.is_empty() {
+                        true => format!("{}: nothing to draw", path.display()),
+                        false => entities.left_out.join("; "),
+                    };
+                    return Err(AppError::Scene(why));
+                }
+                entities
             }
         };
         if let Some(mode) = options.shader_mode {

@@ -33,6 +33,9 @@ pub struct SceneEntities {
     pub lights: Vec<Entity>,
     /// The terrain, if any.
     pub terrain: Option<Entity>,
+    /// Why each model the scene names and could not be drawn was left
+    /// out, one line each (also among the loading messages).
+    pub left_out: Vec<String>,
 }
 
 /// Triangles above which loading a model prints its progress.
@@ -43,6 +46,7 @@ struct Loader<'a> {
     files: &'a Files,
     dirs: Vec<PathBuf>,
     messages: &'a mut Vec<String>,
+    left_out: Vec<String>,
     meshes: HashMap<String, Vec<(Mesh, Option<ObjMaterial>)>>,
     textures: HashMap<PathBuf, TextureId>,
 }
@@ -266,10 +270,7 @@ impl Loader<'_> {
     ) -> Result<Vec<(MeshData, Option<ObjMaterial>)>, String> {
         let path = match self.find(file) {
             Ok(p) => p,
-            Err(e) => {
-                self.messages.push(format!("{e}; the object is left out"));
-                return Ok(Vec::new());
-            }
+            Err(e) => return Ok(self.leave_out(e)),
         };
         let size_mb = self.files.len(&path).map_or(0.0, |n| n as f64 / 1e6);
         let start = Instant::now();
@@ -280,10 +281,7 @@ impl Loader<'_> {
         }
         let model = match self.files.obj(&path) {
             Ok(m) => m,
-            Err(e) => {
-                self.messages.push(format!("{e}; the object is left out"));
-                return Ok(Vec::new());
-            }
+            Err(e) => return Ok(self.leave_out(e.to_string())),
         };
         self.messages.extend(model.warnings.iter().cloned());
         let triangles: usize = model.meshes.iter().map(|m| m.data.triangle_count()).sum();
@@ -303,6 +301,13 @@ impl Loader<'_> {
             fit_meshes(&mut parts, radius);
         }
         Ok(parts)
+    }
+
+    /// Says why a model is left out, and leaves it out.
+    fn leave_out(&mut self, why: String) -> Vec<(MeshData, Option<ObjMaterial>)> {
+        self.messages.push(format!("{why}; the object is left out"));
+        self.left_out.push(why);
+        Vec::new()
     }
 }
 
@@ -359,6 +364,7 @@ pub fn load_scene(
         files,
         dirs,
         messages,
+        left_out: Vec::new(),
         meshes: HashMap::new(),
         textures: HashMap::new(),
     };
@@ -518,6 +524,7 @@ pub fn load_scene(
         ));
         entities.terrain = Some(e);
     }
+    entities.left_out = l.left_out;
     Ok(entities)
 }
 

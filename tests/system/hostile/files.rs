@@ -190,3 +190,30 @@ fn shader_files_that_cannot_be_read_are_refused_by_name() {
         run.assert_refused(&[file, reason]);
     }
 }
+
+#[test]
+fn obj_paths_are_found_where_they_were_given_and_a_model_that_cannot_load_fails_the_run() {
+    let s = Scratch::new("obj-paths");
+    std::fs::create_dir_all(s.path("obj")).unwrap();
+    s.write(
+        "obj/groups.obj",
+        "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\ng a\nf 1 2 3\ng b\nf 1 3 4\n",
+    );
+    let here = s.0.file_name().unwrap().to_str().unwrap().to_string();
+    let beside = format!("../{here}/obj/groups.obj");
+    for path in ["obj/groups.obj", "./obj/groups.obj", beside.as_str()] {
+        let (run, img) = s.picture("shot", "96x96", &["--obj", path]);
+        assert!(!run.stderr.contains("not found"), "{path}: {}", run.stderr);
+        let drawn = img.pixels().filter(|p| !is_background(p)).count();
+        assert!(drawn > 500, "{path}: {drawn} pixels drawn");
+    }
+    // A picture named as a model: the run fails saying why, and no
+    // picture of an empty scene is written.
+    let jpeg = s.path("photo.obj");
+    image::RgbImage::from_pixel(8, 8, image::Rgb([200, 30, 30]))
+        .save_with_format(&jpeg, image::ImageFormat::Jpeg)
+        .unwrap();
+    let run = s.viewer(&["--headless", "--obj", "photo.obj", "--out", "x.png"]);
+    run.assert_refused(&["photo.obj", "not valid UTF-8"]);
+    assert!(!s.path("x.png").exists(), "a picture was written");
+}
