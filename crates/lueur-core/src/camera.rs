@@ -116,6 +116,12 @@ impl Camera {
         (MAX_DISTANCE_OF_FAR * self.far).max(self.min_distance())
     }
 
+    /// The farthest the camera controls pan the target from the scene's
+    /// own: the far distance, as deep as the camera sees.
+    pub fn max_pan(&self) -> f32 {
+        self.far
+    }
+
     /// World units a pixel spans at `depth` in front of the eye, in a
     /// viewport `height_px` pixels high: what a drag along the screen
     /// moves a point at that depth by, so the point follows the cursor.

@@ -9,7 +9,7 @@
 //!
 //! Plain data and functions over a [`Camera`]: no world, no GL.
 
-use glam::{UVec2, Vec2};
+use glam::{UVec2, Vec3};
 
 use crate::camera::{Camera, MAX_PHI_DEG};
 use crate::settings::Projection;
@@ -239,17 +239,28 @@ impl HeldKeys {
 
 /// Turns the eye about the target: `dtheta_deg` around the vertical
 /// axis (positive: the eye goes right), `dphi_deg` up, stopping short of
-/// the poles.
-fn orbit(camera: &mut Camera, dtheta_deg: f32, dphi_deg: f32) {
-    camera.theta_deg = (camera.theta_deg + dtheta_deg).rem_euclid(360.0);
-    camera.phi_deg = (camera.phi_deg + dphi_deg).clamp(-MAX_PHI_DEG, MAX_PHI_DEG);
+/// the poles. In f64, so that no drag or hold is long enough to overflow.
+fn orbit(camera: &mut Camera, dtheta_deg: f64, dphi_deg: f64) {
+    camera.theta_deg = (f64::from(camera.theta_deg) + dtheta_deg).rem_euclid(360.0) as f32;
+    let phi = f64::from(MAX_PHI_DEG);
+    camera.phi_deg = (f64::from(camera.phi_deg) + dphi_deg).clamp(-phi, phi) as f32;
 }
 
 /// Moves eye and target together along the screen's right and up axes,
-/// in world units.
-fn pan(camera: &mut Camera, right: f32, up: f32) {
+/// in world units, keeping the target within [`Camera::max_pan`] of
+/// `home` (the scene's target): beyond it the scene is past the far
+/// plane, and a target far enough from the origin would leave no bits
+/// for the eye's distance, so the view matrix would not be finite. The
+/// offset is taken in f64, where no pan overflows. A target a scene put
+/// beyond the range is not pulled in by a pan that moves it nowhere.
+fn pan(camera: &mut Camera, home: Vec3, right: f64, up: f64) {
     let (r, u) = camera.axes();
-    camera.target += r * right + u * up;
+    let offset =
+        camera.target.as_dvec3() - home.as_dvec3() + r.as_dvec3() * right + u.as_dvec3() * up;
+    let limit = f64::from(camera.max_pan()).max(camera.target.as_dvec3().distance(home.as_dvec3()));
+    if offset.is_finite() {
+        camera.target = (home.as_dvec3() + offset.clamp_length_max(limit)).as_vec3();
+    }
 }
 
 /// Multiplies the distance by `factor` within the controls' range (a
@@ -267,9 +278,11 @@ fn zoom(camera: &mut Camera, factor: f32) {
     }
 }
 
-/// Applies one camera input in a viewport of `viewport` pixels.
+/// Applies one camera input in a viewport of `viewport` pixels; `home`
+/// is the scene's camera, whose target bounds the pans.
 pub fn apply_camera_input(
     camera: &mut Camera,
+    home: &Camera,
     held: &mut HeldKeys,
     input: CameraInput,
     projection: Projection,
@@ -277,13 +290,17 @@ pub fn apply_camera_input(
 ) {
     match input {
         CameraInput::Orbit { dx, dy } => {
-            let deg = Vec2::new(dx, dy) / viewport.y.max(1) as f32 * ORBIT_DEG_PER_VIEW_HEIGHT;
+            let deg_per_px = f64::from(ORBIT_DEG_PER_VIEW_HEIGHT) / f64::from(viewport.y.max(1));
             // The scene follows the cursor: a drag right takes the eye left.
-            orbit(camera, -deg.x, deg.y);
+            orbit(
+                camera,
+                -f64::from(dx) * deg_per_px,
+                f64::from(dy) * deg_per_px,
+            );
         }
         CameraInput::Pan { dx, dy } => {
-            let u = camera.units_per_pixel(projection, camera.distance, viewport.y);
-            pan(camera, -dx * u, dy * u);
+            let u = f64::from(camera.units_per_pixel(projection, camera.distance, viewport.y));
+            pan(camera, home.target, -f64::from(dx) * u, f64::from(dy) * u);
         }
         CameraInput::Zoom(notches) => zoom(camera, ZOOM_PER_NOTCH.powf(-notches)),
         CameraInput::Hold { motion, down: true } => held.press(motion),
@@ -301,9 +318,11 @@ pub fn apply_camera_input(
 }
 
 /// The camera keys' system: moves the camera by what the held keys do
-/// in `delta_secs`, so the motion per second is the same at any frame rate.
+/// in `delta_secs`, so the motion per second is the same at any frame
+/// rate; `home` is the scene's camera, whose target bounds the pans.
 pub fn drive_camera(
     camera: &mut Camera,
+    home: &Camera,
     held: &mut HeldKeys,
     projection: Projection,
     delta_secs: f64,
@@ -316,22 +335,25 @@ pub fn drive_camera(
         if steps == 0 {
             continue;
         }
-        let secs = steps as f32 * delta_secs as f32;
-        let turn = ORBIT_DEG_PER_SEC * secs;
+        let secs = f64::from(steps) * delta_secs;
+        let turn = f64::from(ORBIT_DEG_PER_SEC) * secs;
         // The visible height at the target, whatever the pixel count.
-        let slide =
-            PAN_VIEWS_PER_SEC * secs * camera.units_per_pixel(projection, camera.distance, 1);
+        let slide = f64::from(PAN_VIEWS_PER_SEC)
+            * secs
+            * f64::from(camera.units_per_pixel(projection, camera.distance, 1));
+        // A hold too long for an f32 zooms by 0 or infinity: the limit.
+        let zoom_secs = secs as f32;
         match motion {
             CameraMotion::OrbitLeft => orbit(camera, -turn, 0.0),
             CameraMotion::OrbitRight => orbit(camera, turn, 0.0),
             CameraMotion::OrbitUp => orbit(camera, 0.0, turn),
             CameraMotion::OrbitDown => orbit(camera, 0.0, -turn),
-            CameraMotion::PanLeft => pan(camera, -slide, 0.0),
-            CameraMotion::PanRight => pan(camera, slide, 0.0),
-            CameraMotion::PanUp => pan(camera, 0.0, slide),
-            CameraMotion::PanDown => pan(camera, 0.0, -slide),
-            CameraMotion::ZoomIn => zoom(camera, ZOOM_PER_SEC.powf(-secs)),
-            CameraMotion::ZoomOut => zoom(camera, ZOOM_PER_SEC.powf(secs)),
+            CameraMotion::PanLeft => pan(camera, home.target, -slide, 0.0),
+            CameraMotion::PanRight => pan(camera, home.target, slide, 0.0),
+            CameraMotion::PanUp => pan(camera, home.target, 0.0, slide),
+            CameraMotion::PanDown => pan(camera, home.target, 0.0, -slide),
+            CameraMotion::ZoomIn => zoom(camera, ZOOM_PER_SEC.powf(-zoom_secs)),
+            CameraMotion::ZoomOut => zoom(camera, ZOOM_PER_SEC.powf(zoom_secs)),
         }
     }
 }
@@ -366,35 +388,37 @@ mod tests {
     fn a_tap_moves_one_step_and_a_held_key_every_step_until_released() {
         let mut held = HeldKeys::default();
         let mut c = Camera::default();
+        let home = Camera::default();
         let vp = UVec2::new(900, 600);
         let p = Projection::Perspective;
         apply_camera_input(
             &mut c,
+            &home,
             &mut held,
             CameraInput::Tap(CameraMotion::OrbitRight),
             p,
             vp,
         );
-        drive_camera(&mut c, &mut held, p, 0.1);
+        drive_camera(&mut c, &home, &mut held, p, 0.1);
         assert!((c.theta_deg - 39.0).abs() < 1e-4, "{}", c.theta_deg);
-        drive_camera(&mut c, &mut held, p, 0.1);
+        drive_camera(&mut c, &home, &mut held, p, 0.1);
         assert!((c.theta_deg - 39.0).abs() < 1e-4, "a tap is one step");
         // Pressed and released before the step: one step too.
         let hold = |down| CameraInput::Hold {
             motion: CameraMotion::OrbitRight,
             down,
         };
-        apply_camera_input(&mut c, &mut held, hold(true), p, vp);
-        apply_camera_input(&mut c, &mut held, hold(false), p, vp);
-        drive_camera(&mut c, &mut held, p, 0.1);
+        apply_camera_input(&mut c, &home, &mut held, hold(true), p, vp);
+        apply_camera_input(&mut c, &home, &mut held, hold(false), p, vp);
+        drive_camera(&mut c, &home, &mut held, p, 0.1);
         assert!((c.theta_deg - 48.0).abs() < 1e-4, "{}", c.theta_deg);
-        apply_camera_input(&mut c, &mut held, hold(true), p, vp);
+        apply_camera_input(&mut c, &home, &mut held, hold(true), p, vp);
         for _ in 0..3 {
-            drive_camera(&mut c, &mut held, p, 0.1);
+            drive_camera(&mut c, &home, &mut held, p, 0.1);
         }
         assert!(held.is_held(CameraMotion::OrbitRight));
-        apply_camera_input(&mut c, &mut held, CameraInput::ReleaseAll, p, vp);
-        drive_camera(&mut c, &mut held, p, 0.1);
+        apply_camera_input(&mut c, &home, &mut held, CameraInput::ReleaseAll, p, vp);
+        drive_camera(&mut c, &home, &mut held, p, 0.1);
         assert!((c.theta_deg - 75.0).abs() < 1e-3, "{}", c.theta_deg);
         assert!(!held.is_held(CameraMotion::OrbitRight));
     }

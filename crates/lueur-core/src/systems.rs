@@ -6,7 +6,7 @@
 
 use std::f64::consts::TAU;
 
-use glam::{DQuat, Mat4, Quat, UVec2, Vec2, Vec3};
+use glam::{DQuat, DVec2, DVec3, Mat4, Quat, UVec2, Vec2, Vec3};
 use hecs::World;
 
 use crate::camera::Camera;
@@ -17,6 +17,7 @@ use crate::components::{
 };
 use crate::extract::LightModel;
 use crate::scene::{TpCatalog, update_tp_scene};
+use crate::scene_file::MAX_COORDINATE;
 use crate::settings::{Settings, limits};
 use crate::time::{Time, wrap_add};
 
@@ -103,6 +104,7 @@ pub fn update(world: &mut World, res: &mut Resources, delta_secs: f64) -> Reques
     slide_textures(world, &res.settings, &res.time);
     drive_camera(
         &mut res.camera,
+        &res.camera_home,
         &mut res.input.held,
         res.settings.projection,
         res.time.delta_secs,
@@ -147,7 +149,14 @@ pub fn apply_commands(world: &mut World, res: &mut Resources) -> Requests {
                 requests |= apply_command(world, settings, (camera, camera_home), c);
             }
             InputEvent::Camera(c) => {
-                apply_camera_input(camera, &mut input.held, c, settings.projection, viewport);
+                apply_camera_input(
+                    camera,
+                    camera_home,
+                    &mut input.held,
+                    c,
+                    settings.projection,
+                    viewport,
+                );
             }
             InputEvent::Wheel(notches) => {
                 step_spots(world, notches * limits::SPOT_ANGLE_STEP_DEG, 0.0);
@@ -372,10 +381,12 @@ struct Drag {
 
 impl Drag {
     /// Radians for this drag: a drag across the whole viewport height is
-    /// half a turn, whatever the window's size.
+    /// half a turn, whatever the window's size. Taken in f64 and wrapped
+    /// to a turn, so a drag of any length is a finite angle.
     fn angles(&self) -> Vec2 {
-        let h = self.viewport.y.max(1) as f32;
-        self.delta / h * std::f32::consts::PI
+        let h = f64::from(self.viewport.y.max(1));
+        let angle = |px: f32| (f64::from(px) / h * std::f64::consts::PI).rem_euclid(TAU) as f32;
+        Vec2::new(angle(self.delta.x), angle(self.delta.y))
     }
 }
 
@@ -432,8 +443,21 @@ fn move_light(world: &mut World, settings: &Settings, camera: &Camera, drag: &Dr
     // World units per pixel at the light's depth, so the light follows the cursor.
     let depth = (light.position.truncate() - camera.eye()).dot(-camera_forward(camera));
     let world_per_px = camera.units_per_pixel(settings.projection, depth, drag.viewport.y);
-    let delta = (right * drag.delta.x - up * drag.delta.y) * world_per_px;
-    rig.home += orbit(rig).inverse() * delta;
+    // In f64, where no drag overflows, then held within the scene files'
+    // range, as the orbit turns it: a height of ±MAX_COORDINATE and as
+    // far from the axis (a light a scene put beyond is not pulled in).
+    let delta = (right.as_dvec3() * f64::from(drag.delta.x)
+        - up.as_dvec3() * f64::from(drag.delta.y))
+        * f64::from(world_per_px);
+    let home = rig.home.as_dvec3() + DQuat::from_rotation_y(rig.orbit_rad).inverse() * delta;
+    if !home.is_finite() {
+        return;
+    }
+    let max = f64::from(MAX_COORDINATE);
+    let y_max = max.max(f64::from(rig.home.y.abs()));
+    let axis_max = max.max(f64::from(rig.home.x.hypot(rig.home.z)));
+    let around = DVec2::new(home.x, home.z).clamp_length_max(axis_max);
+    rig.home = DVec3::new(around.x, home.y.clamp(-y_max, y_max), around.y).as_vec3();
 }
 
 fn camera_forward(camera: &Camera) -> Vec3 {
@@ -955,6 +979,89 @@ mod tests {
         assert_eq!(res.camera.phi_deg, -crate::camera::MAX_PHI_DEG);
         press(&mut world, &mut res, "shift+rmb:100,100 0");
         assert_eq!(res.camera, home);
+    }
+
+    /// Asserts every value of the camera, the lights and the model that
+    /// reaches a frame is finite, and the lights within the range a scene
+    /// file may place them in.
+    fn assert_finite_state(world: &World, res: &Resources, scene: &TpScene, what: &str) {
+        let c = &res.camera;
+        let view = c.view();
+        let finite = [c.theta_deg, c.phi_deg, c.distance, c.ortho_half_height]
+            .iter()
+            .all(|v| v.is_finite());
+        assert!(
+            finite && c.target.is_finite() && c.eye().is_finite() && view.is_finite(),
+            "{what}: the camera {c:?}"
+        );
+        assert!(
+            c.projection(res.settings.projection, 900, 600).is_finite(),
+            "{what}: the projection"
+        );
+        assert!(
+            c.target.distance(res.camera_home.target) <= c.max_pan() * 1.0001,
+            "{what}: the target panned to {}",
+            c.target
+        );
+        for e in &scene.lights {
+            let p = world.get::<&Light>(*e).unwrap().position;
+            assert!(
+                p.is_finite() && p.abs().max_element() <= MAX_COORDINATE,
+                "{what}: a light at {p}"
+            );
+            assert!((view * p).is_finite(), "{what}: a light in camera space");
+            if let Ok(spot) = world.get::<&Spot>(*e) {
+                assert!(spot.direction.is_finite(), "{what}: a spot {spot:?}");
+            }
+        }
+        let r = model_rotation(world, scene);
+        assert!(
+            r.is_finite() && (r.length() - 1.0).abs() < 1e-3,
+            "{what}: {r}"
+        );
+    }
+
+    #[test]
+    fn every_held_key_and_drag_of_any_length_leaves_the_state_finite() {
+        let (mut world, mut res, scene) = tp();
+        press(&mut world, &mut res, "y");
+        for key in crate::camera_control::CAMERA_KEYS {
+            for (secs, steps) in [(1e15, 1), (1e9, 3), (f64::from(f32::MAX), 1)] {
+                hold(&mut world, &mut res, key.key, secs, steps);
+                assert_finite_state(&world, &res, &scene, &format!("{} {secs}", key.key));
+            }
+        }
+        let huge = format!("{:e}", f32::MAX);
+        let minus_huge = format!("-{huge}");
+        let lengths = ["1e20", "-1e20", huge.as_str(), minus_huge.as_str()];
+        for button in ["lmb", "mmb", "rmb", "shift+lmb", "shift+rmb"] {
+            for d in lengths {
+                for (dx, dy) in [(d, "0"), ("0", d), (d, d)] {
+                    for at in ["", "@450,300", "@-1e30,1e30"] {
+                        let drag = format!("{button}:{dx},{dy}{at}");
+                        press(&mut world, &mut res, &drag);
+                        assert_finite_state(&world, &res, &scene, &drag);
+                    }
+                }
+            }
+        }
+        for wheel in ["wheel", "ctrl+wheel"] {
+            for d in lengths {
+                let turn = format!("{wheel}:{d}");
+                press(&mut world, &mut res, &turn);
+                assert_finite_state(&world, &res, &scene, &turn);
+            }
+        }
+        // Lights that orbit stay in range wherever they were dragged.
+        press(&mut world, &mut res, "space");
+        for _ in 0..8 {
+            update(&mut world, &mut res, 0.37);
+            press(&mut world, &mut res, &format!("rmb:{huge},{huge}"));
+            assert_finite_state(&world, &res, &scene, "an orbiting light dragged");
+        }
+        // And `0` brings everything back.
+        press(&mut world, &mut res, "space 0");
+        assert_eq!(res.camera, res.camera_home);
     }
 
     #[test]

@@ -206,3 +206,73 @@ fn a_large_model_s_loading_messages_are_printed_once() {
         assert_eq!(n, 1, "`{word}` printed {n} times: {}", run.stderr);
     }
 }
+
+/// Every number under `value`, or the path of the first value that is
+/// not a number (a non-finite float is printed as `null`).
+fn numbers(value: &serde_json::Value, at: &str, out: &mut Vec<f64>) -> Result<(), String> {
+    match value {
+        serde_json::Value::Number(n) => {
+            out.push(n.as_f64().ok_or(at.to_string())?);
+            Ok(())
+        }
+        serde_json::Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .try_for_each(|(i, v)| numbers(v, &format!("{at}[{i}]"), out)),
+        _ => Err(at.to_string()),
+    }
+}
+
+#[test]
+fn drags_and_held_keys_of_any_length_keep_the_view_and_the_lights_finite() {
+    let s = Scratch::new("long-drags");
+    for keys in [
+        "shift+rmb:1e20,0",
+        "shift+lmb:3.4e38,-3.4e38",
+        "rmb:1e20,1e20 rmb:-3.4e38,3.4e38@0,0",
+        "y mmb:3.4e38,1e20 lmb:-3.4e38,3.4e38",
+        "shift+left:1e14 up:1e14 minus:1e14",
+    ] {
+        let run = s.viewer(&[
+            "--headless",
+            "--size",
+            "64x64",
+            "--dt",
+            "1e9",
+            "--keys",
+            keys,
+            "--out",
+            "x.png",
+            "--print-state",
+        ]);
+        let state = run.state();
+        for field in [
+            "camera_eye",
+            "camera_target",
+            "view_matrix",
+            "projection_matrix",
+        ] {
+            let mut found = Vec::new();
+            numbers(&state[field], field, &mut found)
+                .unwrap_or_else(|at| panic!("`{keys}`: {at} is not a number: {}", state[field]));
+        }
+        for (i, light) in state["lights"]
+            .as_array()
+            .expect("lights")
+            .iter()
+            .enumerate()
+        {
+            for field in ["position_world", "position_camera", "spot_direction_world"] {
+                let mut found = Vec::new();
+                numbers(&light[field], field, &mut found)
+                    .unwrap_or_else(|at| panic!("`{keys}`: light {i}: {at}: {}", light[field]));
+                if field == "position_world" {
+                    assert!(
+                        found.iter().all(|v| v.abs() <= 1e30),
+                        "`{keys}`: light {i} at {found:?}, beyond the ±1e30 of a scene file"
+                    );
+                }
+            }
+        }
+    }
+}
