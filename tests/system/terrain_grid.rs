@@ -101,3 +101,51 @@ fn the_state_report_says_which_mesh_draws_the_terrain() {
         let _ = std::fs::remove_file(png);
     }
 }
+
+/// Sets the terrain's grid of patches and whether its levels follow the
+/// eye, as a scene file can.
+fn set_patches(app: &mut lueur::App, patches: u32, distance_lod: bool) {
+    let e = app.scene.terrain.expect("the TP's terrain");
+    let mut t = app
+        .world
+        .get::<&mut lueur_core::Terrain>(e)
+        .expect("a terrain");
+    t.patches = patches;
+    t.distance_lod = distance_lod;
+}
+
+#[test]
+fn the_tessellated_terrain_on_many_patches_is_the_grid_at_every_level() {
+    let ctx = context();
+    let mut app = tp_app(&ctx);
+    let gl = std::sync::Arc::clone(app.renderer.gl());
+    let (w, h) = (320, 240);
+    let target = Offscreen::new(&gl, OffscreenSpec::rgba8(w, h)).expect("target");
+    app.set_viewport(w, h);
+    app.res.settings.show_terrain = true;
+    let max = app.res.settings.max_tess_level;
+    // A draw whose tessellation outgrows the driver's numbering is torn
+    // into long triangles that cross the picture: thousands of pixels
+    // off by most of the range. The cuts the two meshes may differ in
+    // move the shade inside triangles and a ridge's outline by a pixel:
+    // a mean of a quarter step, and a few pixels of the outline beyond 8
+    // steps (0.02 % measured on llvmpipe; a torn draw is 1 % and more).
+    let limits = Limits {
+        tolerance: 8.0 * STEP,
+        max_beyond_fraction: 1e-3,
+        max_mean: 0.25 * f64::from(STEP),
+        ..Limits::default()
+    };
+    for (patches, distance_lod) in [(8, true), (8, false)] {
+        set_patches(&mut app, patches, distance_lod);
+        for level in 1..=max {
+            app.res.settings.tess_inner = level;
+            app.res.settings.tess_outer = level;
+            let tessellated = draw(&mut app, &target, TerrainMesh::Tessellation);
+            let grid = draw(&mut app, &target, TerrainMesh::Grid);
+            let name = format!("patches-{patches}-lod-{distance_lod}-level-{level}");
+            assert_picture(&name, &tessellated, &Expected::all(&grid), &limits);
+        }
+    }
+    target.delete(&gl);
+}
