@@ -179,7 +179,8 @@ pub struct App {
     pub floor: bool,
     viewport: UVec2,
     shader_reloads: u32,
-    split: Option<Command>,
+    /// The mode the right half of a split view toggles.
+    pub(crate) split: Option<Command>,
 }
 
 impl App {

@@ -6,9 +6,16 @@
 //! is 0.1 × the seconds of sliding; the lights, the material, the models
 //! and their texture coordinates stay lueur's (the host's part of the
 //! TP). Leaving the course shaders restores lueur's values.
+//!
+//! What lueur adds around its own programs and cannot add around the
+//! student's is shown unavailable, as the page shows F7: F6's
+//! sRGB-correct lighting (a scene's `color_space` or `split` asking for
+//! it is told so), and `--floor`, refused with the folder on the command
+//! line.
 
-use lueur_core::TextureSet;
 use lueur_core::scene::SLIDE_PER_SEC;
+use lueur_core::settings::ColorSpace;
+use lueur_core::{Command, TextureSet};
 use lueur_gl::{CourseProgram, CourseShaders};
 
 use crate::app::{App, AppError};
@@ -16,6 +23,12 @@ use crate::app::{App, AppError};
 /// `tempsGlissement` per second of sliding, as the course's skeleton
 /// advances it.
 pub const COURSE_SLIDE_PER_SEC: f64 = 0.1;
+
+/// Why sRGB-correct lighting (F6) is not offered with the course's
+/// shaders. The decoding and the encoding are the host's, but the dark
+/// texels are the shader's: it would test decoded texels and discard
+/// other ones, a picture that is not the student's.
+pub const COURSE_COLOR_SPACE_NOTE: &str = "sRGB-correct lighting is lueur's programs' only: the course's shaders light the stored 8-bit values, as the course does (decoded texels would change which ones their dark-texel test discards)";
 
 impl App {
     /// Draws with a course shader folder from now on (`Some`), or with
@@ -27,6 +40,25 @@ impl App {
         let course = shaders.is_some();
         self.renderer.set_course_shaders(shaders)?;
         self.res.light_model.two_side = !course;
+        if course {
+            self.key_notes
+                .unavailable(Command::ToggleColorSpace, COURSE_COLOR_SPACE_NOTE);
+            // A scene may have asked for what is not offered here.
+            if self.res.settings.color_space == ColorSpace::Srgb {
+                self.res.settings.color_space = ColorSpace::Course;
+                self.messages.push(format!(
+                    "color_space srgb: {COURSE_COLOR_SPACE_NOTE}; drawn in the course's look"
+                ));
+            }
+            if self.split == Some(Command::ToggleColorSpace) {
+                self.split = None;
+                self.messages.push(format!(
+                    "split f6: {COURSE_COLOR_SPACE_NOTE}; the view is not split"
+                ));
+            }
+        } else {
+            self.key_notes.remove(Command::ToggleColorSpace);
+        }
         let per_sec = if course {
             COURSE_SLIDE_PER_SEC
         } else {
@@ -38,6 +70,17 @@ impl App {
             }
         }
         Ok(())
+    }
+
+    /// Which shaders draw the lit models and the terrain, for the panel.
+    pub fn shader_set_line(&self) -> String {
+        match self.renderer.course_report() {
+            Some(r) => format!("shaders: the course's, from {}", r.dir),
+            None => match self.renderer.shaders().dir() {
+                Some(d) => format!("shaders: lueur's, from {}", d.display()),
+                None => "shaders: lueur's, built into the binary".to_string(),
+            },
+        }
     }
 }
 
@@ -65,6 +108,9 @@ pub struct CourseState {
     /// How the files were read, as `file: note` (a name in another letter
     /// case, an encoding other than UTF-8, …).
     pub notes: Vec<String>,
+    /// The keys that do nothing with the course's shaders, as `key: why`
+    /// (`f6`: sRGB-correct lighting).
+    pub unavailable: Vec<String>,
 }
 
 impl CourseState {
@@ -108,6 +154,7 @@ impl CourseState {
             dir: report.dir,
             programs,
             notes,
+            unavailable: app.key_notes.unavailable_lines(),
         })
     }
 }

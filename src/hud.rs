@@ -222,6 +222,7 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
             } else {
                 ui.weak("keys: shortcuts of the view");
             }
+            ui.label(app.shader_set_line());
             ui.separator();
             // The TP's catalog of models and textures; a scene's objects
             // have their own, which these keys do not change.
@@ -358,16 +359,18 @@ fn panel(ctx: &egui::Context, app: &App, frame_ms: f64, events: &mut Vec<InputEv
                 SetValue::MsaaSamples,
                 events,
             );
-            choice(
-                ui,
-                s.color_space,
-                &[
-                    (ColorSpace::Course, "course look"),
-                    (ColorSpace::Srgb, "sRGB-correct"),
-                ],
-                Command::ToggleColorSpace,
-                events,
-            );
+            noted(ui, &app.key_notes, Command::ToggleColorSpace, |ui| {
+                choice(
+                    ui,
+                    s.color_space,
+                    &[
+                        (ColorSpace::Course, "course look"),
+                        (ColorSpace::Srgb, "sRGB-correct"),
+                    ],
+                    Command::ToggleColorSpace,
+                    events,
+                );
+            });
             if app.renderer.srgb_encoding() == Some(lueur_gl::SrgbEncoding::Shader) {
                 ui.weak("(encoded by the shaders: this window has no sRGB framebuffer)");
             }

@@ -7,7 +7,7 @@
 
 use std::collections::HashMap;
 
-use lueur_core::commands::key_of;
+use lueur_core::commands::{KEY_TABLE, key_of};
 use lueur_core::{Command, InputEvent};
 use lueur_gl::Limits;
 
@@ -69,6 +69,23 @@ impl KeyNotes {
         );
     }
 
+    /// Forgets the note of `command`: it works as everywhere again.
+    pub fn remove(&mut self, command: Command) {
+        self.notes.remove(&command);
+    }
+
+    /// `key: text` for each command unavailable here, in the key table's
+    /// order.
+    pub fn unavailable_lines(&self) -> Vec<String> {
+        KEY_TABLE
+            .iter()
+            .filter_map(|b| {
+                let note = self.get(b.command).filter(|n| n.unavailable)?;
+                Some(format!("{}: {}", b.key, note.text))
+            })
+            .collect()
+    }
+
     /// The note of `command`, if it has one.
     pub fn get(&self, command: Command) -> Option<&KeyNote> {
         self.notes.get(&command)
@@ -109,5 +126,16 @@ mod tests {
                 .is_some_and(|k| !k.unavailable)
         );
         assert!(n.get(Command::ToggleAxes).is_none());
+        // Every key of the command is listed.
+        assert_eq!(
+            n.unavailable_lines(),
+            [
+                "q: a page cannot close its tab",
+                "escape: a page cannot close its tab"
+            ]
+        );
+        n.remove(Command::Quit);
+        assert_eq!(n.refusal(&InputEvent::Command(Command::Quit)), None);
+        assert!(n.unavailable_lines().is_empty());
     }
 }

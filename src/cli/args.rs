@@ -16,6 +16,7 @@ use lueur_mesh::MAX_OBJ_FILE_BYTES;
 use lueur_mesh::file::check_file;
 
 use crate::app::{AppOptions, SceneSource};
+use crate::course::COURSE_COLOR_SPACE_NOTE;
 
 /// The viewer's options.
 #[derive(Debug, Parser)]
@@ -231,6 +232,15 @@ pub(crate) fn app_options(cli: &Cli) -> anyhow::Result<AppOptions> {
     if let Some(dir) = &cli.course_shaders {
         if let Some(problem) = lueur_gl::renderer::course::course_folder_problem(dir) {
             bail!("--course-shaders {problem}");
+        }
+        if cli.floor {
+            bail!(
+                "--floor draws every lit object with lueur's texel-only program, so nothing of --course-shaders {} would show: pass one or the other",
+                dir.display()
+            );
+        }
+        if cli.split.as_deref() == Some("f6") {
+            bail!("--split f6 with --course-shaders: {COURSE_COLOR_SPACE_NOTE}");
         }
         o.course_shaders = Some(dir.clone());
     }

@@ -537,3 +537,102 @@ fn the_grader_prints_its_table_writes_its_report_and_exits_by_the_verdicts() {
     let _ = std::fs::remove_dir_all(dir);
     let _ = std::fs::remove_dir_all(report);
 }
+
+#[test]
+fn with_the_course_s_shaders_f6_and_floor_are_unavailable_and_said_so() {
+    let dir = course_dir();
+    let dir = dir.to_str().unwrap();
+    let run = |tag: &str, args: &[&str]| {
+        let png = temp_png(tag);
+        let mut all = vec![
+            "--headless",
+            "--size",
+            "64x64",
+            "--course-shaders",
+            dir,
+            "--out",
+            png.to_str().unwrap(),
+            "--print-state",
+        ];
+        all.extend_from_slice(args);
+        let out = run_viewer(&all);
+        let picture = std::fs::read(&png).ok();
+        let _ = std::fs::remove_file(png);
+        (out, picture)
+    };
+    // F6 is refused with its reason, and the state says the course's look.
+    let (out, with_f6) = run("course-f6", &["--keys", "t f6"]);
+    let state = state_of(&out);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(state["settings"]["color_space"], "Course", "{err}");
+    assert!(err.contains("f6: sRGB-correct lighting"), "{err}");
+    let unavailable = state["shaders"]["course"]["unavailable"]
+        .as_array()
+        .expect("the keys unavailable with the course's shaders");
+    assert!(
+        unavailable
+            .iter()
+            .any(|l| l.as_str().is_some_and(|l| l.starts_with("f6: "))),
+        "{unavailable:?}"
+    );
+    let (_, without) = run("course-no-f6", &["--keys", "t"]);
+    assert_eq!(with_f6, without, "f6 changed the picture");
+    // What the command line asks for and cannot be: refused in one line.
+    for (args, needles) in [
+        (&["--floor"][..], &["--floor", "--course-shaders"][..]),
+        (
+            &["--split", "f6"][..],
+            &["--split f6", "--course-shaders"][..],
+        ),
+    ] {
+        let (out, picture) = run("course-refused", args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{args:?} ran: {err}");
+        for n in needles {
+            assert!(err.contains(n), "{args:?}: `{n}` missing from {err}");
+        }
+        assert!(err.trim().lines().count() == 1, "{err}");
+        assert!(picture.is_none(), "{args:?}: a picture was written");
+    }
+    // A scene asking for sRGB-correct lighting and its split is told no.
+    let scene = std::env::temp_dir().join(format!("lueur-course-srgb-{}.ron", std::process::id()));
+    std::fs::write(
+        &scene,
+        "(modes: (color_space: Some(\"srgb\")), split: Some(\"f6\"), objects: [(mesh: Cube(), scale: 3)])",
+    )
+    .unwrap();
+    let (out, _) = run("course-scene", &["--scene", scene.to_str().unwrap()]);
+    let _ = std::fs::remove_file(&scene);
+    let state = state_of(&out);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(state["settings"]["color_space"], "Course", "{err}");
+    assert!(
+        err.contains("color_space srgb: sRGB-correct lighting"),
+        "{err}"
+    );
+    assert!(err.contains("split f6: sRGB-correct lighting"), "{err}");
+}
+
+#[test]
+fn the_panel_says_which_shaders_draw() {
+    let ctx = context();
+    let mut app = tp_app(&ctx);
+    let lueur = app.shader_set_line();
+    assert!(lueur.starts_with("shaders: lueur's"), "{lueur}");
+    app.set_course_shaders(Some(own_set())).unwrap();
+    let course = app.shader_set_line();
+    assert!(course.starts_with("shaders: the course's"), "{course}");
+    assert!(course.contains(course_dir().to_str().unwrap()), "{course}");
+    assert!(
+        app.key_notes
+            .get(lueur_core::Command::ToggleColorSpace)
+            .is_some_and(|n| n.unavailable)
+    );
+    app.set_course_shaders(None).unwrap();
+    assert_eq!(app.shader_set_line(), lueur);
+    assert!(
+        app.key_notes
+            .get(lueur_core::Command::ToggleColorSpace)
+            .is_none()
+    );
+}
