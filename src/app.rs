@@ -24,6 +24,7 @@ use lueur_core::state::{StateReport, report};
 use lueur_core::systems::{Resources, update};
 use lueur_gl::{Renderer, ShaderLibrary, Target};
 
+use crate::activity::Activity;
 use crate::assets::{MeshDetail, load_catalog};
 use crate::files::Files;
 use crate::key_notes::KeyNotes;
@@ -61,6 +62,9 @@ pub struct AppOptions {
     /// Draw the lit meshes with the texel-only program (`--floor`; see
     /// [`lueur_core::RenderConfig::floor`]).
     pub floor: bool,
+    /// Where the app says what it is doing, for a watcher (the headless
+    /// run's time limit).
+    pub activity: Activity,
 }
 
 impl Default for AppOptions {
@@ -78,6 +82,7 @@ impl Default for AppOptions {
             files: Files::disk(),
             msaa: None,
             floor: false,
+            activity: Activity::default(),
         }
     }
 }
@@ -177,6 +182,8 @@ pub struct App {
     /// Written into each frame's config: the lit meshes drawn by the
     /// texel-only program (the bench's floor).
     pub floor: bool,
+    /// What the app is doing, said before each step that may take long.
+    pub activity: Activity,
     viewport: UVec2,
     shader_reloads: u32,
     /// The mode the right half of a split view toggles.
@@ -209,6 +216,10 @@ impl App {
         let mut split = None;
         let scene = match &options.scene {
             None => {
+                options.activity.set(format!(
+                    "loading the TP's models and textures from {}",
+                    options.assets_dir.display()
+                ));
                 let catalog = load_catalog(
                     &mut renderer,
                     &options.files,
@@ -227,6 +238,8 @@ impl App {
                 }
             }
             Some(source) => {
+                let (SceneSource::File(named) | SceneSource::Obj(named)) = source;
+                options.activity.set(format!("loading {}", named.display()));
                 let (desc, path) = match source {
                     SceneSource::File(path) => {
                         let text = options
@@ -296,6 +309,7 @@ impl App {
             key_notes,
             reloads_shaders: !options.files.is_memory(),
             floor: options.floor,
+            activity: options.activity.clone(),
             viewport: UVec2::new(1, 1),
             shader_reloads: 0,
             split,
@@ -310,6 +324,8 @@ impl App {
         // viewer runs.
         app.step(0.0);
         app.extract();
+        app.activity
+            .set(format!("building {}", app.programs_of(&app.frame)));
         if let Err(e) = app.renderer.prepare(&app.frame, false) {
             if app.renderer.course_shaders().is_none() {
                 return Err(e.into());
@@ -417,6 +433,7 @@ impl App {
     pub fn render(&mut self, target: Target<'_>) {
         let Some(command) = self.split else {
             self.extract();
+            self.say_drawing();
             self.renderer.render(&self.frame, target);
             return;
         };
@@ -440,8 +457,15 @@ impl App {
             self.frame.origin = origin;
             self.frame.config.shader_mode = self.shader_mode;
             self.frame.config.floor = self.floor;
+            self.say_drawing();
             self.renderer.render(&self.frame, target);
         }
+    }
+
+    /// Says which programs the frame about to be drawn uses.
+    fn say_drawing(&self) {
+        self.activity
+            .set(format!("drawing with {}", self.programs_of(&self.frame)));
     }
 
     /// The state report of `--print-state`.

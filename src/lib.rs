@@ -11,9 +11,11 @@
 //! scripts every front door plays, [`files`] where the files are read,
 //! [`stats`] the frame-time statistics the viewer prints and the bench
 //! reads back, [`picture`] the picture comparison the tests and the bench
-//! measure pictures with, [`course`] the viewer on a course shader folder
+//! measure pictures with, [`course`] the viewer on a course shader folder,
+//! [`activity`] what the app is doing for a watcher on another thread,
 //! and [`grade`] the grader of such a folder against the reference.
 
+pub mod activity;
 pub mod app;
 pub mod assets;
 #[cfg(not(target_arch = "wasm32"))]

@@ -15,6 +15,7 @@ use lueur_core::systems::is_mode_command;
 use lueur_mesh::MAX_OBJ_FILE_BYTES;
 use lueur_mesh::file::check_file;
 
+use super::watchdog::DEFAULT_TIME_LIMIT_SECS;
 use crate::app::{AppOptions, SceneSource};
 use crate::course::COURSE_COLOR_SPACE_NOTE;
 
@@ -52,6 +53,12 @@ pub struct Cli {
     /// `shot.png`).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Headless: stop the run after SECS seconds, saying what it was
+    /// doing (the program being drawn), with exit status 124; 0 for no
+    /// limit. Default: 120. In a window, a frame over a second is
+    /// reported in the panel and the log instead.
+    #[arg(long, value_name = "SECS", requires = "headless")]
+    pub time_limit: Option<f64>,
     /// Print the final state as JSON (in a window, when it closes).
     #[arg(long)]
     pub print_state: bool,
@@ -117,6 +124,22 @@ pub struct Cli {
 }
 
 impl Cli {
+    /// How long a headless run may take (`None`: no limit), or why
+    /// `--time-limit` cannot be one.
+    pub fn time_limit(&self) -> anyhow::Result<Option<std::time::Duration>> {
+        let secs = self.time_limit.unwrap_or(DEFAULT_TIME_LIMIT_SECS);
+        if secs == 0.0 {
+            return Ok(None);
+        }
+        match std::time::Duration::try_from_secs_f64(secs) {
+            Ok(d) => Ok(Some(d)),
+            Err(_) => bail!(
+                "--time-limit {}: expected a number of seconds ≥ 0 (0: no limit)",
+                crate::script::secs(secs)
+            ),
+        }
+    }
+
     /// The picture a headless run writes.
     pub fn out_path(&self) -> PathBuf {
         self.out

@@ -1,6 +1,6 @@
 //! The headless front door: an EGL context with no window that applies
 //! the key script, steps `--frames` frames of `--dt` seconds, writes
-//! `--out` and prints `--print-state`.
+//! `--out` and prints `--print-state`, all within `--time-limit`.
 
 use std::sync::Arc;
 use std::time::Instant;
@@ -11,6 +11,7 @@ use lueur_gl::{Offscreen, OffscreenSpec, Target};
 use super::args::Cli;
 use super::print_messages;
 use super::screenshot::{save_screenshot, write_image};
+use super::watchdog::{DEFAULT_TIME_LIMIT_SECS, Watchdog};
 use crate::app::{App, AppOptions};
 use crate::script::{DEFAULT_DT_SECS, ScriptStep, play_script};
 use crate::stats::FrameStats;
@@ -25,6 +26,10 @@ pub(crate) fn run_headless(
     } else {
         DevicePreference::Hardware
     };
+    let activity = options.activity.clone();
+    let secs = cli.time_limit.unwrap_or(DEFAULT_TIME_LIMIT_SECS);
+    let _watchdog = Watchdog::start(cli.time_limit()?, secs, activity.clone());
+    activity.set("creating the OpenGL context".into());
     let ctx = lueur_gl::create_headless(pref)?;
     let mut app = App::new(Arc::clone(&ctx.gl), options)?;
     let (w, h) = cli.size;
@@ -52,6 +57,7 @@ pub(crate) fn run_headless(
     app.render(Target::Offscreen(&target));
     let pixels = target.read_rgba8(&ctx.gl);
     let out = cli.out_path();
+    activity.set(format!("writing {}", out.display()));
     write_image(&out, w, h, &pixels)?;
     print_messages(&app);
     if cli.print_state {

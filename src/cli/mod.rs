@@ -4,12 +4,14 @@
 //! `--print-state`. Every user mistake is a one-line error, not a panic.
 //!
 //! `args` holds the flags and what they turn into, `screenshot` the PNG
-//! files, `headless` and `windowed` the two runs; the key scripts are
+//! files, `headless` and `windowed` the two runs, `watchdog` the
+//! headless run's time limit; the key scripts are
 //! `crate::script`, shared with the browser's front door.
 
 mod args;
 mod headless;
 mod screenshot;
+mod watchdog;
 mod windowed;
 
 use anyhow::bail;
@@ -19,6 +21,7 @@ pub use crate::script::MAX_STEPS;
 use crate::script::{DEFAULT_DT_SECS, parse_script, script_steps, secs};
 pub use args::{Cli, ShaderModeArg, TerrainMeshArg, key_table_markdown};
 use lueur_core::time::MAX_STEP_SECS;
+pub use watchdog::{DEFAULT_TIME_LIMIT_SECS, TIME_LIMIT_EXIT_CODE};
 
 use crate::app::App;
 
@@ -80,6 +83,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     }
     if cli.headless {
         screenshot::check_output(&cli.out_path())?;
+        cli.time_limit()?;
     }
     let options = args::app_options(&cli)?;
     if cli.headless {

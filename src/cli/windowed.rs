@@ -2,6 +2,7 @@
 //! watcher, F12 screenshots and `--stats` frame intervals.
 
 use std::sync::Arc;
+use std::time::Instant;
 
 use lueur_core::{InputEvent, Requests};
 use lueur_gl::Target;
@@ -68,7 +69,11 @@ impl WindowApp for Windowed {
         self.app.set_viewport(width, height);
         let requests =
             std::mem::take(&mut self.pending) | self.app.step(self.fixed_dt.unwrap_or(delta_secs));
+        let start = Instant::now();
         self.app.render(Target::Default { width, height });
+        // The driver compiles a program when it is first drawn with: the
+        // frame that waited for a slow one says which it was.
+        self.app.note_frame_time(start.elapsed().as_secs_f64());
         if requests.screenshot {
             let gl = Arc::clone(self.app.renderer.gl());
             let rgba = lueur_gl::read_default_rgba8(&gl, width, height);
@@ -138,7 +143,11 @@ pub(crate) fn run_windowed(
         window,
         Box::new(move |gl, driver, window| {
             log::info!("OpenGL: {} ({})", driver.renderer, driver.version);
+            let start = Instant::now();
             let mut app = App::new(Arc::clone(&gl), &options).map_err(|e| e.to_string())?;
+            // The first frame's programs are built here, before a window
+            // shows: a slow one is said as a slow frame is.
+            app.note_frame_time(start.elapsed().as_secs_f64());
             let hud = if no_hud {
                 None
             } else {

@@ -636,3 +636,78 @@ fn the_panel_says_which_shaders_draw() {
             .is_none()
     );
 }
+
+/// Makes `file`'s `main` fill and read a local array of `size` floats
+/// indexed by the fragment's position: a shader that is right, and that
+/// llvmpipe takes seconds (`size` 1024) to minutes (65536) to compile.
+pub fn slow_shader(dir: &Path, file: &str, size: u32) {
+    let path = dir.join(file);
+    let text = std::fs::read_to_string(&path).unwrap();
+    let end = text.rfind('}').expect("main's closing brace");
+    let slow = format!(
+        "    float big[{size}];\n    for (int i = 0; i < {size}; i++) big[i] = float(i) * 1e-9;\n    \
+         FragColor.r += big[(int(gl_FragCoord.x) * 97 + int(gl_FragCoord.y)) % {size}];\n"
+    );
+    std::fs::write(&path, format!("{}{slow}{}", &text[..end], &text[end..])).unwrap();
+}
+
+#[test]
+fn a_slow_course_shader_stops_at_the_time_limit_naming_its_program() {
+    let dir = course_copy("slow");
+    slow_shader(&dir, "phong.fragments.glsl", 65536);
+    let png = temp_png("course-slow");
+    let start = std::time::Instant::now();
+    // Mesa's shader cache would hide the compile on a second run.
+    let out = std::process::Command::new(crate::viewer_cli::viewer_binary())
+        .args([
+            "--headless",
+            "--software",
+            "--size",
+            "64x64",
+            "--time-limit",
+            "8",
+        ])
+        .args(["--course-shaders", dir.to_str().unwrap()])
+        .args(["--out", png.to_str().unwrap()])
+        .env("MESA_SHADER_CACHE_DISABLE", "true")
+        .output()
+        .expect("the viewer starts");
+    let took = start.elapsed();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        out.status.code(),
+        Some(lueur::cli::TIME_LIMIT_EXIT_CODE),
+        "{err}"
+    );
+    assert!(err.contains("--time-limit 8 s"), "{err}");
+    let program = dir.join("phong.fragments.glsl");
+    assert!(
+        err.contains("the course's phong program") && err.contains(program.to_str().unwrap()),
+        "{err}"
+    );
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(!png.exists(), "a picture was written");
+    // Stopped at the limit, not when the compile ended (a minute or more).
+    assert!(took < std::time::Duration::from_secs(30), "{took:?}");
+    // A limit that is not a number of seconds is refused up front, and
+    // the limit is a headless run's.
+    for (bad, said) in [
+        ("-1", "-1"),
+        ("nan", "NaN"),
+        ("1e300", "1e300"),
+        ("inf", "inf"),
+    ] {
+        let flag = format!("--time-limit={bad}");
+        let out = run_viewer(&["--headless", &flag, "--out", png.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            !out.status.success() && err.contains(&format!("--time-limit {said}: expected")),
+            "{bad}: {err}"
+        );
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        assert!(!png.exists(), "{bad}: a picture was written");
+    }
+    let windowed = run_viewer(&["--time-limit", "5"]);
+    assert!(!windowed.status.success());
+    let _ = std::fs::remove_dir_all(dir);
+}

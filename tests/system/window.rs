@@ -188,3 +188,36 @@ fn msaa_in_a_real_window_smooths_the_outline_and_f8_turns_it_off() {
     assert!(status.success(), "exit status {status}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+#[ignore = "needs Xvfb and xdotool: cargo test --test system -- --ignored"]
+fn a_frame_over_a_second_says_so_naming_its_program() {
+    let x = Xvfb::start("800x600x24");
+    let dir = std::env::temp_dir().join(format!("lueur-window-slow-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    for f in lueur_gl::renderer::course::COURSE_FILES {
+        let from = lueur::assets::default_shader_dir().join("course").join(f);
+        std::fs::copy(from, dir.join(f)).unwrap();
+    }
+    // The first frame is Phong's; `p` makes the next one build Gouraud's,
+    // slow to compile.
+    crate::course::slow_shader(&dir, "gouraud.fragments.glsl", 2048);
+    let out = std::process::Command::new(crate::viewer_cli::viewer_binary())
+        .args(["--size", "200x150", "--keys", "p", "--frames", "3"])
+        .args(["--course-shaders", dir.to_str().unwrap()])
+        .env("DISPLAY", &x.display)
+        .env("MESA_SHADER_CACHE_DISABLE", "true")
+        .output()
+        .expect("the viewer runs");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    let program = dir.join("gouraud.fragments.glsl");
+    assert!(
+        err.contains("a frame took")
+            && err.contains("the course's gouraud program")
+            && err.contains(program.to_str().unwrap()),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(dir);
+}

@@ -56,6 +56,12 @@ fn the_readme_states_each_limit_the_code_enforces() {
         format!("| {} |", grouped(lueur::cli::MAX_STEPS)),
         format!("{lo} to {}", grouped(hi as u64)),
         format!("0° to {angle}°, 0 to {exponent}"),
+        format!("| {} s by default |", lueur::cli::DEFAULT_TIME_LIMIT_SECS),
+        format!("exit status {} |", lueur::cli::TIME_LIMIT_EXIT_CODE),
+        format!(
+            "| A frame in a window | {} s |",
+            lueur::activity::SLOW_FRAME_SECS
+        ),
     ];
     for s in &stated {
         assert!(
