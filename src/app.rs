@@ -24,6 +24,7 @@ use lueur_core::state::{StateReport, report};
 use lueur_core::systems::{Resources, update};
 use lueur_gl::{Renderer, ShaderLibrary, Target};
 
+use crate::activity::Activity;
 use crate::assets::{MeshDetail, load_catalog};
 use crate::files::Files;
 use crate::key_notes::KeyNotes;
@@ -61,6 +62,9 @@ pub struct AppOptions {
     /// Draw the lit meshes with the texel-only program (`--floor`; see
     /// [`lueur_core::RenderConfig::floor`]).
     pub floor: bool,
+    /// Where the app says what it is doing, for a watcher (the headless
+    /// run's time limit).
+    pub activity: Activity,
 }
 
 impl Default for AppOptions {
@@ -78,6 +82,7 @@ impl Default for AppOptions {
             files: Files::disk(),
             msaa: None,
             floor: false,
+            activity: Activity::default(),
         }
     }
 }
@@ -110,13 +115,16 @@ pub enum SceneSource {
 const OBJ_FIT_RADIUS: f32 = 7.0;
 
 /// The scene of `--obj`: the model under the TP's three lights (a
-/// scene's default).
+/// scene's default). Its object names the file relative to the file's
+/// own folder, the folder a scene's files are looked for in first, so a
+/// path is found where it was given (`obj/model.obj`, `../x/model.obj`).
 fn obj_scene(path: &std::path::Path) -> SceneDesc {
+    let file = path.file_name().unwrap_or(path.as_os_str());
     SceneDesc {
         objects: vec![ObjectDesc {
             name: None,
             mesh: MeshDesc::Obj {
-                path: path.display().to_string(),
+                path: std::path::Path::new(file).display().to_string(),
                 fit: Some(OBJ_FIT_RADIUS),
             },
             material: None,
@@ -174,9 +182,12 @@ pub struct App {
     /// Written into each frame's config: the lit meshes drawn by the
     /// texel-only program (the bench's floor).
     pub floor: bool,
+    /// What the app is doing, said before each step that may take long.
+    pub activity: Activity,
     viewport: UVec2,
     shader_reloads: u32,
-    split: Option<Command>,
+    /// The mode the right half of a split view toggles.
+    pub(crate) split: Option<Command>,
 }
 
 impl App {
@@ -205,6 +216,10 @@ impl App {
         let mut split = None;
         let scene = match &options.scene {
             None => {
+                options.activity.set(format!(
+                    "loading the TP's models and textures from {}",
+                    options.assets_dir.display()
+                ));
                 let catalog = load_catalog(
                     &mut renderer,
                     &options.files,
@@ -219,9 +234,12 @@ impl App {
                     model: Some(tp.model),
                     lights: tp.lights.to_vec(),
                     terrain: tp.terrain,
+                    left_out: Vec::new(),
                 }
             }
             Some(source) => {
+                let (SceneSource::File(named) | SceneSource::Obj(named)) = source;
+                options.activity.set(format!("loading {}", named.display()));
                 let (desc, path) = match source {
                     SceneSource::File(path) => {
                         let text = options
@@ -238,20 +256,36 @@ impl App {
                     .parent()
                     .map(std::path::Path::to_path_buf)
                     .unwrap_or_default();
+                // A scene's files are its own first, then the assets'; a
+                // model named by itself is only where it was named.
+                let dirs = match source {
+                    SceneSource::File(_) => vec![scene_dir, options.assets_dir.clone()],
+                    SceneSource::Obj(_) => vec![scene_dir],
+                };
                 // A scene pays only for what it declares: programs are
                 // specialised to the features its entities use.
                 shader_mode = ShaderMode::Specialized;
                 split = desc.split.clone();
-                load_scene(
+                let entities = load_scene(
                     &mut world,
                     &mut res,
                     &mut renderer,
                     &desc,
                     &options.files,
-                    vec![scene_dir, options.assets_dir.clone()],
+                    dirs,
                     &mut messages,
                 )
-                .map_err(|e| AppError::Scene(format!("{}: {e}", path.display())))?
+                .map_err(|e| AppError::Scene(format!("{}: {e}", path.display())))?;
+                // The model was all that was asked for: without it there
+                // is nothing to show, and saying why is the answer.
+                if let (SceneSource::Obj(_), None) = (source, entities.model) {
+                    let why = match entities.left_out.is_empty() {
+                        true => format!("{}: nothing to draw", path.display()),
+                        false => entities.left_out.join("; "),
+                    };
+                    return Err(AppError::Scene(why));
+                }
+                entities
             }
         };
         if let Some(mode) = options.shader_mode {
@@ -275,6 +309,7 @@ impl App {
             key_notes,
             reloads_shaders: !options.files.is_memory(),
             floor: options.floor,
+            activity: options.activity.clone(),
             viewport: UVec2::new(1, 1),
             shader_reloads: 0,
             split,
@@ -289,6 +324,8 @@ impl App {
         // viewer runs.
         app.step(0.0);
         app.extract();
+        app.activity
+            .set(format!("building {}", app.programs_of(&app.frame)));
         if let Err(e) = app.renderer.prepare(&app.frame, false) {
             if app.renderer.course_shaders().is_none() {
                 return Err(e.into());
@@ -396,6 +433,7 @@ impl App {
     pub fn render(&mut self, target: Target<'_>) {
         let Some(command) = self.split else {
             self.extract();
+            self.say_drawing();
             self.renderer.render(&self.frame, target);
             return;
         };
@@ -419,8 +457,15 @@ impl App {
             self.frame.origin = origin;
             self.frame.config.shader_mode = self.shader_mode;
             self.frame.config.floor = self.floor;
+            self.say_drawing();
             self.renderer.render(&self.frame, target);
         }
+    }
+
+    /// Says which programs the frame about to be drawn uses.
+    fn say_drawing(&self) {
+        self.activity
+            .set(format!("drawing with {}", self.programs_of(&self.frame)));
     }
 
     /// The state report of `--print-state`.

@@ -12,10 +12,12 @@
 //! [`stats`] the frame-time statistics the viewer prints and the bench
 //! reads back, [`picture`] the picture comparison the tests and the bench
 //! measure pictures with, [`course`] the viewer on a course shader folder,
+//! [`activity`] what the app is doing for a watcher on another thread,
 //! [`grade`] the grader of such a folder against the reference and
 //! `class` the grader of a whole class's submissions (native only: it
 //! reads zips and starts processes).
 
+pub mod activity;
 pub mod app;
 pub mod assets;
 #[cfg(not(target_arch = "wasm32"))]

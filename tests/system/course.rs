@@ -573,3 +573,177 @@ fn the_grader_prints_its_table_writes_its_report_and_exits_by_the_verdicts() {
     let _ = std::fs::remove_dir_all(dir);
     let _ = std::fs::remove_dir_all(report);
 }
+
+#[test]
+fn with_the_course_s_shaders_f6_and_floor_are_unavailable_and_said_so() {
+    let dir = course_dir();
+    let dir = dir.to_str().unwrap();
+    let run = |tag: &str, args: &[&str]| {
+        let png = temp_png(tag);
+        let mut all = vec![
+            "--headless",
+            "--size",
+            "64x64",
+            "--course-shaders",
+            dir,
+            "--out",
+            png.to_str().unwrap(),
+            "--print-state",
+        ];
+        all.extend_from_slice(args);
+        let out = run_viewer(&all);
+        let picture = std::fs::read(&png).ok();
+        let _ = std::fs::remove_file(png);
+        (out, picture)
+    };
+    // F6 is refused with its reason, and the state says the course's look.
+    let (out, with_f6) = run("course-f6", &["--keys", "t f6"]);
+    let state = state_of(&out);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(state["settings"]["color_space"], "Course", "{err}");
+    assert!(err.contains("f6: sRGB-correct lighting"), "{err}");
+    let unavailable = state["shaders"]["course"]["unavailable"]
+        .as_array()
+        .expect("the keys unavailable with the course's shaders");
+    assert!(
+        unavailable
+            .iter()
+            .any(|l| l.as_str().is_some_and(|l| l.starts_with("f6: "))),
+        "{unavailable:?}"
+    );
+    let (_, without) = run("course-no-f6", &["--keys", "t"]);
+    assert_eq!(with_f6, without, "f6 changed the picture");
+    // What the command line asks for and cannot be: refused in one line.
+    for (args, needles) in [
+        (&["--floor"][..], &["--floor", "--course-shaders"][..]),
+        (
+            &["--split", "f6"][..],
+            &["--split f6", "--course-shaders"][..],
+        ),
+    ] {
+        let (out, picture) = run("course-refused", args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{args:?} ran: {err}");
+        for n in needles {
+            assert!(err.contains(n), "{args:?}: `{n}` missing from {err}");
+        }
+        assert!(err.trim().lines().count() == 1, "{err}");
+        assert!(picture.is_none(), "{args:?}: a picture was written");
+    }
+    // A scene asking for sRGB-correct lighting and its split is told no.
+    let scene = std::env::temp_dir().join(format!("lueur-course-srgb-{}.ron", std::process::id()));
+    std::fs::write(
+        &scene,
+        "(modes: (color_space: Some(\"srgb\")), split: Some(\"f6\"), objects: [(mesh: Cube(), scale: 3)])",
+    )
+    .unwrap();
+    let (out, _) = run("course-scene", &["--scene", scene.to_str().unwrap()]);
+    let _ = std::fs::remove_file(&scene);
+    let state = state_of(&out);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(state["settings"]["color_space"], "Course", "{err}");
+    assert!(
+        err.contains("color_space srgb: sRGB-correct lighting"),
+        "{err}"
+    );
+    assert!(err.contains("split f6: sRGB-correct lighting"), "{err}");
+}
+
+#[test]
+fn the_panel_says_which_shaders_draw() {
+    let ctx = context();
+    let mut app = tp_app(&ctx);
+    let lueur = app.shader_set_line();
+    assert!(lueur.starts_with("shaders: lueur's"), "{lueur}");
+    app.set_course_shaders(Some(own_set())).unwrap();
+    let course = app.shader_set_line();
+    assert!(course.starts_with("shaders: the course's"), "{course}");
+    assert!(course.contains(course_dir().to_str().unwrap()), "{course}");
+    assert!(
+        app.key_notes
+            .get(lueur_core::Command::ToggleColorSpace)
+            .is_some_and(|n| n.unavailable)
+    );
+    app.set_course_shaders(None).unwrap();
+    assert_eq!(app.shader_set_line(), lueur);
+    assert!(
+        app.key_notes
+            .get(lueur_core::Command::ToggleColorSpace)
+            .is_none()
+    );
+}
+
+/// Makes `file`'s `main` fill and read a local array of `size` floats
+/// indexed by the fragment's position: a shader that is right, and that
+/// llvmpipe takes seconds (`size` 1024) to minutes (65536) to compile.
+pub fn slow_shader(dir: &Path, file: &str, size: u32) {
+    let path = dir.join(file);
+    let text = std::fs::read_to_string(&path).unwrap();
+    let end = text.rfind('}').expect("main's closing brace");
+    let slow = format!(
+        "    float big[{size}];\n    for (int i = 0; i < {size}; i++) big[i] = float(i) * 1e-9;\n    \
+         FragColor.r += big[(int(gl_FragCoord.x) * 97 + int(gl_FragCoord.y)) % {size}];\n"
+    );
+    std::fs::write(&path, format!("{}{slow}{}", &text[..end], &text[end..])).unwrap();
+}
+
+#[test]
+fn a_slow_course_shader_stops_at_the_time_limit_naming_its_program() {
+    let dir = course_copy("slow");
+    slow_shader(&dir, "phong.fragments.glsl", 65536);
+    let png = temp_png("course-slow");
+    let start = std::time::Instant::now();
+    // Mesa's shader cache would hide the compile on a second run.
+    let out = std::process::Command::new(crate::viewer_cli::viewer_binary())
+        .args([
+            "--headless",
+            "--software",
+            "--size",
+            "64x64",
+            "--time-limit",
+            "8",
+        ])
+        .args(["--course-shaders", dir.to_str().unwrap()])
+        .args(["--out", png.to_str().unwrap()])
+        .env("MESA_SHADER_CACHE_DISABLE", "true")
+        .output()
+        .expect("the viewer starts");
+    let took = start.elapsed();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        out.status.code(),
+        Some(lueur::cli::TIME_LIMIT_EXIT_CODE),
+        "{err}"
+    );
+    assert!(err.contains("--time-limit 8 s"), "{err}");
+    let program = dir.join("phong.fragments.glsl");
+    assert!(
+        err.contains("the course's phong program") && err.contains(program.to_str().unwrap()),
+        "{err}"
+    );
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(!png.exists(), "a picture was written");
+    // Stopped at the limit, not when the compile ended (a minute or more).
+    assert!(took < std::time::Duration::from_secs(30), "{took:?}");
+    // A limit that is not a number of seconds is refused up front, and
+    // the limit is a headless run's.
+    for (bad, said) in [
+        ("-1", "-1"),
+        ("nan", "NaN"),
+        ("1e300", "1e300"),
+        ("inf", "inf"),
+    ] {
+        let flag = format!("--time-limit={bad}");
+        let out = run_viewer(&["--headless", &flag, "--out", png.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            !out.status.success() && err.contains(&format!("--time-limit {said}: expected")),
+            "{bad}: {err}"
+        );
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        assert!(!png.exists(), "{bad}: a picture was written");
+    }
+    let windowed = run_viewer(&["--time-limit", "5"]);
+    assert!(!windowed.status.success());
+    let _ = std::fs::remove_dir_all(dir);
+}
