@@ -7,8 +7,10 @@
 //! takes gigabytes to compile (out of memory) — first as a folder, then
 //! as a zip into the same report, then with one student fixed. The
 //! slow shaders stay slow on every run whatever Mesa's shader cache
-//! holds: the endless loop runs, and the huge array's compile is stopped
-//! at the memory limit before it ends, so it is never cached. One test,
+//! holds: the endless loop runs, and the huge array carries a number of
+//! this run's own, so its compile is never one the cache holds (any
+//! program that once compiled it in full, whatever its limits, would
+//! have left it there). One test,
 //! run as one process tree; the children make their own contexts.
 
 use std::io::Write as _;
@@ -80,13 +82,21 @@ fn endless(text: String) -> String {
 }
 
 /// A local array of 65536 floats: llvmpipe takes minutes and gigabytes
-/// to compile it (204 s and 2.8 GB measured).
+/// to compile it (204 s and 2.8 GB measured). Its constant is this
+/// run's own (the process and the clock), so Mesa's shader cache, which
+/// keys on the shader's code, never holds it.
 fn huge_array(text: String) -> String {
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.subsec_nanos());
+    let own = (std::process::id() ^ nanos) % 1_000_000 + 1;
     let text = replace(
         text,
         "void main()\n{\n",
-        "void main()\n{\n    float big[65536];\n    for (int i = 0; i < 65536; i++)\n        \
-         big[i] = float(i) * tempsGlissement;\n",
+        &format!(
+            "void main()\n{{\n    float big[65536];\n    for (int i = 0; i < 65536; i++)\n        \
+             big[i] = float(i) * tempsGlissement + {own}.0;\n"
+        ),
     );
     replace(
         text,

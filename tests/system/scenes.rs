@@ -358,15 +358,23 @@ fn user_models_load_with_normals_fallbacks_and_clear_messages() {
         .unwrap();
     assert!((material.diffuse.x - 0.9).abs() < 1e-6 && (material.shininess - 30.0).abs() < 1e-6);
 
-    // A broken OBJ: a message, no object, no panic.
+    // A broken OBJ, the only model asked for: no app, an error naming
+    // the file and the reason, no panic.
     let obj = write_obj(&dir, "broken.obj", "v 0 0 0\nv 1 0 0\nf 1 2 99\n");
-    let app = scene_app(&ctx, SceneSource::Obj(obj));
-    assert!(
-        app.messages.iter().any(|m| m.contains("broken.obj")),
-        "{:?}",
-        app.messages
-    );
-    assert_eq!(app.world.query::<&lueur_core::Mesh>().iter().count(), 0);
+    let options = AppOptions {
+        scene: Some(SceneSource::Obj(obj)),
+        ..AppOptions::default()
+    };
+    match App::new(Arc::clone(&ctx.gl), &options) {
+        Ok(_) => panic!("a broken OBJ alone is an error"),
+        Err(e) => {
+            let e = e.to_string();
+            assert!(
+                e.contains("broken.obj") && e.contains("position index 99 is out of range"),
+                "{e}"
+            );
+        }
+    }
     let _ = std::fs::remove_dir_all(dir);
 }
 
