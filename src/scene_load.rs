@@ -7,7 +7,7 @@
 //! skipped (a broken OBJ), never a panic.
 
 use std::collections::HashMap;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use glam::{EulerRot, Quat, Vec3, Vec4};
 use hecs::{Entity, World};
@@ -18,7 +18,7 @@ use lueur_core::{
     TextureSlot, Transform,
 };
 use lueur_gl::Renderer;
-use lueur_mesh::{CubeUv, MeshData, ObjMaterial};
+use lueur_mesh::{CubeUv, MeshData, ObjMaterial, WrittenPath};
 use web_time::Instant;
 
 use crate::files::Files;
@@ -85,18 +85,11 @@ fn hue(h: f32) -> [f32; 3] {
 }
 
 impl Loader<'_> {
+    /// Where `file`, as the scene wrote it on any system, is: relative, in
+    /// each folder; absolute, where it is, or by its file name in each
+    /// folder (a path from another machine).
     fn find(&self, file: &str) -> Result<PathBuf, String> {
-        let p = Path::new(file);
-        if p.is_absolute() && self.files.exists(p) {
-            return Ok(p.to_path_buf());
-        }
-        let tried: Vec<PathBuf> = if p.is_absolute() {
-            // A path from another machine: try its file name here.
-            let name = p.file_name().map(PathBuf::from).unwrap_or_default();
-            self.dirs.iter().map(|d| d.join(&name)).collect()
-        } else {
-            self.dirs.iter().map(|d| d.join(p)).collect()
-        };
+        let tried = WrittenPath::parse(file).candidates(&self.dirs);
         // The first that exists, whatever it is: the reader then says why a
         // folder or a device is not a texture.
         tried
@@ -104,6 +97,9 @@ impl Loader<'_> {
             .find(|t| self.files.exists(t))
             .cloned()
             .ok_or_else(|| {
+                if tried.is_empty() {
+                    return format!("{file}: names no file");
+                }
                 let places: Vec<String> = tried.iter().map(|t| t.display().to_string()).collect();
                 format!("{file}: not found (looked for {})", places.join(", "))
             })

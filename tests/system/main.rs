@@ -33,4 +33,5 @@ mod textures;
 mod viewer_cli;
 mod window;
 mod window_context;
+mod windows_paths;
 mod xwindow;

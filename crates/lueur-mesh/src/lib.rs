@@ -1,6 +1,7 @@
 //! lueur's geometry and image data: procedural shapes (cube, sphere, torus,
 //! cylinder, cone, plane), Newell's teapot from its Bézier patches, Wavefront
-//! OBJ/MTL loading and PNG/JPEG texture decoding, the bounded reader every
+//! OBJ/MTL loading and PNG/JPEG texture decoding, the paths files name
+//! (written on any system), the bounded reader every
 //! file goes through, and for contexts without tessellation shaders or
 //! polygon mode, quad patches subdivided as the tessellator does and
 //! triangle edges as lines, whether a mesh is a closed solid (whose back
@@ -23,6 +24,7 @@ pub mod patch_grid;
 pub mod shapes;
 pub mod teapot;
 pub mod texture;
+pub mod written_path;
 
 pub use closed::{BoundingSphere, bounding_sphere, encloses_volume};
 pub use error::MeshError;
@@ -34,3 +36,4 @@ pub use patch_grid::{PatchGrid, equal_spacing_level, subdivide_quad};
 pub use shapes::*;
 pub use teapot::*;
 pub use texture::*;
+pub use written_path::WrittenPath;

@@ -16,7 +16,7 @@ use std::path::{Path, PathBuf};
 use glam::Vec3;
 
 use crate::file::{FileError, read_file};
-use crate::{MeshData, MeshError};
+use crate::{MeshData, MeshError, WrittenPath};
 
 /// What a default material looks like: OpenGL's glMaterial defaults, used
 /// for any colour the MTL leaves out.
@@ -66,8 +66,11 @@ pub struct ObjMaterial {
     /// `Ns`, the Phong exponent as written (MTL allows 0–1000).
     pub shininess: f32,
     /// `map_Kd` file. From [`load_obj`] it is resolved against the OBJ's
-    /// folder; from [`load_obj_from_bytes`] it is kept as written. Options
-    /// before the file name (`-s 1 1 1 file.png`) are dropped.
+    /// folder, written on any system (`textures\red.png`; one from another
+    /// machine, `C:\Users\…\red.png`, is looked for by its file name
+    /// there); from [`load_obj_from_bytes`] it is kept as written. Options
+    /// before the file name (`-s 1 1 1 file.png`) are dropped; a value that
+    /// names no file (`C:\`) is none, with a warning.
     pub diffuse_texture: Option<PathBuf>,
     /// `map_Bump`, `bump` or `norm` file, taken as a normal map, resolved
     /// like `diffuse_texture`.
@@ -82,8 +85,9 @@ pub const MAX_OBJ_FILE_BYTES: u64 = 512 << 20;
 pub const MAX_MTL_FILE_BYTES: u64 = 16 << 20;
 
 /// Loads an OBJ file, its MTL libraries (looked up next to it) and resolves
-/// texture paths against its folder. A texture absolute path that does not
-/// exist is replaced, with a warning, by its file name next to the OBJ.
+/// texture paths against its folder, whichever system wrote them (see
+/// [`WrittenPath`]). An absolute path that does not exist here is replaced
+/// by its file name next to the OBJ, with a warning for a texture.
 /// Only regular files are read, of at most [`MAX_OBJ_FILE_BYTES`] and
 /// [`MAX_MTL_FILE_BYTES`].
 pub fn load_obj(path: &Path) -> Result<LoadedModel, MeshError> {
@@ -132,11 +136,17 @@ fn load(
     let scan = scan_obj(obj).map_err(|reason| obj_error(path, reason))?;
     let warnings = RefCell::new(scan.warnings);
     let loader = |mtl: &Path| -> tobj::MTLLoadResult {
-        let resolved = folder.map_or_else(|| mtl.to_owned(), |f| f.join(mtl));
+        let resolved = folder.map_or_else(|| mtl.to_owned(), |f| library_path(mtl, f));
         let warn = |reason: String| {
+            let written = mtl.display().to_string();
+            let looked = resolved.display().to_string();
+            let named = if looked.ends_with(&written) {
+                looked
+            } else {
+                format!("{written} (looked for {looked})")
+            };
             warnings.borrow_mut().push(format!(
-                "material library {}: {reason}; the model loads without it",
-                resolved.display()
+                "material library {named}: {reason}; the model loads without it"
             ));
         };
         let bytes = read_mtl(&resolved).map_err(|reason| {
@@ -441,14 +451,14 @@ fn convert_material(
     let diffuse_texture = material
         .diffuse_texture
         .as_deref()
-        .map(|raw| resolve_texture(raw, folder, name, warnings));
+        .and_then(|raw| resolve_texture(raw, folder, name, warnings));
     // tobj reads `map_Bump` and `bump` as the normal texture and leaves
     // `norm` among the parameters it does not know.
     let normal_texture = material
         .normal_texture
         .as_deref()
         .or(material.unknown_param.get("norm").map(String::as_str))
-        .map(|raw| resolve_texture(raw, folder, name, warnings));
+        .and_then(|raw| resolve_texture(raw, folder, name, warnings));
     ObjMaterial {
         name: name.clone(),
         ambient,
@@ -460,46 +470,62 @@ fn convert_material(
     }
 }
 
+/// Where an `mtllib` library is read: relative to the OBJ's `folder`,
+/// written on any system (see [`WrittenPath`]); an absolute path that is
+/// not there, by its file name in `folder`.
+fn library_path(mtl: &Path, folder: &Path) -> PathBuf {
+    let tried = WrittenPath::parse(&mtl.to_string_lossy()).candidates(&[folder.to_owned()]);
+    tried
+        .iter()
+        .find(|t| t.exists())
+        .or(tried.last())
+        .cloned()
+        .unwrap_or_else(|| folder.join(mtl))
+}
+
 /// The file named by a texture value (`map_Kd`, `map_Bump`…), found
-/// relative to `folder`.
+/// relative to `folder`, written on any system (see [`WrittenPath`]);
+/// `None`, with a warning, for a value that names no file (`C:\`).
 fn resolve_texture(
     raw: &str,
     folder: Option<&Path>,
     material: &str,
     warnings: &mut Vec<String>,
-) -> PathBuf {
+) -> Option<PathBuf> {
     // Options (`-s 1 1 1`, `-bm 0.5`) come first; the file name is last.
     let file = if raw.starts_with('-') {
         raw.split_whitespace().last().unwrap_or(raw)
     } else {
         raw
     };
-    let given = PathBuf::from(file);
     let Some(folder) = folder else {
-        return given;
+        return Some(PathBuf::from(file));
     };
     // Whether the file exists is said by whoever reads it, once.
-    if given.is_absolute() {
-        if given.exists() {
-            return given;
-        }
-        let Some(file_name) = given.file_name() else {
-            warnings.push(format!(
-                "material '{material}': texture {} does not exist",
-                given.display()
-            ));
-            return given;
-        };
-        let beside = folder.join(file_name);
-        warnings.push(format!(
-            "material '{material}': texture {} does not exist; trying {} next to the OBJ",
-            given.display(),
-            beside.display()
-        ));
-        beside
-    } else {
-        folder.join(&given)
+    let (here, file_name) = match WrittenPath::parse(file) {
+        WrittenPath::Relative(path) => return Some(folder.join(path)),
+        WrittenPath::Absolute { here, file_name } => (here, file_name),
+    };
+    if let Some(here) = here.as_ref().filter(|h| h.exists()) {
+        return Some(here.clone());
     }
+    let Some(file_name) = file_name else {
+        warnings.push(format!(
+            "material '{material}': texture {file} names no file"
+        ));
+        return None;
+    };
+    let beside = folder.join(file_name);
+    let why = if here.is_some() {
+        "does not exist"
+    } else {
+        "is a path on another system"
+    };
+    warnings.push(format!(
+        "material '{material}': texture {file} {why}; trying {} next to the OBJ",
+        beside.display()
+    ));
+    Some(beside)
 }
 
 #[cfg(test)]
@@ -818,6 +844,8 @@ f 1/1/1 2/2/1 3/3/1 4/4/1
             b"newmtl\n",
             b"newmtl red\nKd a b c\n",
             b"\xff\xfe\n",
+            // Latin-1, as Notepad may save it: not text, so not read.
+            b"newmtl red\nmap_Kd C:\\Users\\\xe9tudiant\\red.png\n",
         ] {
             let obj = format!("mtllib bad.mtl\nusemtl red\n{QUAD}");
             let model = load_obj_from_bytes(obj.as_bytes(), Some(mtl)).unwrap();
@@ -866,6 +894,83 @@ f 1/1/1 2/2/1 3/3/1 4/4/1
         // Whoever reads lost.png says it is missing, once.
         assert!(!joined.contains("lost.png"), "{joined}");
         assert!(!joined.contains("wood"), "{joined}");
+    }
+
+    #[test]
+    fn texture_paths_written_on_windows_resolve_next_to_the_obj() {
+        let dir = TempDir::new("windows-textures");
+        std::fs::create_dir_all(dir.0.join("textures")).unwrap();
+        dir.write("textures/red.png", "not really a png");
+        dir.write("red.png", "not really a png");
+        dir.write(
+            "m.mtl",
+            "newmtl relative\nmap_Kd textures\\red.png\nmap_Bump -bm 0.5 textures\\red.png\n\
+             newmtl drive\r\nmap_Kd C:\\Users\\étudiant\\tp3\\red.png\r\n\
+             newmtl mixed\nmap_Kd -s 1 1 1 C:/Users\\x/red.png\nnorm \\\\serveur\\tp3\\red.png\n\
+             newmtl none\nmap_Kd C:\\\n",
+        );
+        let obj = dir.write(
+            "m.obj",
+            &format!(
+                "mtllib m.mtl\nusemtl relative\n{QUAD}usemtl drive\nf 1 2 3\n\
+                 usemtl mixed\nf 1 3 4\nusemtl none\nf 2 3 4\n"
+            ),
+        );
+        let model = load_obj(&obj).unwrap();
+        let material = |i: usize| model.meshes[i].material.clone().unwrap();
+        let (relative, drive, mixed) = (material(0), material(1), material(2));
+        let in_textures = dir.0.join("textures/red.png");
+        let beside = dir.0.join("red.png");
+        assert_eq!(relative.diffuse_texture.as_ref(), Some(&in_textures));
+        assert_eq!(relative.normal_texture.as_ref(), Some(&in_textures));
+        assert_eq!(drive.diffuse_texture.as_ref(), Some(&beside));
+        assert_eq!(mixed.diffuse_texture.as_ref(), Some(&beside));
+        assert_eq!(mixed.normal_texture.as_ref(), Some(&beside));
+        // What was written and what is tried instead, for each.
+        let joined = model.warnings.join("\n");
+        for written in [
+            "C:\\Users\\étudiant\\tp3\\red.png",
+            "C:/Users\\x/red.png",
+            "\\\\serveur\\tp3\\red.png",
+        ] {
+            assert!(
+                joined.contains(&format!("texture {written} ")),
+                "{written}: {joined}"
+            );
+        }
+        assert!(joined.contains(&beside.display().to_string()), "{joined}");
+        assert!(joined.contains("texture C:\\ names no file"), "{joined}");
+        assert!(!joined.contains("relative"), "{joined}");
+    }
+
+    #[test]
+    fn material_libraries_written_on_windows_are_found() {
+        let dir = TempDir::new("windows-mtllib");
+        std::fs::create_dir_all(dir.0.join("materials")).unwrap();
+        dir.write("materials/m.mtl", "newmtl in_folder\nKd 1 0 0\n");
+        dir.write("beside.mtl", "newmtl beside\nKd 0 1 0\n");
+        let obj = dir.write(
+            "m.obj",
+            &format!(
+                "mtllib materials\\m.mtl\nmtllib C:\\Users\\x\\beside.mtl\n\
+                 mtllib D:\\gone.mtl\nusemtl in_folder\n{QUAD}usemtl beside\nf 1 2 3\n"
+            ),
+        );
+        let model = load_obj(&obj).unwrap();
+        let names: Vec<Option<&str>> = model
+            .meshes
+            .iter()
+            .map(|m| m.material.as_ref().map(|m| m.name.as_str()))
+            .collect();
+        assert_eq!(names, [Some("in_folder"), Some("beside")]);
+        let joined = model.warnings.join("\n");
+        let gone = dir.0.join("gone.mtl").display().to_string();
+        assert!(
+            joined.contains(&format!(
+                "material library D:\\gone.mtl (looked for {gone})"
+            )),
+            "{joined}"
+        );
     }
 
     #[test]
