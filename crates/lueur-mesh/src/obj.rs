@@ -16,6 +16,7 @@ use std::path::{Path, PathBuf};
 use glam::Vec3;
 
 use crate::file::{FileError, read_file};
+use crate::text;
 use crate::{MeshData, MeshError, WrittenPath};
 
 /// What a default material looks like: OpenGL's glMaterial defaults, used
@@ -133,18 +134,24 @@ fn load(
     folder: Option<&Path>,
     read_mtl: impl Fn(&Path) -> Result<Vec<u8>, String>,
 ) -> Result<LoadedModel, MeshError> {
+    let (obj, note) = text::model_text(obj).map_err(|reason| obj_error(path, reason))?;
+    let obj = &*obj;
     let scan = scan_obj(obj).map_err(|reason| obj_error(path, reason))?;
-    let warnings = RefCell::new(scan.warnings);
+    let mut noted = scan.warnings;
+    if let Some(note) = note {
+        noted.insert(0, format!("{}: {note}", path.display()));
+    }
+    let warnings = RefCell::new(noted);
     let loader = |mtl: &Path| -> tobj::MTLLoadResult {
         let resolved = folder.map_or_else(|| mtl.to_owned(), |f| library_path(mtl, f));
+        let written = mtl.display().to_string();
+        let looked = resolved.display().to_string();
+        let named = if looked.ends_with(&written) {
+            looked
+        } else {
+            format!("{written} (looked for {looked})")
+        };
         let warn = |reason: String| {
-            let written = mtl.display().to_string();
-            let looked = resolved.display().to_string();
-            let named = if looked.ends_with(&written) {
-                looked
-            } else {
-                format!("{written} (looked for {looked})")
-            };
             warnings.borrow_mut().push(format!(
                 "material library {named}: {reason}; the model loads without it"
             ));
@@ -153,11 +160,30 @@ fn load(
             warn(reason);
             tobj::LoadError::OpenFileFailed
         })?;
+        let bytes = match text::model_text(&bytes) {
+            Ok((text, note)) => {
+                if let Some(note) = note {
+                    warnings
+                        .borrow_mut()
+                        .push(format!("material library {named}: {note}"));
+                }
+                text.into_owned()
+            }
+            Err(reason) => {
+                warn(reason);
+                return Err(tobj::LoadError::MaterialParseError);
+            }
+        };
         if let Err(reason) = check_mtl(&bytes) {
             warn(reason);
             return Err(tobj::LoadError::MaterialParseError);
         }
-        tobj::load_mtl_buf(&mut Cursor::new(bytes)).inspect_err(|e| warn(e.to_string()))
+        let loaded =
+            tobj::load_mtl_buf(&mut Cursor::new(bytes)).inspect_err(|e| warn(e.to_string()))?;
+        if loaded.0.is_empty() {
+            warn("it defines no material (no `newmtl` line)".into());
+        }
+        Ok(loaded)
     };
     // tobj's optional `merging` and `reordering` features add fields that
     // must stay off; another crate enabling them must not break this build.
@@ -844,8 +870,8 @@ f 1/1/1 2/2/1 3/3/1 4/4/1
             b"newmtl\n",
             b"newmtl red\nKd a b c\n",
             b"\xff\xfe\n",
-            // Latin-1, as Notepad may save it: not text, so not read.
-            b"newmtl red\nmap_Kd C:\\Users\\\xe9tudiant\\red.png\n",
+            // UTF-16, as Notepad's "Unicode" saves it: not read.
+            b"\xff\xfen\x00e\x00w\x00",
         ] {
             let obj = format!("mtllib bad.mtl\nusemtl red\n{QUAD}");
             let model = load_obj_from_bytes(obj.as_bytes(), Some(mtl)).unwrap();
@@ -894,6 +920,44 @@ f 1/1/1 2/2/1 3/3/1 4/4/1
         // Whoever reads lost.png says it is missing, once.
         assert!(!joined.contains("lost.png"), "{joined}");
         assert!(!joined.contains("wood"), "{joined}");
+    }
+
+    #[test]
+    fn files_saved_in_latin1_on_windows_load_with_their_accents() {
+        // An OBJ and its MTL as a Windows editor saves them: Windows-1252
+        // accents in comments, in names and in a texture's file name; CRLF.
+        let dir = TempDir::new("latin1");
+        std::fs::create_dir_all(dir.0.join("textures")).unwrap();
+        dir.write("textures/théière.png", "not really a png");
+        std::fs::write(
+            dir.0.join("modèle.mtl"),
+            b"# mat\xe9riau de l'\xe9tudiant\r\nnewmtl rouge\xe9\r\nKd 0.9 0.1 0.1\r\n\
+              map_Kd textures\\th\xe9i\xe8re.png\r\n",
+        )
+        .unwrap();
+        let obj = dir.0.join("modèle.obj");
+        let bytes = [
+            &b"# mod\xe8le\r\nmtllib mod\xe8le.mtl\r\nusemtl rouge\xe9\r\n"[..],
+            QUAD.as_bytes(),
+        ]
+        .concat();
+        std::fs::write(&obj, bytes).unwrap();
+        // The OBJ names its MTL `mod\xe8le.mtl`: decoded, the name finds
+        // the file on disk, whose name is UTF-8.
+        let model = load_obj(&obj).unwrap();
+        let material = model.meshes[0].material.as_ref().expect("the material");
+        assert!((material.diffuse[0] - 0.9).abs() < 1e-6);
+        assert_eq!(
+            material.diffuse_texture.as_deref(),
+            Some(&*dir.0.join("textures").join("théière.png"))
+        );
+        let joined = model.warnings.join("\n");
+        assert_eq!(
+            joined.matches(text::READ_AS_WINDOWS_1252).count(),
+            2,
+            "{joined}"
+        );
+        assert!(joined.contains("modèle.mtl"), "{joined}");
     }
 
     #[test]
