@@ -133,8 +133,9 @@ fn obj_scene(path: &std::path::Path) -> SceneDesc {
 /// Why the application could not start.
 #[derive(Debug, thiserror::Error)]
 pub enum AppError {
-    /// The asset folder is missing.
-    #[error("asset folder not found: {0} (pass --assets DIR)")]
+    /// The asset folder is missing. Said without a front door's option:
+    /// the command line checks its folder before, in its own terms.
+    #[error("asset folder not found: {0}")]
     NoAssets(PathBuf),
     /// A shader problem at start-up.
     #[error(transparent)]

@@ -22,6 +22,7 @@ use lueur_mesh::{FileError, FileProblem, LoadedModel, MeshError, TextureData, Te
 #[derive(Debug, Default)]
 struct Memory {
     files: HashMap<PathBuf, Option<Arc<[u8]>>>,
+    folders: BTreeSet<PathBuf>,
     wanted: Mutex<BTreeSet<PathBuf>>,
 }
 
@@ -52,9 +53,20 @@ impl Files {
     /// Files held in memory, by path: bytes, or `None` for a file known to
     /// be missing (a fetch that failed).
     pub fn in_memory(files: impl IntoIterator<Item = (PathBuf, Option<Arc<[u8]>>)>) -> Self {
+        Self::in_memory_with_folders(files, [])
+    }
+
+    /// [`Self::in_memory`], with `folders` known to exist even before a
+    /// file in them is held (a page's server has its asset folder however
+    /// few of its files were fetched).
+    pub fn in_memory_with_folders(
+        files: impl IntoIterator<Item = (PathBuf, Option<Arc<[u8]>>)>,
+        folders: impl IntoIterator<Item = PathBuf>,
+    ) -> Self {
         Self {
             memory: Some(Arc::new(Memory {
                 files: files.into_iter().collect(),
+                folders: folders.into_iter().collect(),
                 wanted: Mutex::default(),
             })),
         }
@@ -134,11 +146,15 @@ impl Files {
     }
 
     /// Whether `path` is a folder; in memory, whether a file lies in it
-    /// (or it is the page's own folder, the empty path).
+    /// or it is a known folder (or the page's own folder, the empty path).
     pub fn is_dir(&self, path: &Path) -> bool {
         match &self.memory {
             None => path.is_dir(),
-            Some(m) => path.as_os_str().is_empty() || m.files.keys().any(|f| f.starts_with(path)),
+            Some(m) => {
+                path.as_os_str().is_empty()
+                    || m.folders.contains(path)
+                    || m.files.keys().any(|f| f.starts_with(path))
+            }
         }
     }
 
@@ -205,6 +221,8 @@ mod tests {
             ]
         );
         assert!(Files::disk().wanted().is_empty());
+        let known = Files::in_memory_with_folders([], [PathBuf::from("assets")]);
+        assert!(known.is_dir(Path::new("assets")) && !known.is_dir(Path::new("shaders")));
     }
 
     #[test]

@@ -23,6 +23,34 @@ pub const MAX_STEPS: u64 = 1_000_000;
 /// 60 Hz frame.
 pub const DEFAULT_DT_SECS: f64 = 0.016;
 
+/// How a front door names the script's options in its messages: a
+/// mistake says `--keys` and `--dt` on the command line, `keys=` and `dt=`
+/// in the page's address.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Terms {
+    /// The option that holds the script.
+    pub keys: &'static str,
+    /// The option of the step, written before its value.
+    pub dt: &'static str,
+    /// Said after an unknown word: where the words are listed.
+    pub key_list: &'static str,
+}
+
+impl Terms {
+    /// The command line's options.
+    pub const CLI: Self = Self {
+        keys: "--keys",
+        dt: "--dt ",
+        key_list: " (the keys: --help-keys)",
+    };
+    /// The page's query parameters.
+    pub const PAGE: Self = Self {
+        keys: "keys=",
+        dt: "dt=",
+        key_list: "",
+    };
+}
+
 /// One step of a `--keys` script.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ScriptStep {
@@ -54,24 +82,25 @@ fn wait_steps(secs: f64, dt: f64) -> f64 {
 
 /// The seconds of `wait:SECS` or `KEY:SECS` in `word`, refused when they
 /// would take more than [`MAX_STEPS`] steps of `dt`.
-fn duration(word: &str, text: &str, what: &str, dt: f64) -> anyhow::Result<f64> {
+fn duration(word: &str, text: &str, what: &str, dt: f64, terms: &Terms) -> anyhow::Result<f64> {
+    let Terms { keys, dt: step, .. } = terms;
     let secs = match text.parse::<f64>() {
         Ok(s) if s.is_finite() && s >= 0.0 => s,
-        _ => bail!("--keys: `{word}`: expected `{what}:SECS` with SECS ≥ 0"),
+        _ => bail!("{keys}: `{word}`: expected `{what}:SECS` with SECS ≥ 0"),
     };
     let steps = wait_steps(secs, dt);
     if steps > MAX_STEPS as f64 {
         let fit = secs / MAX_STEPS as f64;
         let advice = if fit <= MAX_STEP_SECS {
-            format!("pass --dt {} or more", self::secs(fit))
+            format!("pass {step}{} or more", self::secs(fit))
         } else {
             format!(
-                "the longest wait is {MAX_STEPS} steps of --dt {}",
+                "the longest wait is {MAX_STEPS} steps of {step}{}",
                 self::secs(MAX_STEP_SECS)
             )
         };
         bail!(
-            "--keys: `{word}` at --dt {} is {steps:.2e} steps; at most {MAX_STEPS} are run: {advice}",
+            "{keys}: `{word}` at {step}{} is {steps:.2e} steps; at most {MAX_STEPS} are run: {advice}",
             self::secs(dt),
         );
     }
@@ -80,8 +109,9 @@ fn duration(word: &str, text: &str, what: &str, dt: f64) -> anyhow::Result<f64> 
 
 /// Parses `--keys`: input words, `wait:SECS` and `KEY:SECS` for a camera
 /// key, each at most [`MAX_STEPS`] steps of `dt`. Words after the first `q`
-/// or Escape are checked but dropped: the user has left by then.
-pub fn parse_script(text: &str, dt: f64) -> anyhow::Result<Vec<ScriptStep>> {
+/// or Escape are checked but dropped: the user has left by then. A
+/// mistake is said in the front door's `terms`.
+pub fn parse_script(text: &str, dt: f64, terms: &Terms) -> anyhow::Result<Vec<ScriptStep>> {
     let mut script = Vec::new();
     let mut quit = false;
     for word in text.split_whitespace() {
@@ -90,11 +120,14 @@ pub fn parse_script(text: &str, dt: f64) -> anyhow::Result<Vec<ScriptStep>> {
             .rsplit_once(':')
             .and_then(|(key, s)| camera_motion(key).map(|m| (key, m, s)));
         let step = if let Some(s) = word.strip_prefix("wait:") {
-            ScriptStep::Wait(duration(word, s, "wait", dt)?)
+            ScriptStep::Wait(duration(word, s, "wait", dt, terms)?)
         } else if let Some((key, motion, s)) = hold {
-            ScriptStep::Hold(motion, duration(word, s, key, dt)?)
+            ScriptStep::Hold(motion, duration(word, s, key, dt, terms)?)
         } else {
-            ScriptStep::Input(parse_input_word(word)?)
+            ScriptStep::Input(
+                parse_input_word(word)
+                    .map_err(|e| anyhow::anyhow!("{}: {e}{}", terms.keys, terms.key_list))?,
+            )
         };
         if !quit {
             quit = step == ScriptStep::Input(InputEvent::Command(Command::Quit));
@@ -155,16 +188,16 @@ mod tests {
         let m = parse_input_word("m").unwrap();
         let p = parse_input_word("p").unwrap();
         assert_eq!(
-            parse_script(" m wait:0.5  p ", 0.016).unwrap(),
+            parse_script(" m wait:0.5  p ", 0.016, &Terms::CLI).unwrap(),
             [
                 ScriptStep::Input(m),
                 ScriptStep::Wait(0.5),
                 ScriptStep::Input(p)
             ]
         );
-        assert!(parse_script("", 0.016).unwrap().is_empty());
+        assert!(parse_script("", 0.016, &Terms::CLI).unwrap().is_empty());
         assert_eq!(
-            parse_script("left:0.25 shift+up:1 plus", 0.016).unwrap(),
+            parse_script("left:0.25 shift+up:1 plus", 0.016, &Terms::CLI).unwrap(),
             [
                 ScriptStep::Hold(CameraMotion::OrbitLeft, 0.25),
                 ScriptStep::Hold(CameraMotion::PanUp, 1.0),
@@ -174,9 +207,25 @@ mod tests {
         for bad in [
             "wait:-1", "wait:x", "wait:inf", "m zz", "left:-1", "pageup:x",
         ] {
-            let e = parse_script(bad, 0.016).unwrap_err().to_string();
+            let e = parse_script(bad, 0.016, &Terms::CLI)
+                .unwrap_err()
+                .to_string();
             assert!(e.contains(bad.rsplit(' ').next().unwrap()), "{bad}: {e}");
         }
+        let e = parse_script("m zz", 0.016, &Terms::PAGE)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("keys=: `zz`: unknown key") && !e.contains("--"),
+            "{e}"
+        );
+        let e = parse_script("m zz", 0.016, &Terms::CLI)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("--keys: `zz`") && e.contains("--help-keys"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -184,17 +233,19 @@ mod tests {
         let r = parse_input_word("r").unwrap();
         let q = ScriptStep::Input(InputEvent::Command(Command::Quit));
         assert_eq!(
-            parse_script("r q r wait:9 r", 0.016).unwrap(),
+            parse_script("r q r wait:9 r", 0.016, &Terms::CLI).unwrap(),
             [ScriptStep::Input(r), q.clone()]
         );
-        assert_eq!(parse_script("escape m", 0.016).unwrap(), [q]);
+        assert_eq!(parse_script("escape m", 0.016, &Terms::CLI).unwrap(), [q]);
         // What follows is still checked.
-        assert!(parse_script("q zz", 0.016).is_err());
+        assert!(parse_script("q zz", 0.016, &Terms::CLI).is_err());
     }
 
     #[test]
     fn a_wait_of_more_than_a_million_steps_is_refused_with_a_step_that_fits() {
-        let e = parse_script("wait:1e12", 0.016).unwrap_err().to_string();
+        let e = parse_script("wait:1e12", 0.016, &Terms::CLI)
+            .unwrap_err()
+            .to_string();
         assert!(
             e.contains("`wait:1e12`") && e.contains("6.25e13 steps"),
             "{e}"
@@ -203,16 +254,28 @@ mod tests {
             e.contains("at most 1000000") && e.contains("--dt 1e6"),
             "{e}"
         );
-        let e = parse_script("wait:1e300", 1e9).unwrap_err().to_string();
+        let e = parse_script("wait:1e300", 1e9, &Terms::CLI)
+            .unwrap_err()
+            .to_string();
         assert!(
             e.contains("the longest wait is 1000000 steps of --dt 1e9"),
             "{e}"
         );
-        let ok = parse_script("wait:1e12", 1e6).unwrap();
+        let e = parse_script("wait:1e12", 0.016, &Terms::PAGE)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("keys=: `wait:1e12` at dt=0.016") && e.contains("pass dt=1e6 or more"),
+            "{e}"
+        );
+        let ok = parse_script("wait:1e12", 1e6, &Terms::CLI).unwrap();
         assert_eq!(script_steps(&ok, 1e6), 1_000_000);
         assert_eq!(script_steps(&ok, 0.0), 1);
         assert_eq!(
-            script_steps(&parse_script("wait:1 wait:0.5", 0.25).unwrap(), 0.25),
+            script_steps(
+                &parse_script("wait:1 wait:0.5", 0.25, &Terms::CLI).unwrap(),
+                0.25
+            ),
             6
         );
     }

@@ -219,6 +219,11 @@ pub(crate) fn app_options(cli: &Cli) -> anyhow::Result<AppOptions> {
             bail!("--assets {}: no such folder", a.display());
         }
         o.assets_dir = a.clone();
+    } else if !o.assets_dir.is_dir() {
+        bail!(
+            "asset folder not found: {} (pass --assets DIR)",
+            o.assets_dir.display()
+        );
     }
     if let Some(s) = &cli.shaders {
         if !s.is_dir() {

@@ -16,7 +16,7 @@ use anyhow::bail;
 use clap::Parser;
 
 pub use crate::script::MAX_STEPS;
-use crate::script::{DEFAULT_DT_SECS, parse_script, script_steps, secs};
+use crate::script::{DEFAULT_DT_SECS, Terms, parse_script, script_steps, secs};
 pub use args::{Cli, ShaderModeArg, TerrainMeshArg, key_table_markdown};
 use lueur_core::time::MAX_STEP_SECS;
 
@@ -66,7 +66,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         }
     }
     let dt = cli.dt.unwrap_or(DEFAULT_DT_SECS);
-    let script = parse_script(&cli.keys, dt)?;
+    let script = parse_script(&cli.keys, dt, &Terms::CLI)?;
     let frames = u64::from(cli.frames.unwrap_or(0));
     if frames > MAX_STEPS {
         bail!("--frames {frames}: at most {MAX_STEPS} frames are run");

@@ -1,6 +1,8 @@
 //! Files from the page's server, with the browser's `fetch`: a failure is
-//! a message naming the URL and the HTTP status, as a missing file on disk
-//! names its path.
+//! a message naming the URL fetched (the whole address, as the browser
+//! resolved it: `../../etc/passwd` climbs no higher than the server's
+//! root) and the HTTP status or the browser's reason, as a missing file on
+//! disk names its path.
 
 use js_sys::{Promise, Uint8Array};
 use wasm_bindgen::{JsCast, JsValue};
@@ -18,6 +20,15 @@ pub fn js_message(e: &JsValue) -> String {
         .unwrap_or_else(|| format!("{e:?}"))
 }
 
+/// `url` resolved against the page's address, as `fetch` resolves it;
+/// `url` itself where it does not resolve.
+fn absolute(url: &str) -> String {
+    web_sys::window()
+        .and_then(|w| w.location().href().ok())
+        .and_then(|base| web_sys::Url::new_with_base(url, &base).ok())
+        .map_or_else(|| url.to_string(), |u| u.href())
+}
+
 /// Starts fetching `url` (relative to the page); `fresh` bypasses the
 /// browser's cache (a shader reload wants the file as it is now).
 pub fn start(url: &str, fresh: bool) -> Result<Promise, String> {
@@ -33,23 +44,27 @@ pub fn start(url: &str, fresh: bool) -> Result<Promise, String> {
 pub async fn bytes(url: &str, request: Promise) -> Result<Vec<u8>, String> {
     let response = JsFuture::from(request)
         .await
-        .map_err(|e| format!("{url}: {}", js_message(&e)))?;
+        .map_err(|e| format!("{}: {}", absolute(url), js_message(&e)))?;
     let response: Response = response
         .dyn_into()
-        .map_err(|_| format!("{url}: the server's answer is not a response"))?;
+        .map_err(|_| format!("{}: the server's answer is not a response", absolute(url)))?;
+    let fetched = match response.url() {
+        u if u.is_empty() => absolute(url),
+        u => u,
+    };
     if !response.ok() {
         return Err(format!(
-            "{url}: HTTP {} {}",
+            "{fetched}: HTTP {} {}",
             response.status(),
             response.status_text()
         ));
     }
     let buffer = response
         .array_buffer()
-        .map_err(|e| format!("{url}: {}", js_message(&e)))?;
+        .map_err(|e| format!("{fetched}: {}", js_message(&e)))?;
     let buffer = JsFuture::from(buffer)
         .await
-        .map_err(|e| format!("{url}: {}", js_message(&e)))?;
+        .map_err(|e| format!("{fetched}: {}", js_message(&e)))?;
     Ok(Uint8Array::new(&buffer).to_vec())
 }
 

@@ -9,6 +9,11 @@
 //! recorded as missing, so the last build reports it exactly as the
 //! native viewer reports a missing file. Files already fetched are kept
 //! for the next scene.
+//!
+//! What goes wrong is said in the page's terms: a scene from the address
+//! is named by its query parameter and value (scene=`x.ron`), and a
+//! scene file the server did not give is refused with the fetch's reason
+//! (the URL fetched and its HTTP status), before anything is built.
 
 use std::cell::RefCell;
 use std::collections::HashMap;
@@ -34,10 +39,11 @@ pub const ASSETS: &str = "assets";
 const MAX_ROUNDS: usize = 6;
 
 /// Every file fetched or picked so far: bytes, or `None` where the server
-/// had none.
+/// had none, and then why.
 #[derive(Debug, Default)]
 pub struct FileCache {
     files: HashMap<PathBuf, Option<Arc<[u8]>>>,
+    failed: HashMap<PathBuf, String>,
 }
 
 impl FileCache {
@@ -54,7 +60,12 @@ impl FileCache {
     }
 
     fn files(&self) -> Files {
-        Files::in_memory(self.files.iter().map(|(p, b)| (p.clone(), b.clone())))
+        // The page's build always holds its asset folder (web/build.sh),
+        // however few of its files were fetched.
+        Files::in_memory_with_folders(
+            self.files.iter().map(|(p, b)| (p.clone(), b.clone())),
+            [PathBuf::from(ASSETS)],
+        )
     }
 
     /// Fetches `paths` from the server (those under [`PICKED`] are only
@@ -69,10 +80,17 @@ impl FileCache {
             c.files.insert(p, None);
         }
         for (p, r) in remote.into_iter().zip(fetched) {
-            if let Err(e) = &r {
-                log::info!("{e}");
+            match r {
+                Ok(bytes) => {
+                    c.failed.remove(&p);
+                    c.files.insert(p, Some(Arc::from(bytes)));
+                }
+                Err(e) => {
+                    log::info!("{e}");
+                    c.failed.insert(p.clone(), e);
+                    c.files.insert(p, None);
+                }
             }
-            c.files.insert(p, r.ok().map(Arc::from));
         }
     }
 }
@@ -107,6 +125,31 @@ impl Source {
         }
     }
 
+    /// How the page's messages name the source: the query parameter and
+    /// its value (a picked file's messages name it already).
+    fn name(&self) -> Option<String> {
+        match self {
+            Source::Url(SceneUrl::Scene(url)) => Some(format!("scene=`{url}`")),
+            Source::Url(SceneUrl::Obj(url)) => Some(format!("obj=`{url}`")),
+            Source::Tp | Source::Picked(_) => None,
+        }
+    }
+
+    /// `message` about this source, said with its [`Self::name`] (and
+    /// without the value again where the message begins with it).
+    fn say(&self, message: &str) -> String {
+        let (Some(name), Source::Url(SceneUrl::Scene(url) | SceneUrl::Obj(url))) =
+            (self.name(), self)
+        else {
+            return message.to_string();
+        };
+        let reason = message
+            .strip_prefix(url.as_str())
+            .and_then(|m| m.strip_prefix(": "))
+            .unwrap_or(message);
+        format!("{name}: {reason}")
+    }
+
     /// The files to fetch before the first build.
     fn first_files(&self) -> Vec<PathBuf> {
         match self {
@@ -121,9 +164,11 @@ impl Source {
 }
 
 /// Builds the app for `source` on `gl`, fetching what it needs. A scene
-/// that fails leaves the TP scene in its place, with the error returned
-/// beside it for the panel and the page; only a TP scene that cannot start
-/// (a shader that does not compile) is an error.
+/// that fails leaves the TP scene in its place, with the error among its
+/// messages; only a TP scene that cannot start (a shader that does not
+/// compile) is an error. Beside the app comes what the page's error box
+/// shows: the scene's error, or what loading a scene left out or replaced
+/// (the messages of its load), each in the page's terms.
 pub async fn load(
     gl: Arc<glow::Context>,
     cache: Rc<RefCell<FileCache>>,
@@ -142,32 +187,50 @@ pub async fn load(
         App::new(Arc::clone(&gl), &options)
     };
     let mut wanted = source.first_files();
-    for _ in 0..MAX_ROUNDS {
+    let mut built = None;
+    for round in 0..MAX_ROUNDS {
         let missing: Vec<PathBuf> = {
             let c = cache.borrow();
             wanted
-                .into_iter()
-                .filter(|p| !c.files.contains_key(p))
+                .iter()
+                .filter(|p| !c.files.contains_key(*p))
+                .cloned()
                 .collect()
         };
         FileCache::fetch(&cache, missing).await;
+        if round == 0 && matches!(source, Source::Url(_)) {
+            // The server did not give the scene's own file: its reason is
+            // the scene's error, rather than a file the build cannot read.
+            let failed = wanted
+                .iter()
+                .find_map(|p| cache.borrow().failed.get(p).cloned());
+            if let Some(e) = failed {
+                built = Some(Err(e));
+                break;
+            }
+        }
         let files = cache.borrow().files();
-        let built = build(files.clone(), &source);
+        let app = build(files.clone(), &source).map_err(|e| e.to_string());
         // Memory answered every read: nothing new to fetch.
         wanted = files.wanted();
+        built = Some(app);
         if wanted.is_empty() {
-            return match built {
-                Ok(app) => Ok((app, None)),
-                Err(e) if source != Source::Tp => {
-                    let (app, _) = Box::pin(load(gl, cache, Source::Tp, shader_mode)).await?;
-                    Ok((app, Some(e.to_string())))
-                }
-                Err(e) => Err(e.to_string()),
-            };
+            break;
         }
     }
-    let files = cache.borrow().files();
-    build(files, &source)
-        .map(|app| (app, None))
-        .map_err(|e| e.to_string())
+    match built.unwrap_or_else(|| Err("nothing to build".into())) {
+        Ok(mut app) if source != Source::Tp => {
+            app.messages = app.messages.iter().map(|m| source.say(m)).collect();
+            let notice = (!app.messages.is_empty()).then(|| app.messages.join("\n"));
+            Ok((app, notice))
+        }
+        Ok(app) => Ok((app, None)),
+        Err(e) if source != Source::Tp => {
+            let (mut app, _) = Box::pin(load(gl, cache, Source::Tp, shader_mode)).await?;
+            let e = format!("{}; showing the TP scene", source.say(&e));
+            app.messages.push(e.clone());
+            Ok((app, Some(e)))
+        }
+        Err(e) => Err(e),
+    }
 }

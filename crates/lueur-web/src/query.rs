@@ -9,7 +9,7 @@
 //! | `scene` | `--scene` | a scene file's URL, relative to the page |
 //! | `obj` | `--obj` | an OBJ model's URL, relative to the page |
 //! | `hud` | `--no-hud` with `0` | `0` hides the panel, `1` shows it (the default) |
-//! | `dt` | `--dt` | seconds per frame, instead of the clock |
+//! | `dt` | `--dt` | seconds per frame (at most 1e9), instead of the clock |
 //! | `frames` | `--frames` | frames drawn after the key script (at least the 3 the page takes to say it is ready), after which the page stops drawing |
 //! | `shader-mode` | `--shader-mode` | `uniform` or `specialized` |
 //!
@@ -17,6 +17,7 @@
 //! silently ignored.
 
 use lueur_core::ShaderMode;
+use lueur_core::time::MAX_STEP_SECS;
 
 /// Where the page's scene comes from.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -122,8 +123,12 @@ where
                 }
             }
             "dt" => match value.parse::<f64>() {
-                Ok(dt) if dt.is_finite() && dt >= 0.0 => o.dt = Some(dt),
-                _ => return Err(format!("dt=`{value}`: expected a number of seconds ≥ 0")),
+                Ok(dt) if (0.0..=MAX_STEP_SECS).contains(&dt) => o.dt = Some(dt),
+                _ => {
+                    return Err(format!(
+                        "dt=`{value}`: expected a number of seconds from 0 to {MAX_STEP_SECS:e}"
+                    ));
+                }
             },
             "frames" => match value.parse::<u32>() {
                 Ok(n) if n >= 1 => o.frames = Some(n),
@@ -141,9 +146,10 @@ where
                 })
             }
             _ => {
+                let known: Vec<String> = PARAMETERS.iter().map(|p| format!("{p}=")).collect();
                 return Err(format!(
-                    "unknown parameter `{name}` (the page takes {})",
-                    PARAMETERS.join(", ")
+                    "{name}=: unknown parameter (the page takes {})",
+                    known.join(", ")
                 ));
             }
         }
@@ -194,6 +200,11 @@ mod tests {
             (vec![("size", "0x5")], "size=`0x5`"),
             (vec![("size", "big")], "WIDTHxHEIGHT"),
             (vec![("dt", "-1")], "dt=`-1`"),
+            (
+                vec![("dt", "1e300")],
+                "dt=`1e300`: expected a number of seconds from 0 to 1e9",
+            ),
+            (vec![("dt", "NaN")], "dt=`NaN`"),
             (vec![("frames", "0")], "frames=`0`"),
             (vec![("hud", "maybe")], "hud=`maybe`"),
             (vec![("shader-mode", "fast")], "uniform or specialized"),
@@ -202,7 +213,7 @@ mod tests {
                 "one scene at a time",
             ),
             (vec![("scene", "")], "scene="),
-            (vec![("key", "m")], "unknown parameter `key`"),
+            (vec![("key", "m")], "key=: unknown parameter"),
         ] {
             let e = parse_query(pairs.clone()).unwrap_err();
             assert!(e.contains(expected), "{pairs:?}: {e}");

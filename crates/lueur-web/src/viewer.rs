@@ -14,7 +14,9 @@ use std::sync::Arc;
 
 use lueur::app::App;
 use lueur::hud::Hud;
-use lueur::script::{DEFAULT_DT_SECS, ScriptStep, parse_script, play_script};
+use lueur::script::{
+    DEFAULT_DT_SECS, MAX_STEPS, ScriptStep, Terms, parse_script, play_script, script_steps, secs,
+};
 use lueur_core::{Command, Requests};
 use lueur_gl::Target;
 use lueur_platform::InputTranslator;
@@ -38,7 +40,7 @@ const SETTLING_FRAMES: u32 = 3;
 
 /// What arrives from the asynchronous parts of the page.
 enum Incoming {
-    /// A built app, and the error of the scene it replaces, if any.
+    /// A built app, and what the page's error box shows about its load.
     Loaded(Result<(Box<App>, Option<String>), String>),
     /// The shader files fetched for `v`, or why not.
     Shaders(Result<Vec<(String, String)>, String>),
@@ -81,8 +83,15 @@ pub struct Viewer {
 impl Viewer {
     /// A viewer for the page's options; the key script is checked now.
     pub fn new(options: PageOptions) -> Result<Self, String> {
-        let script = parse_script(&options.keys, options.dt.unwrap_or(DEFAULT_DT_SECS))
-            .map_err(|e| format!("keys=: {e:#}"))?;
+        let dt = options.dt.unwrap_or(DEFAULT_DT_SECS);
+        let script = parse_script(&options.keys, dt, &Terms::PAGE).map_err(|e| format!("{e:#}"))?;
+        let steps = script_steps(&script, dt);
+        if steps > MAX_STEPS {
+            return Err(format!(
+                "keys=: {steps} steps of dt={} in all; at most {MAX_STEPS} are run: pass a larger dt= or shorter waits",
+                secs(dt)
+            ));
+        }
         Ok(Self {
             options,
             script,
@@ -191,12 +200,9 @@ impl Viewer {
         let incoming: Vec<Incoming> = std::mem::take(&mut *self.inbox.borrow_mut());
         for item in incoming {
             match item {
-                Incoming::Loaded(Ok((mut app, scene_error))) => {
+                Incoming::Loaded(Ok((mut app, notice))) => {
                     Self::note_the_page(&mut app);
-                    page::show_error(scene_error.as_deref());
-                    if let Some(e) = scene_error {
-                        app.messages.push(format!("{e}; showing the TP scene"));
-                    }
+                    page::show_error(notice.as_deref());
                     self.app = Some(*app);
                     self.published_messages = usize::MAX;
                     if self.phase == Phase::Loading {

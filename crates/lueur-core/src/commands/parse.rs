@@ -7,7 +7,9 @@ use std::fmt;
 use super::{Command, InputEvent, Modifiers, MouseButton, binding, drag_input, wheel_input};
 use crate::camera_control::{CameraInput, camera_motion};
 
-/// Why a `--keys` sequence was refused.
+/// Why a `--keys` sequence was refused. It names the word, not the
+/// option: each front door says where the words came from (`--keys`, the
+/// page's `?keys=`).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct KeyParseError {
     /// The offending word.
@@ -18,7 +20,7 @@ pub struct KeyParseError {
 
 impl fmt::Display for KeyParseError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "--keys: `{}`: {}", self.word, self.reason)
+        write!(f, "`{}`: {}", self.word, self.reason)
     }
 }
 
@@ -72,9 +74,7 @@ pub fn parse_input_word(word: &str) -> Result<InputEvent, KeyParseError> {
     }
     let (modifiers, lower) = strip_modifiers(&lower);
     let Some((head, rest)) = lower.split_once(':') else {
-        return Err(err(
-            "unknown key (see `--help-keys`; write `space` and `slash` in full)",
-        ));
+        return Err(err("unknown key (write `space` and `slash` in full)"));
     };
     let button = match head {
         "lmb" => MouseButton::Left,

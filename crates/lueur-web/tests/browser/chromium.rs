@@ -2,7 +2,7 @@
 //! page run for a budget of virtual time, and prints the page's DOM, from
 //! which the page's report is read (`data-lueur-*` on `<body>`: status,
 //! error, messages, and the 3-D view of the first frame after the key
-//! script as a PNG data URL). WebGL2 comes from SwiftShader, Chromium's
+//! script as a PNG data URL), and what the page's error box shows. WebGL2 comes from SwiftShader, Chromium's
 //! CPU renderer, so no GPU is needed.
 
 use std::path::PathBuf;
@@ -22,6 +22,9 @@ pub struct Report {
     pub error: String,
     /// What the panel lists, one a line.
     pub messages: String,
+    /// The text of the page's error box (`<pre id="error">`), empty while
+    /// it is hidden.
+    pub shown: String,
     /// The PNG of the first frame after the key script.
     pub picture: Option<Vec<u8>>,
     /// What the browser printed about the page (console lines, errors),
@@ -91,9 +94,22 @@ pub fn load(url: &str, width: u32, height: u32, budget_ms: u32) -> Result<Report
         status: attribute(body, "status").unwrap_or_default(),
         error: attribute(body, "error").unwrap_or_default(),
         messages: attribute(body, "messages").unwrap_or_default(),
+        shown: error_box(&dom).unwrap_or_default(),
         picture,
         console: console.join("\n"),
     })
+}
+
+/// The text of `<pre id="error">` in a serialised page, unless it is
+/// hidden.
+fn error_box(dom: &str) -> Option<String> {
+    let start = dom.find("<pre id=\"error\"")?;
+    let tag_len = dom[start..].find('>')?;
+    if dom[start..start + tag_len].contains(" hidden") {
+        return None;
+    }
+    let text = &dom[start + tag_len + 1..];
+    Some(unescape(&text[..text.find("</pre>")?]))
 }
 
 /// The value of `data-lueur-NAME` in a serialised start tag.
@@ -101,14 +117,16 @@ fn attribute(tag: &str, name: &str) -> Option<String> {
     let key = format!(" data-lueur-{name}=\"");
     let start = tag.find(&key)? + key.len();
     let len = tag[start..].find('"')?;
-    Some(
-        tag[start..start + len]
-            .replace("&quot;", "\"")
-            .replace("&lt;", "<")
-            .replace("&gt;", ">")
-            .replace("&nbsp;", "\u{a0}")
-            .replace("&amp;", "&"),
-    )
+    Some(unescape(&tag[start..start + len]))
+}
+
+/// Text of serialised HTML, its entities replaced.
+fn unescape(text: &str) -> String {
+    text.replace("&quot;", "\"")
+        .replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&nbsp;", "\u{a0}")
+        .replace("&amp;", "&")
 }
 
 /// Decodes standard base64 (with or without padding).
@@ -147,6 +165,9 @@ fn the_report_is_read_from_the_body_tag() {
         Some("keys=: `zz` \"x\" & y")
     );
     assert_eq!(attribute(tag, "picture"), None);
+    let page = r#"<body><pre id="error">scene=`a&amp;b`: x</pre><pre id="other"></pre>"#;
+    assert_eq!(error_box(page).as_deref(), Some("scene=`a&b`: x"));
+    assert_eq!(error_box(r#"<pre id="error" hidden="">old</pre>"#), None);
     assert_eq!(base64("bHVldXI=").unwrap(), b"lueur");
     assert_eq!(base64("bHVldXJz").unwrap(), b"lueurs");
     assert!(base64("bH*l").is_err());

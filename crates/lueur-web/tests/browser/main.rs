@@ -20,7 +20,7 @@ use std::sync::Arc;
 
 use lueur::app::{App, AppOptions, SceneSource};
 use lueur::picture::{Expected, Limits, Picture, STEP, write_pngs};
-use lueur::script::{parse_script, play_script};
+use lueur::script::{Terms, parse_script, play_script};
 use lueur_gl::{DevicePreference, Offscreen, OffscreenSpec, Target};
 
 use crate::chromium::Report;
@@ -88,6 +88,7 @@ fn load_ready(server: &Server, name: &str, query: &str) -> Picture {
         messages,
         picture,
         console,
+        ..
     } = report;
     let Some(png) = picture.filter(|_| status == "ready") else {
         panic!(
@@ -113,7 +114,7 @@ fn native(gl: &Arc<glow::Context>, keys: &str, scene: Option<&str>) -> Picture {
     let mut app = App::new(Arc::clone(gl), &options).expect("the app starts");
     let (w, h) = SIZE;
     app.set_viewport(w, h);
-    let script = parse_script(keys, DT).expect("the key script");
+    let script = parse_script(keys, DT, &Terms::CLI).expect("the key script");
     play_script(&mut app, script, DT);
     app.step(DT);
     let target = Offscreen::new(gl, OffscreenSpec::rgba8(w, h)).expect("an offscreen target");
@@ -285,4 +286,100 @@ fn v_fetches_the_shaders_from_the_server_again() {
         report.messages,
         report.console
     );
+}
+
+/// A hostile value for each query parameter the page takes: the
+/// parameter, its value as written in the address, the value the page
+/// reads (percent-decoded; bytes that are not UTF-8 become U+FFFD), a
+/// word of the reason, and whether the TP scene is still drawn (a scene
+/// that fails leaves it; a wrong option stops the page). Path climbing,
+/// absolute paths and other schemes, a JPEG where text is read, missing
+/// files, empty values, huge and non-finite numbers, garbage for the words
+/// of a choice, Latin-1 bytes (`%E9`, é) and percent-encoded junk.
+#[rustfmt::skip]
+const HOSTILE: &[(&str, &str, &str, &str, bool)] = &[
+    ("scene", "../../../../etc/passwd", "../../../../etc/passwd", "HTTP 404", true),
+    ("scene", "/etc/passwd", "/etc/passwd", "HTTP 404", true),
+    ("scene", "file:///etc/passwd", "file:///etc/passwd", "Failed to fetch", true),
+    ("scene", "assets/textures/earth-day.jpg", "assets/textures/earth-day.jpg", "not UTF-8 text", true),
+    ("scene", "assets/scenes/no-such.ron", "assets/scenes/no-such.ron", "HTTP 404", true),
+    ("scene", "", "", "expected the file's URL", false),
+    ("scene", "%E9t%E9.ron", "\u{fffd}t\u{fffd}.ron", "HTTP 404", true),
+    ("scene", "%zz%2F..%2Fa%20b.ron", "%zz/../a b.ron", "HTTP 404", true),
+    ("obj", "assets/textures/earth-day.jpg", "assets/textures/earth-day.jpg", "not valid UTF-8 text", true),
+    ("obj", "../../../models/x.obj", "../../../models/x.obj", "HTTP 404", true),
+    ("obj", "%2Fetc%2Fpasswd", "/etc/passwd", "HTTP 404", true),
+    ("obj", "", "", "expected the file's URL", false),
+    ("keys", "zz", "zz", "unknown key", false),
+    ("keys", "wait:1e12", "wait:1e12", "at most 1000000", false),
+    ("keys", "wait:inf", "wait:inf", "SECS", false),
+    ("keys", "%E9", "\u{fffd}", "unknown key", false),
+    ("size", "1e9x1e9", "1e9x1e9", "WIDTHxHEIGHT", false),
+    ("size", "99999x99999", "99999x99999", "from 1 to 16384", false),
+    ("size", "", "", "WIDTHxHEIGHT", false),
+    ("size", "%E9x%E9", "\u{fffd}x\u{fffd}", "WIDTHxHEIGHT", false),
+    ("hud", "maybe", "maybe", "expected 0 or 1", false),
+    ("hud", "%E9", "\u{fffd}", "expected 0 or 1", false),
+    ("dt", "1e300", "1e300", "from 0 to 1e9", false),
+    ("dt", "inf", "inf", "seconds", false),
+    ("dt", "NaN", "NaN", "seconds", false),
+    ("dt", "", "", "seconds", false),
+    ("frames", "99999999999999", "99999999999999", "count of frames", false),
+    ("frames", "0", "0", "count of frames", false),
+    ("frames", "", "", "count of frames", false),
+    ("shader-mode", "fast", "fast", "uniform or specialized", false),
+    ("shader-mode", "%25%FF%2B", "%\u{fffd}+", "uniform or specialized", false),
+    ("assets", "..", "", "unknown parameter", false),
+];
+
+#[test]
+#[ignore = "needs the web build (web/build.sh) and Chromium; .ci/run runs it"]
+fn every_bad_parameter_is_named_in_the_page_with_its_reason() {
+    let server = serve();
+    let names: Vec<&str> = HOSTILE.iter().map(|h| h.0).collect();
+    for p in lueur_web::query::PARAMETERS {
+        assert!(names.contains(p), "no hostile value for `{p}`");
+    }
+    let mut failures = Vec::new();
+    for &(parameter, written, read, reason, draws) in HOSTILE {
+        let query = format!("index.html?size=64x48&hud=0&frames=3&{parameter}={written}");
+        let url = server.url(&query);
+        let report = chromium::load(&url, 200, 160, BUDGET_MS).unwrap_or_else(|e| panic!("{e}"));
+        let shown = &report.shown;
+        println!("{query}\n    {} | {shown}", report.status);
+        let named = format!("{parameter}=");
+        let mut wrong = Vec::new();
+        if !shown.contains(&named) || !shown.contains(read) {
+            wrong.push(format!(
+                "does not name `{named}` and `{}`",
+                read.escape_debug()
+            ));
+        }
+        if !shown.contains(reason) {
+            wrong.push(format!("does not say `{reason}`"));
+        }
+        // The page's own terms: a command-line option is no help here (the
+        // value itself is the user's, and may hold anything).
+        if shown.replace(read, "").contains("--") {
+            wrong.push("names a command-line option".into());
+        }
+        let status = if draws { "ready" } else { "error" };
+        if report.status != status {
+            wrong.push(format!("status `{}`, not `{status}`", report.status));
+        }
+        if !wrong.is_empty() {
+            failures.push(format!(
+                "{query}: the page shows `{shown}`: {}\n    messages: {}\n    console: {}",
+                wrong.join("; "),
+                report.messages,
+                report
+                    .console
+                    .lines()
+                    .take(5)
+                    .collect::<Vec<_>>()
+                    .join(" / ")
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
