@@ -115,8 +115,13 @@ fn obj_scene(path: &std::path::Path) -> SceneDesc {
     SceneDesc {
         objects: vec![ObjectDesc {
             name: None,
+            // Named from its own folder, the scene's: the folder is not
+            // named twice (`assets/models/assets/models/x.obj`).
             mesh: MeshDesc::Obj {
-                path: path.display().to_string(),
+                path: path.file_name().map_or_else(
+                    || path.display().to_string(),
+                    |name| name.to_string_lossy().into_owned(),
+                ),
                 fit: Some(OBJ_FIT_RADIUS),
             },
             material: None,
