@@ -123,6 +123,8 @@ fn obj_scene(path: &std::path::Path) -> SceneDesc {
     SceneDesc {
         objects: vec![ObjectDesc {
             name: None,
+            // Named from its own folder, the scene's: the folder is not
+            // named twice (`assets/models/assets/models/x.obj`).
             mesh: MeshDesc::Obj {
                 path: std::path::Path::new(file).display().to_string(),
                 fit: Some(OBJ_FIT_RADIUS),
@@ -141,8 +143,9 @@ fn obj_scene(path: &std::path::Path) -> SceneDesc {
 /// Why the application could not start.
 #[derive(Debug, thiserror::Error)]
 pub enum AppError {
-    /// The asset folder is missing.
-    #[error("asset folder not found: {0} (pass --assets DIR)")]
+    /// The asset folder is missing. Said without a front door's option:
+    /// the command line checks its folder before, in its own terms.
+    #[error("asset folder not found: {0}")]
     NoAssets(PathBuf),
     /// A shader problem at start-up.
     #[error(transparent)]
