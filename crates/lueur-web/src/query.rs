@@ -194,6 +194,36 @@ mod tests {
         assert_eq!(o.scene, Some(SceneUrl::Obj("models/bunny.obj".into())));
     }
 
+    /// Hostile values of the options, as the page decodes them (bytes
+    /// that are not UTF-8 are U+FFFD): each error names the parameter,
+    /// the value and a word of the reason, and no command-line option.
+    /// The browser test shows one of each in the page.
+    #[test]
+    fn hostile_option_values_are_named_in_the_page_s_terms() {
+        for (name, value, reason) in [
+            ("size", "1e9x1e9", "WIDTHxHEIGHT"),
+            ("size", "", "WIDTHxHEIGHT"),
+            ("size", "\u{fffd}x\u{fffd}", "WIDTHxHEIGHT"),
+            ("size", "-1x-1", "WIDTHxHEIGHT"),
+            ("hud", "\u{fffd}", "expected 0 or 1"),
+            ("dt", "inf", "seconds"),
+            ("dt", "NaN", "seconds"),
+            ("dt", "-0.5", "seconds"),
+            ("dt", "", "seconds"),
+            ("frames", "99999999999999", "count of frames"),
+            ("frames", "", "count of frames"),
+            ("frames", "-3", "count of frames"),
+            ("shader-mode", "%\u{fffd}+", "uniform or specialized"),
+        ] {
+            let e = parse_query([(name, value)]).unwrap_err();
+            assert!(
+                e.contains(&format!("{name}=")) && e.contains(value) && e.contains(reason),
+                "{name}={value}: {e}"
+            );
+            assert!(!e.replace(value, "").contains("--"), "{name}={value}: {e}");
+        }
+    }
+
     #[test]
     fn mistakes_name_the_parameter_and_what_it_takes() {
         for (pairs, expected) in [

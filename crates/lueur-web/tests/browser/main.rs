@@ -288,7 +288,9 @@ fn v_fetches_the_shaders_from_the_server_again() {
     );
 }
 
-/// A hostile value for each query parameter the page takes: the
+/// A hostile value for each query parameter the page takes (the
+/// options' other hostile values, read by `lueur_web::query` alone, are
+/// its native tests'; here each option once, to show the page says it): the
 /// parameter, its value as written in the address, the value the page
 /// reads (percent-decoded; bytes that are not UTF-8 become U+FFFD), a
 /// word of the reason, and whether the TP scene is still drawn (a scene
@@ -314,21 +316,11 @@ const HOSTILE: &[(&str, &str, &str, &str, bool)] = &[
     ("keys", "wait:1e12", "wait:1e12", "at most 1000000", false),
     ("keys", "wait:inf", "wait:inf", "SECS", false),
     ("keys", "%E9", "\u{fffd}", "unknown key", false),
-    ("size", "1e9x1e9", "1e9x1e9", "WIDTHxHEIGHT", false),
     ("size", "99999x99999", "99999x99999", "from 1 to 16384", false),
-    ("size", "", "", "WIDTHxHEIGHT", false),
-    ("size", "%E9x%E9", "\u{fffd}x\u{fffd}", "WIDTHxHEIGHT", false),
     ("hud", "maybe", "maybe", "expected 0 or 1", false),
-    ("hud", "%E9", "\u{fffd}", "expected 0 or 1", false),
     ("dt", "1e300", "1e300", "from 0 to 1e9", false),
-    ("dt", "inf", "inf", "seconds", false),
-    ("dt", "NaN", "NaN", "seconds", false),
-    ("dt", "", "", "seconds", false),
-    ("frames", "99999999999999", "99999999999999", "count of frames", false),
     ("frames", "0", "0", "count of frames", false),
-    ("frames", "", "", "count of frames", false),
     ("shader-mode", "fast", "fast", "uniform or specialized", false),
-    ("shader-mode", "%25%FF%2B", "%\u{fffd}+", "uniform or specialized", false),
     ("assets", "..", "", "unknown parameter", false),
 ];
 
