@@ -280,6 +280,29 @@ mod tests {
         );
     }
 
+    /// The page's hostile key scripts (the browser test shows one): each
+    /// error names `keys=` and the word, never a command-line option.
+    #[test]
+    fn page_scripts_are_refused_in_the_page_s_terms() {
+        for (script, reason) in [
+            ("zz", "unknown"),
+            ("\u{fffd}", "unknown"),
+            ("wait:inf", "SECS"),
+            ("wait:NaN", "SECS"),
+            ("wait:-1", "SECS"),
+            ("wait:1e12", "at most 1000000"),
+        ] {
+            let e = parse_script(script, 0.016, &Terms::PAGE)
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains("keys=") && e.contains(script) && e.contains(reason),
+                "{script}: {e}"
+            );
+            assert!(!e.replace(script, "").contains("--"), "{script}: {e}");
+        }
+    }
+
     #[test]
     fn seconds_read_as_written() {
         assert_eq!(secs(0.016), "0.016");

@@ -214,6 +214,8 @@ mod tests {
             ("frames", "", "count of frames"),
             ("frames", "-3", "count of frames"),
             ("shader-mode", "%\u{fffd}+", "uniform or specialized"),
+            ("scene", "", "expected the file's URL"),
+            ("obj", "", "expected the file's URL"),
         ] {
             let e = parse_query([(name, value)]).unwrap_err();
             assert!(

@@ -288,9 +288,10 @@ fn v_fetches_the_shaders_from_the_server_again() {
     );
 }
 
-/// A hostile value for each query parameter the page takes (the
-/// options' other hostile values, read by `lueur_web::query` alone, are
-/// its native tests'; here each option once, to show the page says it): the
+/// A hostile value for each query parameter the page takes (the other
+/// hostile values, read without the browser, are the native tests' of
+/// `lueur_web::query` and of the key scripts in the page's terms; here
+/// each way a value reaches the page once, to show the page says it): the
 /// parameter, its value as written in the address, the value the page
 /// reads (percent-decoded; bytes that are not UTF-8 become U+FFFD), a
 /// word of the reason, and whether the TP scene is still drawn (a scene
@@ -301,21 +302,12 @@ fn v_fetches_the_shaders_from_the_server_again() {
 #[rustfmt::skip]
 const HOSTILE: &[(&str, &str, &str, &str, bool)] = &[
     ("scene", "../../../../etc/passwd", "../../../../etc/passwd", "HTTP 404", true),
-    ("scene", "/etc/passwd", "/etc/passwd", "HTTP 404", true),
     ("scene", "file:///etc/passwd", "file:///etc/passwd", "Failed to fetch", true),
     ("scene", "assets/textures/earth-day.jpg", "assets/textures/earth-day.jpg", "not UTF-8 text", true),
-    ("scene", "assets/scenes/no-such.ron", "assets/scenes/no-such.ron", "HTTP 404", true),
-    ("scene", "", "", "expected the file's URL", false),
     ("scene", "%E9t%E9.ron", "\u{fffd}t\u{fffd}.ron", "HTTP 404", true),
-    ("scene", "%zz%2F..%2Fa%20b.ron", "%zz/../a b.ron", "HTTP 404", true),
     ("obj", "assets/textures/earth-day.jpg", "assets/textures/earth-day.jpg", "not valid UTF-8 text", true),
     ("obj", "../../../models/x.obj", "../../../models/x.obj", "HTTP 404", true),
-    ("obj", "%2Fetc%2Fpasswd", "/etc/passwd", "HTTP 404", true),
-    ("obj", "", "", "expected the file's URL", false),
     ("keys", "zz", "zz", "unknown key", false),
-    ("keys", "wait:1e12", "wait:1e12", "at most 1000000", false),
-    ("keys", "wait:inf", "wait:inf", "SECS", false),
-    ("keys", "%E9", "\u{fffd}", "unknown key", false),
     ("size", "99999x99999", "99999x99999", "from 1 to 16384", false),
     ("hud", "maybe", "maybe", "expected 0 or 1", false),
     ("dt", "1e300", "1e300", "from 0 to 1e9", false),
