@@ -23,7 +23,7 @@ pub mod obj;
 pub mod patch_grid;
 pub mod shapes;
 pub mod teapot;
-mod text;
+pub mod text;
 pub mod texture;
 pub mod written_path;
 

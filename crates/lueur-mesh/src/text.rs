@@ -3,7 +3,8 @@
 //! else but binary bytes as Windows-1252 (Latin-1 accents from Windows
 //! editors), with a note saying so; a file holding NUL or other control
 //! bytes is not text (an image named as a model, or text saved as
-//! UTF-16) and is refused with the line that holds them.
+//! UTF-16) and is refused with the line that holds them. [`windows_1252`]
+//! is also the course files' decoder's.
 
 use std::borrow::Cow;
 
@@ -20,7 +21,9 @@ const WINDOWS_1252_80_9F: [char; 32] = [
 /// The note a file read as Windows-1252 gets.
 pub(crate) const READ_AS_WINDOWS_1252: &str = "read as Windows-1252 (Latin-1): not UTF-8";
 
-fn windows_1252(byte: u8) -> char {
+/// The character of one Windows-1252 byte (shared with the course
+/// files' decoder).
+pub fn windows_1252(byte: u8) -> char {
     match byte {
         0x80..=0x9F => WINDOWS_1252_80_9F[usize::from(byte - 0x80)],
         // The rest is Latin-1, whose bytes are the first 256 code points.

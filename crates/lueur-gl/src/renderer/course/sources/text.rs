@@ -3,7 +3,10 @@
 //! CRLF line ends, NUL padding) become the text the driver is given, with
 //! a note for each change a student should know of; and the two checks a
 //! file's text must pass before a driver sees it (no NUL inside, a
-//! `#version` line first). Depends on `std` only: no GL, no file system.
+//! `#version` line first). No GL, no file system; Windows-1252 is
+//! decoded as models are (`lueur_mesh::text`).
+
+use lueur_mesh::text::windows_1252;
 
 /// A file's bytes as text, and what was done to them.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -12,25 +15,6 @@ pub(super) struct Decoded {
     pub text: String,
     /// One sentence per change, for the student.
     pub notes: Vec<String>,
-}
-
-/// The characters of Windows-1252's bytes 0x80 to 0x9F, where it differs
-/// from Latin-1. The five bytes it leaves undefined keep their Latin-1
-/// control characters, as browsers decode them.
-const WINDOWS_1252_80_9F: [char; 32] = [
-    '\u{20AC}', '\u{0081}', '\u{201A}', '\u{0192}', '\u{201E}', '\u{2026}', '\u{2020}', '\u{2021}',
-    '\u{02C6}', '\u{2030}', '\u{0160}', '\u{2039}', '\u{0152}', '\u{008D}', '\u{017D}', '\u{008F}',
-    '\u{0090}', '\u{2018}', '\u{2019}', '\u{201C}', '\u{201D}', '\u{2022}', '\u{2013}', '\u{2014}',
-    '\u{02DC}', '\u{2122}', '\u{0161}', '\u{203A}', '\u{0153}', '\u{009D}', '\u{017E}', '\u{0178}',
-];
-
-fn windows_1252(byte: u8) -> char {
-    match byte {
-        0x80..=0x9F => WINDOWS_1252_80_9F[usize::from(byte - 0x80)],
-        // The rest of Windows-1252 is Latin-1, whose bytes are the first
-        // 256 code points.
-        _ => char::from(byte),
-    }
 }
 
 fn utf16(bytes: &[u8], unit: fn([u8; 2]) -> u16) -> String {
