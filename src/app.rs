@@ -111,6 +111,9 @@ pub enum SceneSource {
     Obj(PathBuf),
 }
 
+/// How near the split view's line (in pixels) a drag grabs it.
+const SPLIT_LINE_GRAB_PIXELS: f32 = 6.0;
+
 /// Radius the `--obj` model is fitted to (the TP's model is about this big).
 const OBJ_FIT_RADIUS: f32 = 7.0;
 
@@ -191,6 +194,9 @@ pub struct App {
     shader_reloads: u32,
     /// The mode the right half of a split view toggles.
     pub(crate) split: Option<Command>,
+    /// The pass that sets a course folder's picture against lueur's
+    /// reference (F9), made when first needed.
+    compare: Option<lueur_gl::compare::ComparePass>,
 }
 
 impl App {
@@ -316,6 +322,7 @@ impl App {
             viewport: UVec2::new(1, 1),
             shader_reloads: 0,
             split,
+            compare: None,
         };
         if let Some(dir) = &options.course_shaders {
             app.set_course_shaders(Some(lueur_gl::CourseShaders::from_dir(dir)?))?;
@@ -339,11 +346,50 @@ impl App {
     }
 
     /// Queues input for the next step; a command unavailable here is
-    /// refused with a message instead (see [`KeyNotes`]).
+    /// refused with a message instead (see [`KeyNotes`]). In the split
+    /// view of F9, a left drag that starts on the line moves the line.
     pub fn push_input(&mut self, event: InputEvent) {
+        let event = self.split_line_drag(event);
         match self.key_notes.refusal(&event) {
             Some(m) => self.messages.push(m),
             None => self.res.input.events.push(event),
+        }
+    }
+
+    /// A left drag from the split view's line (within a few pixels) as
+    /// the line's new place; any other input as it is.
+    fn split_line_drag(&self, event: InputEvent) -> InputEvent {
+        let InputEvent::Drag {
+            button: lueur_core::commands::MouseButton::Left,
+            dx,
+            from: Some((x, _)),
+            ..
+        } = event
+        else {
+            return event;
+        };
+        let Some(lueur_gl::compare::Composite::Split { x: line }) = self.composite() else {
+            return event;
+        };
+        if (x - line).abs() > SPLIT_LINE_GRAB_PIXELS {
+            return event;
+        }
+        let width = self.viewport.x.max(1) as f32;
+        InputEvent::Set(lueur_core::SetValue::CompareSplit((x + dx) / width))
+    }
+
+    /// What the view sets against lueur's reference (F9), if anything: a
+    /// course folder draws and the student asked for a comparison.
+    pub fn composite(&self) -> Option<lueur_gl::compare::Composite> {
+        use lueur_core::settings::CompareView;
+        self.renderer.course_shaders()?;
+        let s = &self.res.settings;
+        match s.compare {
+            CompareView::Yours => None,
+            CompareView::Split => Some(lueur_gl::compare::Composite::Split {
+                x: s.compare_split.clamp(0.0, 1.0) * self.viewport.x as f32,
+            }),
+            CompareView::Difference => Some(lueur_gl::compare::Composite::Difference),
         }
     }
 
@@ -434,6 +480,10 @@ impl App {
     /// left half shows the current modes and the right half the same
     /// scene with the split key's mode toggled.
     pub fn render(&mut self, target: Target<'_>) {
+        if let Some(how) = self.composite() {
+            self.render_compared(how, target);
+            return;
+        }
         let Some(command) = self.split else {
             self.extract();
             self.say_drawing();
@@ -462,6 +512,42 @@ impl App {
             self.frame.config.floor = self.floor;
             self.say_drawing();
             self.renderer.render(&self.frame, target);
+        }
+    }
+
+    /// Draws the student's picture and lueur's reference of the same frame
+    /// and shows them as `how` says (F9). A split view of modes is not
+    /// drawn meanwhile: the comparison takes the whole view.
+    fn render_compared(&mut self, how: lueur_gl::compare::Composite, target: Target<'_>) {
+        self.extract();
+        self.say_drawing();
+        if self.compare.is_none() {
+            match lueur_gl::compare::ComparePass::new(self.renderer.gl()) {
+                Ok(p) => self.compare = Some(p),
+                Err(e) => {
+                    self.messages.push(format!("F9: {e}; showing your picture"));
+                    self.res.settings.compare = lueur_core::settings::CompareView::Yours;
+                    self.renderer.render(&self.frame, target);
+                    return;
+                }
+            }
+        }
+        let Some(pass) = self.compare.as_mut() else {
+            return;
+        };
+        let (w, h) = (self.viewport.x, self.viewport.y);
+        match pass.targets(w, h) {
+            Ok((yours, reference)) => {
+                self.renderer.render(&self.frame, Target::Offscreen(yours));
+                self.renderer
+                    .render_reference(&self.frame, Target::Offscreen(reference));
+                pass.compose(how, target);
+            }
+            Err(e) => {
+                self.messages.push(format!("F9: {e}; showing your picture"));
+                self.res.settings.compare = lueur_core::settings::CompareView::Yours;
+                self.renderer.render(&self.frame, target);
+            }
         }
     }
 

@@ -56,8 +56,14 @@ impl App {
                     "split f6: {COURSE_COLOR_SPACE_NOTE}; the view is not split"
                 ));
             }
+            self.key_notes.remove(Command::CycleCompare);
         } else {
             self.key_notes.remove(Command::ToggleColorSpace);
+            self.key_notes.unavailable(
+                Command::CycleCompare,
+                crate::key_notes::COMPARE_NEEDS_COURSE,
+            );
+            self.res.settings.compare = lueur_core::settings::CompareView::Yours;
         }
         let per_sec = if course {
             COURSE_SLIDE_PER_SEC

@@ -39,6 +39,37 @@ pub struct Hud {
     painter: egui_glow::Painter,
     frame_ms: f64,
     output: Option<egui::FullOutput>,
+    check: Option<LiveView>,
+}
+
+/// What the panel shows of the grader's check of a course folder (see
+/// `lueur::live`, the native viewer's).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LiveView {
+    /// One line per requirement shown whose verdict is known, with it.
+    pub lines: Vec<(crate::grade::Verdict, String)>,
+    /// Some verdicts are being computed.
+    pub checking: bool,
+    /// Said instead, or after: the view shows no requirement, the check
+    /// could not run.
+    pub note: Option<String>,
+}
+
+impl LiveView {
+    /// The lines and the note, one a line, as the terminal shows them
+    /// (`None` while checking: the answer is not complete).
+    pub fn said(&self) -> Option<String> {
+        if self.checking {
+            return None;
+        }
+        let lines: Vec<&str> = self
+            .lines
+            .iter()
+            .map(|(_, l)| l.as_str())
+            .chain(self.note.as_deref())
+            .collect();
+        Some(lines.join("\n"))
+    }
 }
 
 /// A label with the key that does the same, e.g. "Blinn (r)".
@@ -73,6 +104,7 @@ impl Hud {
             painter,
             frame_ms: 0.0,
             output: None,
+            check: None,
         })
     }
 
@@ -95,6 +127,12 @@ impl Hud {
         self.state.on_window_event(window, event).consumed
     }
 
+    /// What the next panels show of the grader's check (`None`: no
+    /// check runs).
+    pub fn set_check(&mut self, view: Option<LiveView>) {
+        self.check = view;
+    }
+
     /// Builds this frame's panel from the app's state; changes made in it
     /// come back as input events for the next step.
     pub fn run(&mut self, window: &Window, app: &App, delta_secs: f64) -> Vec<InputEvent> {
@@ -107,8 +145,12 @@ impl Hud {
         let input = self.state.take_egui_input(window);
         let mut events = Vec::new();
         let frame_ms = self.frame_ms;
+        let check = self.check.as_ref();
         let output = self.ctx.run_pass(input, |ctx| {
             panel(ctx, app, frame_ms, &mut events);
+            if app.renderer.course_shaders().is_some() {
+                against_reference(ctx, app, check, &mut events);
+            }
             if app.res.settings.show_help {
                 help(ctx, &app.key_notes, &mut events);
             }
@@ -555,6 +597,102 @@ fn shown_key(key: &str) -> &str {
         "slash" => "/",
         k => k,
     }
+}
+
+/// The colour of a verdict's line.
+fn verdict_colour(v: crate::grade::Verdict) -> Color32 {
+    use crate::grade::Verdict;
+    match v {
+        Verdict::Pass => Color32::from_rgb(120, 220, 120),
+        Verdict::Partial => Color32::from_rgb(255, 190, 80),
+        Verdict::NotJudged => Color32::from_rgb(200, 200, 200),
+        _ => Color32::from_rgb(255, 110, 100),
+    }
+}
+
+/// The section of a course folder: the view against lueur's reference
+/// (F9) and the grader's verdict for what is on screen.
+fn against_reference(
+    ctx: &egui::Context,
+    app: &App,
+    check: Option<&LiveView>,
+    events: &mut Vec<InputEvent>,
+) {
+    use lueur_core::settings::CompareView;
+    let s = &app.res.settings;
+    egui::Window::new("your shaders against the reference")
+        .anchor(egui::Align2::RIGHT_BOTTOM, [-8.0, -8.0])
+        .default_open(true)
+        .resizable(false)
+        .default_width(420.0)
+        .show(ctx, |ui| {
+            ui.set_max_width(420.0);
+            ui.horizontal(|ui| {
+                for (v, label) in [
+                    (CompareView::Yours, "your picture"),
+                    (CompareView::Split, "beside lueur's"),
+                    (CompareView::Difference, "difference"),
+                ] {
+                    if ui.radio(s.compare == v, label).clicked() && s.compare != v {
+                        events.push(InputEvent::Set(SetValue::Compare(v)));
+                    }
+                }
+                ui.weak("(F9)");
+            });
+            match s.compare {
+                CompareView::Yours => {}
+                CompareView::Split => {
+                    let mut f = s.compare_split;
+                    if ui
+                        .add(Slider::new(&mut f, 0.0..=1.0).text("line (or drag it)"))
+                        .changed()
+                    {
+                        events.push(InputEvent::Set(SetValue::CompareSplit(f)));
+                    }
+                    ui.weak("left of the line: yours; right: lueur's reference");
+                }
+                CompareView::Difference => difference_scale(ui),
+            }
+            ui.separator();
+            let Some(check) = check else {
+                ui.weak("the grader's check is off");
+                return;
+            };
+            for (verdict, line) in &check.lines {
+                ui.label(RichText::new(line).color(verdict_colour(*verdict)));
+            }
+            if check.checking {
+                ui.weak("checking…");
+            }
+            if let Some(n) = &check.note {
+                ui.weak(n);
+            }
+        });
+}
+
+/// The difference view's colour scale, with its steps.
+fn difference_scale(ui: &mut egui::Ui) {
+    use lueur_gl::compare::{DIFFERENCE_RANGE_STEPS, difference_colour};
+    let (rect, _) = ui.allocate_exact_size(egui::vec2(300.0, 12.0), egui::Sense::hover());
+    let n = 60;
+    for i in 0..n {
+        let t = i as f32 / (n - 1) as f32;
+        let [r, g, b] = difference_colour(t * DIFFERENCE_RANGE_STEPS).map(|c| (c * 255.0) as u8);
+        let x0 = rect.left() + rect.width() * i as f32 / n as f32;
+        let x1 = rect.left() + rect.width() * (i + 1) as f32 / n as f32;
+        ui.painter().rect_filled(
+            egui::Rect::from_x_y_ranges(x0..=x1, rect.y_range()),
+            0.0,
+            Color32::from_rgb(r, g, b),
+        );
+    }
+    ui.weak(format!(
+        "largest difference of R, G, B in 8-bit steps: 0 (black, equal) · {} blue · {} green · {} yellow · {}+ red",
+        DIFFERENCE_RANGE_STEPS / 4.0,
+        DIFFERENCE_RANGE_STEPS / 2.0,
+        DIFFERENCE_RANGE_STEPS * 0.75,
+        DIFFERENCE_RANGE_STEPS
+    ));
 }
 
 fn help(ctx: &egui::Context, notes: &KeyNotes, events: &mut Vec<InputEvent>) {

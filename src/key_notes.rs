@@ -11,6 +11,9 @@ use lueur_core::commands::{KEY_TABLE, key_of};
 use lueur_core::{Command, InputEvent};
 use lueur_gl::Limits;
 
+/// Why F9 does nothing without a course shader folder.
+pub const COMPARE_NEEDS_COURSE: &str = "compares a course shader folder with lueur's reference: start the viewer with --course-shaders DIR";
+
 /// A note on one command.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct KeyNote {
@@ -27,9 +30,11 @@ pub struct KeyNotes {
 }
 
 impl KeyNotes {
-    /// The notes that follow from what the context lacks.
+    /// The notes that follow from what the context lacks, and F9's,
+    /// which needs a course folder (removed when one is in use).
     pub fn for_limits(limits: &Limits) -> Self {
         let mut notes = Self::default();
+        notes.unavailable(Command::CycleCompare, COMPARE_NEEDS_COURSE);
         if !limits.tessellation {
             notes.substitute(
                 Command::ToggleTessellation,

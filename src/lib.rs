@@ -29,6 +29,8 @@ pub mod files;
 pub mod grade;
 pub mod hud;
 pub mod key_notes;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod live;
 pub mod picture;
 pub mod scene_load;
 pub mod script;

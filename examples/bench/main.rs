@@ -7,7 +7,9 @@
 //! their pictures; how the frame cost scales with entities,
 //! resolution and lights; and what grading a generated class of 30
 //! submissions takes at 1 and 2 processes (the `check` binary beside the
-//! bench, one process per submission; 6 to 10 minutes of its own).
+//! bench, one process per submission; 6 to 10 minutes of its own); and how
+//! long after a save the viewer's live check (F9's panel) has the verdicts
+//! of a view of each part of the TP.
 //!
 //! Run it (12 to 20 minutes on 2 cores with llvmpipe):
 //!     cargo build --release --examples && cargo run --release --example bench -- --out bench/

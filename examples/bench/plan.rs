@@ -7,7 +7,7 @@ use lueur_core::settings::{ModelKind, NormalTexture};
 
 use crate::Cli;
 use crate::measure::Runs;
-use crate::sections::{CLASS_SIZE, PROCESSES, Part};
+use crate::sections::{CLASS_SIZE, LIVE_VIEWS, PROCESSES, Part};
 
 /// Width and height of every budget and knob frame (the TP's window).
 pub const SIZE: (u32, u32) = (900, 600);
@@ -121,12 +121,13 @@ pub struct Plan {
 
 impl Plan {
     /// Whether `part` runs: asked for (or nothing asked for), the window
-    /// only when it is not skipped, and the class (minutes) in a quick
-    /// run only when asked for.
+    /// only when it is not skipped, and the class (minutes) and the live
+    /// check in a quick run only when asked for.
     pub fn runs(&self, part: Part) -> bool {
         let asked = self.only.contains(&part);
+        let long = matches!(part, Part::Class | Part::Live);
         (part != Part::Window || self.window)
-            && (part != Part::Class || !self.quick || asked)
+            && (!long || !self.quick || asked)
             && (self.only.is_empty() || asked)
     }
 
@@ -239,6 +240,7 @@ impl Plan {
                 Part::Resolution => 2 * self.resolutions.len(),
                 Part::Lights => self.lights.len(),
                 Part::Class => CLASS_SIZE * PROCESSES.len(),
+                Part::Live => LIVE_VIEWS,
             } as u64)
             .sum()
     }

@@ -13,6 +13,7 @@ use super::print_messages;
 use super::screenshot::save_screenshot;
 use crate::app::{App, AppOptions};
 use crate::hud::Hud;
+use crate::live::LiveCheck;
 use crate::script::{DEFAULT_DT_SECS, ScriptStep, play_script};
 use crate::stats::FrameStats;
 use crate::watch::ShaderWatcher;
@@ -29,6 +30,10 @@ struct Windowed {
     frames_left: Option<u32>,
     /// What the start-up script asked, acted on with the first frame.
     pending: Requests,
+    /// The grader's check of the course folder, if one draws.
+    live: Option<LiveCheck>,
+    /// What the check last said in the terminal.
+    said: String,
 }
 
 impl WindowApp for Windowed {
@@ -60,8 +65,25 @@ impl WindowApp for Windowed {
         if self.watcher.as_mut().is_some_and(ShaderWatcher::poll) {
             self.app
                 .push_input(InputEvent::Command(lueur_core::Command::ReloadShaders));
+            if let Some(live) = &mut self.live {
+                live.saved();
+            }
+        }
+        let check = self
+            .live
+            .as_mut()
+            .map(|l| l.view(&self.app.res.settings, crate::live::slid(&self.app)));
+        // The panel's lines go to the terminal too, each time they change.
+        if let Some(said) = check.as_ref().and_then(|c| c.said()) {
+            if said != self.said {
+                for l in said.lines() {
+                    eprintln!("check: {l}");
+                }
+                self.said = said;
+            }
         }
         if let Some(hud) = &mut self.hud {
+            hud.set_check(check);
             for e in hud.run(window, &self.app, delta_secs) {
                 self.app.push_input(e);
             }
@@ -183,6 +205,11 @@ pub(crate) fn run_windowed(
                 frames_seen: 0,
                 frames_left,
                 pending,
+                live: options
+                    .course_shaders
+                    .clone()
+                    .map(|dir| LiveCheck::start(dir, options.assets_dir.clone())),
+                said: String::new(),
             }))
         }),
     )?;

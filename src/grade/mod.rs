@@ -285,6 +285,53 @@ pub fn grade(
     shaders: CourseShaders,
     options: &GradeOptions,
 ) -> Result<Report, GradeError> {
+    grade_requirements(gl, shaders, options, &Requirement::ALL)
+}
+
+/// What a requirement's verdict is drawn from: the judges whose states
+/// it is graded on (a spot's and a bump's also need the lighting's fit).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+struct Judges {
+    phong: bool,
+    gouraud: bool,
+    texture: bool,
+    slide: bool,
+    discard: bool,
+    terrain: bool,
+    bump: bool,
+    both: bool,
+    spots: bool,
+}
+
+impl Judges {
+    fn of(wanted: &[Requirement]) -> Self {
+        use Requirement::*;
+        let any = |rs: &[Requirement]| rs.iter().any(|r| wanted.contains(r));
+        Self {
+            phong: any(&[E1, E3, E11, E13]),
+            gouraud: any(&[E2, E3, E13]),
+            texture: any(&[E7, E9]),
+            slide: any(&[E7, E8]),
+            discard: any(&[E9]),
+            terrain: any(&[E10]),
+            bump: any(&[E11]),
+            both: any(&[E12]),
+            spots: any(&[E13]),
+        }
+    }
+}
+
+/// Grades only the requirements `wanted` (in the spec's order in the
+/// report), drawing only the states they are graded on: what the
+/// viewer's live check asks for the state on screen. Each verdict is the
+/// one [`grade`] gives it.
+pub fn grade_requirements(
+    gl: Arc<glow::Context>,
+    shaders: CourseShaders,
+    options: &GradeOptions,
+    wanted: &[Requirement],
+) -> Result<Report, GradeError> {
+    let judges = Judges::of(wanted);
     let app_options = AppOptions {
         assets_dir: options.assets_dir.clone(),
         ..AppOptions::default()
@@ -347,7 +394,11 @@ pub fn grade(
             Illumination::Phong => CourseProgram::Phong,
             Illumination::Gouraud => CourseProgram::Gouraud,
         };
-        let fit = if failure(program).is_some() {
+        let needed = match illumination {
+            Illumination::Phong => judges.phong,
+            Illumination::Gouraud => judges.gouraud,
+        };
+        let fit = if failure(program).is_some() || !needed {
             ProgramFit::unknown()
         } else {
             let (f, fit) =
@@ -358,18 +409,28 @@ pub fn grade(
         fits.push(fit);
     }
     let (phong, gouraud) = (&fits[0], &fits[1]);
-    let judged = [
-        textured::judge_texture(&mut camera),
-        slide::judge_slide(&mut camera),
-        discard::judge_discard(&mut camera),
-        terrain::judge_terrain(&mut camera),
-        lighting::judge_bump(&mut camera, phong),
-        textured::judge_both(&mut camera),
-        spots::judge_spots(&mut camera, phong, gouraud),
-    ];
-    for j in judged {
-        findings.extend(j.map_err(GradeError::Gl)?);
+    if judges.texture {
+        findings.extend(textured::judge_texture(&mut camera).map_err(GradeError::Gl)?);
     }
+    if judges.slide {
+        findings.extend(slide::judge_slide(&mut camera).map_err(GradeError::Gl)?);
+    }
+    if judges.discard {
+        findings.extend(discard::judge_discard(&mut camera).map_err(GradeError::Gl)?);
+    }
+    if judges.terrain {
+        findings.extend(terrain::judge_terrain(&mut camera).map_err(GradeError::Gl)?);
+    }
+    if judges.bump {
+        findings.extend(lighting::judge_bump(&mut camera, phong).map_err(GradeError::Gl)?);
+    }
+    if judges.both {
+        findings.extend(textured::judge_both(&mut camera).map_err(GradeError::Gl)?);
+    }
+    if judges.spots {
+        findings.extend(spots::judge_spots(&mut camera, phong, gouraud).map_err(GradeError::Gl)?);
+    }
+    findings.retain(|f| wanted.contains(&f.requirement));
     // A state drawn by a program that does not build, or whose output
     // cannot show, says why.
     let silent = |p: CourseProgram| {
@@ -391,7 +452,7 @@ pub fn grade(
         }
     }
     for spec in STATES {
-        for &r in spec.graded {
+        for &r in spec.graded.iter().filter(|r| wanted.contains(r)) {
             let lighting = matches!(r, Requirement::E1 | Requirement::E2 | Requirement::E3);
             let missing = !findings
                 .iter()
@@ -403,6 +464,7 @@ pub fn grade(
     }
     let requirements = Requirement::ALL
         .into_iter()
+        .filter(|r| wanted.contains(r))
         .map(|r| {
             let mine: Vec<&StateFinding> = findings.iter().filter(|f| f.requirement == r).collect();
             let s = verdict::summarise(&mine);

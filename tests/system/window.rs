@@ -221,3 +221,51 @@ fn a_frame_over_a_second_says_so_naming_its_program() {
     );
     let _ = std::fs::remove_dir_all(dir);
 }
+
+#[test]
+#[ignore = "needs Xvfb and xdotool: cargo test --test system -- --ignored"]
+fn a_saved_course_file_changes_the_panel_s_verdict_and_back() {
+    let x = Xvfb::start("800x600x24");
+    let dir = std::env::temp_dir().join(format!("lueur-window-live-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let course = dir.join("tp3");
+    std::fs::create_dir_all(&course).unwrap();
+    for f in lueur_gl::renderer::course::COURSE_FILES {
+        let from = lueur::assets::default_shader_dir().join("course").join(f);
+        std::fs::copy(from, course.join(f)).unwrap();
+    }
+    let log = dir.join("stderr.txt");
+    let (mut viewer, _window) = x.open_viewer_logged(
+        &dir,
+        &[
+            "--size",
+            "640x480",
+            "--keys",
+            "r",
+            "--course-shaders",
+            course.to_str().unwrap(),
+        ],
+        (320, 240),
+        std::process::Stdio::from(std::fs::File::create(&log).unwrap()),
+    );
+    let said = || std::fs::read_to_string(&log).unwrap_or_default();
+    let pass = "check: E3 Phong and Blinn specular — pass: matches the reference";
+    let slip = "check: E3 Phong and Blinn specular — partial: Blinn's highlight in the phong program: Blinn's half vector is normalize(L − O), not normalize(L + O)";
+    let within = Duration::from_secs(300);
+    assert!(wait_until(within, || said().contains(pass)), "{}", said());
+    // The student slips on the half vector's sign and saves.
+    let p = course.join("phong.fragments.glsl");
+    let good = std::fs::read_to_string(&p).unwrap();
+    std::fs::write(&p, good.replace("unitaire(L + O, N)", "unitaire(L - O, N)")).unwrap();
+    assert!(wait_until(within, || said().contains(slip)), "{}", said());
+    // Put back, the sentence is the pass again, after the mistake's.
+    std::fs::write(&p, &good).unwrap();
+    let back = || {
+        let s = said();
+        s.find(slip).is_some_and(|i| s[i..].contains(pass))
+    };
+    assert!(wait_until(within, back), "{}", said());
+    x.xdotool(&["key", "q"]);
+    assert!(wait_exit(&mut viewer, Duration::from_secs(60)).is_some());
+    let _ = std::fs::remove_dir_all(dir);
+}

@@ -76,12 +76,24 @@ impl Xvfb {
     /// its window, focuses it and puts the pointer over the 3-D view at
     /// `pointer` (window pixels); returns the viewer and the window's id.
     pub fn open_viewer(&self, dir: &Path, args: &[&str], pointer: (u32, u32)) -> (Killed, String) {
+        self.open_viewer_logged(dir, args, pointer, Stdio::null())
+    }
+
+    /// [`Self::open_viewer`] with the viewer's standard error going to
+    /// `stderr` (a file the test reads while the viewer runs).
+    pub fn open_viewer_logged(
+        &self,
+        dir: &Path,
+        args: &[&str],
+        pointer: (u32, u32),
+        stderr: Stdio,
+    ) -> (Killed, String) {
         let viewer = Command::new(viewer_binary())
             .args(args)
             .current_dir(dir)
             .env("DISPLAY", &self.display)
             .stdout(Stdio::null())
-            .stderr(Stdio::null())
+            .stderr(stderr)
             .spawn()
             .expect("the viewer starts");
         let mut viewer = Killed(viewer);

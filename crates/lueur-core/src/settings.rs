@@ -222,6 +222,29 @@ cycling_enum! {
 }
 
 cycling_enum! {
+    /// What the 3-D view shows of a course shader folder (F9): the
+    /// student's picture, lueur's reference of the same state beside it,
+    /// or their difference.
+    CompareView {
+        /// The student's picture alone, the default.
+        Yours => "yours",
+        /// The student's picture left of a line, lueur's reference right
+        /// of it ([`Settings::compare_split`]).
+        Split => "split",
+        /// The difference of the two, amplified through a colour scale.
+        Difference => "difference",
+    }
+}
+
+// The cycling enums share one derive list, so the default is written out.
+#[allow(clippy::derivable_impls)]
+impl Default for CompareView {
+    fn default() -> Self {
+        Self::Yours
+    }
+}
+
+cycling_enum! {
     /// What the stored 8-bit colours mean to the lighting (F6).
     ColorSpace {
         /// The course's look, the default: textures lit as stored, the
@@ -314,6 +337,11 @@ pub struct Settings {
     pub msaa_samples: u32,
     /// The driver's `GL_MAX_SAMPLES`; F8 cycles up to it.
     pub max_samples: u32,
+    /// A course folder's picture against lueur's reference (F9).
+    pub compare: CompareView,
+    /// Where the split view's line is, as a fraction of the view's width
+    /// from its left edge, in `[0, 1]`.
+    pub compare_split: f32,
 }
 
 impl Default for Settings {
@@ -344,6 +372,8 @@ impl Default for Settings {
             show_help: false,
             msaa_samples: 1,
             max_samples: 4,
+            compare: CompareView::Yours,
+            compare_split: 0.5,
         }
     }
 }

@@ -287,6 +287,7 @@ fn apply_command(
         }
         Command::CycleTextureFilter => s.texture_filter = s.texture_filter.next(),
         Command::Screenshot => requests.screenshot = true,
+        Command::CycleCompare => s.compare = s.compare.next(),
         // Handled by toggle_mode above.
         _ => {}
     }
@@ -320,6 +321,12 @@ fn set_value(world: &mut World, s: &mut Settings, value: SetValue) {
         SetValue::MsaaSamples(n) => {
             if let Ok(n) = s.check_msaa(n) {
                 s.msaa_samples = n;
+            }
+        }
+        SetValue::Compare(v) => s.compare = v,
+        SetValue::CompareSplit(f) => {
+            if f.is_finite() {
+                s.compare_split = f.clamp(0.0, 1.0);
             }
         }
     }

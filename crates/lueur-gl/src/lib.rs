@@ -10,6 +10,7 @@
 //! lueur-core's frame data and lueur-mesh's CPU data, and never touches
 //! the ECS world.
 
+pub mod compare;
 pub mod context;
 pub mod dialect;
 pub mod mesh;

@@ -107,6 +107,9 @@ pub struct Offscreen {
     textures: Vec<glow::Texture>,
     /// Single-sampled copy that multisampled colour is resolved into.
     resolve: Option<(glow::Framebuffer, glow::Renderbuffer)>,
+    /// The colour buffer as a texture a later pass samples (plain RGBA8,
+    /// never encoded), instead of a renderbuffer.
+    color_texture: Option<glow::Texture>,
 }
 
 fn internal_format(c: ColorFormat) -> u32 {
@@ -119,7 +122,27 @@ fn internal_format(c: ColorFormat) -> u32 {
 impl Offscreen {
     /// Creates the target. Sizes of 0 are raised to 1.
     pub fn new(gl: &glow::Context, spec: OffscreenSpec) -> Result<Self, String> {
-        Self::build(gl, spec, true)
+        Self::build(gl, spec, true, false)
+    }
+
+    /// A single-sampled 8-bit target whose colour is a plain RGBA8
+    /// texture ([`Self::color_texture`]), for a pass that samples what
+    /// was drawn. Its values are stored as written: it does not encode
+    /// sRGB.
+    pub(crate) fn sampled(gl: &glow::Context, width: u32, height: u32) -> Result<Self, String> {
+        Self::build(gl, OffscreenSpec::rgba8(width, height), false, true)
+    }
+
+    /// The colour texture of a [`Self::sampled`] target.
+    pub(crate) fn color_texture(&self) -> Option<glow::Texture> {
+        self.color_texture
+    }
+
+    /// Whether its colour buffer encodes sRGB when `GL_FRAMEBUFFER_SRGB`
+    /// is on: the 8-bit renderbuffers do; float ones and sampled
+    /// textures do not.
+    pub fn encodes_srgb(&self) -> bool {
+        self.spec.color == ColorFormat::Rgba8 && self.color_texture.is_none()
     }
 
     /// A multisampled target without the single-sampled copy that
@@ -139,10 +162,15 @@ impl Offscreen {
             aov: false,
             samples,
         };
-        Self::build(gl, spec, false)
+        Self::build(gl, spec, false, false)
     }
 
-    fn build(gl: &glow::Context, spec: OffscreenSpec, with_copy: bool) -> Result<Self, String> {
+    fn build(
+        gl: &glow::Context,
+        spec: OffscreenSpec,
+        with_copy: bool,
+        sampled: bool,
+    ) -> Result<Self, String> {
         if spec.aov && spec.samples > 1 {
             return Err("AOV attachments need a single-sampled target".into());
         }
@@ -166,14 +194,45 @@ impl Offscreen {
                 }
                 Ok(rb)
             };
-            let color = storage(internal_format(spec.color))?;
-            gl.framebuffer_renderbuffer(
-                glow::FRAMEBUFFER,
-                glow::COLOR_ATTACHMENT0,
-                glow::RENDERBUFFER,
-                Some(color),
-            );
-            renderbuffers.push(color);
+            let mut color_texture = None;
+            if sampled {
+                let t = gl.create_texture()?;
+                gl.bind_texture(glow::TEXTURE_2D, Some(t));
+                gl.tex_image_2d(
+                    glow::TEXTURE_2D,
+                    0,
+                    glow::RGBA8 as i32,
+                    w,
+                    h,
+                    0,
+                    glow::RGBA,
+                    glow::UNSIGNED_BYTE,
+                    glow::PixelUnpackData::Slice(None),
+                );
+                gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_MAX_LEVEL, 0);
+                for p in [glow::TEXTURE_MIN_FILTER, glow::TEXTURE_MAG_FILTER] {
+                    gl.tex_parameter_i32(glow::TEXTURE_2D, p, glow::NEAREST as i32);
+                }
+                gl.framebuffer_texture_2d(
+                    glow::FRAMEBUFFER,
+                    glow::COLOR_ATTACHMENT0,
+                    glow::TEXTURE_2D,
+                    Some(t),
+                    0,
+                );
+                gl.bind_texture(glow::TEXTURE_2D, None);
+                textures.push(t);
+                color_texture = Some(t);
+            } else {
+                let color = storage(internal_format(spec.color))?;
+                gl.framebuffer_renderbuffer(
+                    glow::FRAMEBUFFER,
+                    glow::COLOR_ATTACHMENT0,
+                    glow::RENDERBUFFER,
+                    Some(color),
+                );
+                renderbuffers.push(color);
+            }
             let depth = storage(glow::DEPTH_COMPONENT24)?;
             gl.framebuffer_renderbuffer(
                 glow::FRAMEBUFFER,
@@ -233,6 +292,7 @@ impl Offscreen {
                 renderbuffers,
                 textures,
                 resolve,
+                color_texture,
             };
             if status != glow::FRAMEBUFFER_COMPLETE {
                 target.delete(gl);

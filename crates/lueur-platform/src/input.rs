@@ -23,6 +23,7 @@ pub fn key_name(key: &Key) -> Option<String> {
         Key::Named(NamedKey::F6) => Some("f6".into()),
         Key::Named(NamedKey::F7) => Some("f7".into()),
         Key::Named(NamedKey::F8) => Some("f8".into()),
+        Key::Named(NamedKey::F9) => Some("f9".into()),
         Key::Named(NamedKey::F12) => Some("f12".into()),
         Key::Character(c) if c.as_str() == "/" => Some("slash".into()),
         Key::Character(c) => Some(c.to_lowercase()),

@@ -186,6 +186,10 @@ impl Viewer {
             Command::Quit,
             "a page cannot close its tab: close the tab, or go back",
         );
+        notes.unavailable(
+            Command::CycleCompare,
+            "the course's GLSL 4.10 files cannot run in a page (WebGL2 takes GLSL ES 3.00): compare them in the native viewer, with --course-shaders DIR",
+        );
         notes.substitute(
             Command::ReloadShaders,
             "fetches shaders/ from the server again; the last good programs stay on error",

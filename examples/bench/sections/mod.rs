@@ -6,6 +6,7 @@ mod class;
 mod density;
 mod filtering;
 pub mod floor;
+mod live;
 mod msaa;
 mod scaling;
 mod specular;
@@ -16,6 +17,7 @@ pub mod window;
 use clap::ValueEnum;
 
 pub use class::{CLASS_SIZE, LIMITS as CLASS_LIMITS, PROCESSES, WHOLE};
+pub use live::VIEWS as LIVE_VIEWS;
 pub use tessellation::GRID_VARIANT;
 
 use crate::context::Bench;
@@ -52,6 +54,8 @@ pub enum Part {
     Lights,
     /// A generated class graded at 1 and 2 processes.
     Class,
+    /// The viewer's live check: a view's verdicts after a save.
+    Live,
 }
 
 impl Part {
@@ -77,6 +81,7 @@ impl Part {
             Self::Resolution => scaling::resolution(b),
             Self::Lights => scaling::lights(b),
             Self::Class => class::class(b),
+            Self::Live => live::live(b),
         }
     }
 }
@@ -107,7 +112,8 @@ mod tests {
                 "entities",
                 "resolution",
                 "lights",
-                "class"
+                "class",
+                "live"
             ]
         );
         assert_eq!(Part::from_str("msaa", false), Ok(Part::Msaa));

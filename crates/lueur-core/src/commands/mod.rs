@@ -96,6 +96,9 @@ pub enum Command {
     /// Multisampling: none, 2×, 4× … up to the driver's maximum (beyond
     /// the spec).
     CycleMsaa,
+    /// With a course shader folder: the student's picture, beside lueur's
+    /// reference, their difference (beyond the spec).
+    CycleCompare,
 }
 
 /// A mouse button that drags.
@@ -200,6 +203,11 @@ pub enum SetValue {
     /// Multisampling samples per pixel (ignored unless the driver takes
     /// them).
     MsaaSamples(u32),
+    /// What the view shows of a course folder against the reference.
+    Compare(crate::settings::CompareView),
+    /// The split view's line, as a fraction of the width (clamped to
+    /// `[0, 1]`; a non-finite value is ignored).
+    CompareSplit(f32),
 }
 
 /// A key, the command it sends and what it does.
@@ -451,6 +459,11 @@ pub const KEY_TABLE: &[KeyBinding] = &[
         "f8",
         Command::CycleMsaa,
         "Multisampling (MSAA): off, 2×, 4× … up to the driver's maximum",
+    ),
+    extra(
+        "f9",
+        Command::CycleCompare,
+        "With --course-shaders: your picture / beside lueur's reference (a line you drag) / their difference, amplified",
     ),
     extra(
         "f12",

@@ -50,7 +50,7 @@ pub use program::SrgbEncoding;
 use crate::context::DriverInfo;
 use crate::dialect::Dialect;
 use crate::shader::{Program, ShaderError, ShaderLibrary};
-use crate::target::{AOV_COUNT, ColorFormat, Target};
+use crate::target::{AOV_COUNT, Target};
 use blocks::UniformBuffers;
 use msaa::MsaaBuffer;
 use overlay::Overlay;
@@ -280,7 +280,7 @@ impl Renderer {
     /// do not, and the window's framebuffer is asked once.
     fn target_encodes(&mut self, target: Target<'_>) -> bool {
         match target {
-            Target::Offscreen(o) => o.spec.color == ColorFormat::Rgba8,
+            Target::Offscreen(o) => o.encodes_srgb(),
             Target::Default { .. } => *self
                 .default_srgb
                 .get_or_insert_with(|| default_framebuffer_is_srgb(&self.gl)),

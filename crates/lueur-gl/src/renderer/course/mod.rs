@@ -32,6 +32,7 @@ pub use sources::{
 use super::Renderer;
 use crate::mesh::{FloatVertices, location};
 use crate::shader::ShaderError;
+use crate::target::Target;
 use reflect::Reflection;
 
 /// A program is cached per kind and per polygon mode: Mesa's llvmpipe
@@ -310,6 +311,24 @@ impl Renderer {
         };
         self.last_error = None;
         Ok(())
+    }
+
+    /// Draws `frame` with lueur's own programs even while a course folder
+    /// draws the others: the reference a student's picture is compared
+    /// with (they draw what the course's own set draws; a test holds
+    /// it). The course's programs, their errors and the last frame's
+    /// program are left as they were.
+    pub fn render_reference(&mut self, frame: &FrameData, target: Target<'_>) {
+        let host = self.course.take();
+        let error = self.last_error.take();
+        let program = self.last_mesh_program;
+        self.render(frame, target);
+        if let Some(e) = self.last_error.take() {
+            log::error!("lueur's reference: {e}");
+        }
+        self.course = host;
+        self.last_error = error;
+        self.last_mesh_program = program;
     }
 
     /// The course shaders in use, if any.
