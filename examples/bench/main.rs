@@ -15,13 +15,13 @@
 //!     cargo build --release --examples && cargo run --release --example bench -- --out bench/
 //! It writes `bench/results.md` (every table), `bench/results.csv` (one
 //! line per configuration), `bench/pareto.svg` (cost against error, one
-//! panel per knob) and rewrites the README's section between
-//! `<!-- bench:start -->` and `<!-- bench:end -->`. `--quick` is a smoke
-//! run of a minute without the class (it leaves the README alone), `--frames N` sets the
+//! panel per knob) and rewrites the section of `docs/measurements.md`
+//! between `<!-- bench:start -->` and `<!-- bench:end -->`. `--quick` is a
+//! smoke run of a minute without the class (it leaves the page alone), `--frames N` sets the
 //! frames timed after warm-up (60), `--no-window` skips the viewer under
 //! Xvfb, `--no-profile` the `perf` samples of the budget states, `--only
 //! budgets,density` runs some sections and `--shaders DIR` measures another
-//! shader folder (both leave the README alone). The window numbers come
+//! shader folder (both leave the page alone). The window numbers come
 //! from `target/release/examples/viewer` and the class's from
 //! `target/release/examples/check`, which `cargo build --release
 //! --examples` builds. The pure functions are tested by `cargo test
@@ -30,7 +30,7 @@
 //! `plan` says what each section sweeps, `sections/` measures (one module
 //! per section), `measure` times frames and compares pictures, and
 //! `report/` turns the rows into the tables, the CSV, the plot and the
-//! README section.
+//! measurements page's section.
 //!
 //! Cost is the wall clock of whole frames up to `glFinish` (GPU timer
 //! queries are added when the driver is a real GPU; llvmpipe's mean
@@ -73,7 +73,7 @@ pub struct Cli {
     /// Folder for results.md, results.csv and pareto.svg.
     #[arg(long, default_value = "bench")]
     pub out: PathBuf,
-    /// A fast smoke run: few frames, short sweeps, README untouched.
+    /// A fast smoke run: few frames, short sweeps, measurements page untouched.
     #[arg(long)]
     pub quick: bool,
     /// Frames timed per configuration, after the warm-up.
@@ -85,7 +85,7 @@ pub struct Cli {
     /// Skip sampling the budget states with `perf`.
     #[arg(long)]
     pub no_profile: bool,
-    /// Leave the README alone.
+    /// Leave the measurements page (`docs/measurements.md`) alone.
     #[arg(long)]
     pub no_readme: bool,
     /// Use Mesa's software rasteriser even where a GPU exists.
@@ -94,7 +94,7 @@ pub struct Cli {
     /// Shader folder to measure instead of the source tree's `shaders/`.
     #[arg(long)]
     pub shaders: Option<PathBuf>,
-    /// Run only these sections (comma-separated); the README is left alone.
+    /// Run only these sections (comma-separated); the measurements page is left alone.
     #[arg(long, value_enum, value_delimiter = ',')]
     pub only: Vec<Part>,
 }
@@ -187,9 +187,9 @@ fn run(cli: Cli) -> anyhow::Result<()> {
     let svg = cli.out.join("pareto.svg");
     report::pareto(&svg, &b.rows)?;
     if !cli.quick && !cli.no_readme && cli.only.is_empty() && cli.shaders.is_none() {
-        let readme = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("README.md");
-        report::update_readme(&readme, &summary.readme_section(&cli.out))?;
-        println!("bench: README section rewritten ({})", readme.display());
+        let page = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("docs/measurements.md");
+        report::update_readme(&page, &summary.readme_section(&cli.out))?;
+        println!("bench: measurements section rewritten ({})", page.display());
     }
     println!("{}", summary.budget_lines());
     println!(

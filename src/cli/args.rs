@@ -207,7 +207,8 @@ fn parse_size(text: &str) -> Result<(u32, u32), String> {
     Ok((w, h))
 }
 
-/// The key table as Markdown: the README's table and `--help-keys`.
+/// The key table as Markdown: the viewer guide's table (`docs/viewer.md`)
+/// and `--help-keys`.
 pub fn key_table_markdown() -> String {
     let mut s = String::from("| Key | Action | Appendix A |\n|---|---|---|\n");
     for b in KEY_TABLE {

@@ -1,17 +1,17 @@
-//! The README's key table is the one the viewer uses.
+//! The viewer guide's key table (`docs/viewer.md`) is the one the viewer uses.
 
 #[test]
-fn readme_key_table_is_the_viewer_table() {
-    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
-        .expect("README.md");
-    let start = readme
+fn guide_key_table_is_the_viewer_table() {
+    let guide = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/viewer.md"))
+        .expect("docs/viewer.md");
+    let start = guide
         .find("<!-- keys:start -->\n")
         .expect("keys:start marker")
         + "<!-- keys:start -->\n".len();
-    let end = readme.find("<!-- keys:end -->").expect("keys:end marker");
+    let end = guide.find("<!-- keys:end -->").expect("keys:end marker");
     assert_eq!(
-        &readme[start..end],
+        &guide[start..end],
         lueur::cli::key_table_markdown(),
-        "the README's key table is stale: paste the output of `cargo run --example viewer -- --help-keys`"
+        "the key table of docs/viewer.md is stale: paste the output of `cargo run --example viewer -- --help-keys`"
     );
 }

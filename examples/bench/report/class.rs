@@ -99,8 +99,8 @@ impl Report<'_> {
         s
     }
 
-    /// One line for the README: the class at the most processes measured
-    /// and what 200 students would take.
+    /// One line for the measurements page: the class at the most
+    /// processes measured and what 200 students would take.
     pub fn class_line(&self) -> String {
         let runs = self.class_runs();
         let Some((processes, _, whole)) = runs.iter().max_by_key(|r| r.0) else {

@@ -1,6 +1,6 @@
 //! Turning the rows into the CSV, the Markdown tables, the budget lines
-//! printed at the end, and the README section between its markers, with
-//! the machine they were measured on.
+//! printed at the end, and the section of `docs/measurements.md` between
+//! its markers, with the machine they were measured on.
 
 mod class;
 mod csv;
@@ -476,10 +476,13 @@ impl Report<'_> {
         s
     }
 
-    /// The README section: machine, budgets, summary, plot, findings.
+    /// The measurements page's section: machine, budgets, summary, plot,
+    /// findings. `out` is named as given, from the repository's root; the
+    /// links climb out of `docs/` first.
     pub fn readme_section(&self, out: &Path) -> String {
         let dir = out.display().to_string();
         let dir = dir.trim_end_matches('/');
+        let link = Path::new("..").join(dir).display().to_string();
         let mut s = String::new();
         let _ = write!(
             s,
@@ -489,13 +492,13 @@ impl Report<'_> {
         );
         let _ = writeln!(
             s,
-            "[`{dir}/results.md`]({dir}/results.md), every number in [`{dir}/results.csv`]({dir}/results.csv).\n"
+            "[`{dir}/results.md`]({link}/results.md), every number in [`{dir}/results.csv`]({link}/results.csv).\n"
         );
         s.push_str(&self.machine.markdown());
         s.push_str(&self.notes_md());
         let _ = write!(
             s,
-            "\n{}\n{}\n{}\n{}{}\n![Cost against error, one panel per knob; filled points are on the Pareto front]({dir}/pareto.svg)\n\n{}\n",
+            "\n{}\n{}\n{}\n{}{}\n![Cost against error, one panel per knob; filled points are on the Pareto front]({link}/pareto.svg)\n\n{}\n",
             self.floor_table(),
             self.miss_table(),
             self.budget_table(),
@@ -567,8 +570,8 @@ impl Report<'_> {
     }
 }
 
-/// Replaces the README's text between the bench markers (adding a
-/// `## Measurements` section at the end if they are missing).
+/// Replaces the measurements page's text between the bench markers
+/// (adding a `## Measurements` section at the end if they are missing).
 pub fn update_readme(path: &Path, section: &str) -> anyhow::Result<()> {
     let text =
         std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;

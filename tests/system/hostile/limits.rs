@@ -1,22 +1,20 @@
-//! The README's limits section states each limit the code enforces, with
-//! the code's own values: a limit changed in one place and not the other
-//! fails here.
+//! The limits page (`docs/limits.md`) states each limit the code
+//! enforces, with the code's own values: a limit changed in one place and
+//! not the other fails here.
 
 use lueur_mesh::file::human_size;
 
 fn limits_section() -> String {
-    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
-        .expect("README.md");
-    let start = readme
+    let page = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/limits.md"))
+        .expect("docs/limits.md");
+    let start = page
         .find("<!-- limits:start -->")
         .expect("limits:start marker");
-    let end = readme
-        .find("<!-- limits:end -->")
-        .expect("limits:end marker");
-    readme[start..end].to_string()
+    let end = page.find("<!-- limits:end -->").expect("limits:end marker");
+    page[start..end].to_string()
 }
 
-/// `n` with a comma every three digits, as the README writes counts.
+/// `n` with a comma every three digits, as the limits page writes counts.
 fn grouped(n: u64) -> String {
     let digits = n.to_string();
     let mut out = String::new();
@@ -30,7 +28,7 @@ fn grouped(n: u64) -> String {
 }
 
 #[test]
-fn the_readme_states_each_limit_the_code_enforces() {
+fn the_limits_page_states_each_limit_the_code_enforces() {
     let section = limits_section();
     let (lo, hi) = lueur_core::settings::limits::SHININESS;
     let (_, angle) = lueur_core::settings::limits::SPOT_ANGLE_DEG;
@@ -66,7 +64,7 @@ fn the_readme_states_each_limit_the_code_enforces() {
     for s in &stated {
         assert!(
             section.contains(s.as_str()),
-            "the README's limits miss `{s}`:\n{section}"
+            "the limits of docs/limits.md miss `{s}`:\n{section}"
         );
     }
 }

@@ -8,7 +8,8 @@
 //!
 //! `files` covers what is read, `cli` the flags and key scripts, `pictures`
 //! what is drawn, `window` the real window (Xvfb, xdotool), and `limits`
-//! that the README states each limit the code enforces.
+//! that the limits page (`docs/limits.md`) states each limit the code
+//! enforces.
 
 mod cli;
 mod files;

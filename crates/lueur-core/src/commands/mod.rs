@@ -1,9 +1,9 @@
 //! The commands of Appendix A and the single table that binds them to
 //! keys. The window's key map, the headless `--keys` parser, the in-app
-//! help and the README's key table all read [`KEY_TABLE`] (and the camera
-//! keys of [`crate::camera_control::CAMERA_KEYS`]), so they cannot drift
-//! apart; [`drag_input`] and [`wheel_input`] say once what a modifier
-//! does to the mouse, for the window and for `--keys` alike.
+//! help and the viewer guide's key table all read [`KEY_TABLE`] (and the
+//! camera keys of [`crate::camera_control::CAMERA_KEYS`]), so they cannot
+//! drift apart; [`drag_input`] and [`wheel_input`] say once what a
+//! modifier does to the mouse, for the window and for `--keys` alike.
 
 mod parse;
 
