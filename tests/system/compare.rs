@@ -171,20 +171,25 @@ fn the_difference_view_is_the_colour_scale_of_the_largest_channel_difference() {
     // The slipped half vector moves the highlight: red where it was and
     // where it went.
     assert!(strong > 50, "{strong} pixels differ by 32 steps or more");
-    // The right set beside the reference: black but for a step or two of
-    // rounding, and the outline.
+    // The right set beside the reference, in a state of each part (the
+    // view follows the keys): black but for a step or two of rounding,
+    // and the outline.
     let own = lueur::assets::default_shader_dir().join("course");
     let mut app = blinn_sphere(&ctx, &own);
     app.res.settings.compare = CompareView::Difference;
-    let diff = render_rgba8(&mut app, W, H);
-    let loud = (0..H)
-        .flat_map(|y| (0..W).map(move |x| (x, y)))
-        .filter(|&(x, y)| px(&diff, x, y).iter().any(|&v| v > 100))
-        .count();
-    assert!(
-        loud * 500 < (W * H) as usize,
-        "{loud} pixels differ by more than 3 steps"
-    );
+    for keys in ["", "p t t e y d", "9 u u u u"] {
+        press(&mut app, keys);
+        let diff = render_rgba8(&mut app, W, H);
+        let loud = (0..H)
+            .flat_map(|y| (0..W).map(move |x| (x, y)))
+            .filter(|&(x, y)| px(&diff, x, y).iter().any(|&v| v > 100))
+            .count();
+        assert!(
+            loud * 500 < (W * H) as usize,
+            "after `{keys}`: {loud} pixels differ by more than 3 steps"
+        );
+    }
+    assert!(app.res.settings.show_terrain && app.res.settings.tess_inner == 12);
     let _ = std::fs::remove_dir_all(dir);
 }
 
