@@ -141,6 +141,15 @@ fn the_split_view_shows_yours_left_of_the_line_and_the_reference_right_of_it() {
     });
     app.step(0.0);
     assert_eq!(app.res.settings.compare_split, 1.0);
+    // A value that is not a number leaves the line where it is.
+    for v in [f32::NAN, f32::INFINITY] {
+        app.push_input(InputEvent::Set(lueur_core::SetValue::CompareSplit(v)));
+        app.step(0.0);
+        assert_eq!(app.res.settings.compare_split, 1.0);
+    }
+    app.push_input(InputEvent::Set(lueur_core::SetValue::CompareSplit(-3.0)));
+    app.step(0.0);
+    assert_eq!(app.res.settings.compare_split, 0.0);
     let _ = std::fs::remove_dir_all(dir);
 }
 
