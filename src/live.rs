@@ -323,13 +323,6 @@ impl LiveCheck {
         }
     }
 
-    /// Whether every verdict the view of `settings` needs is known (or the
-    /// check failed).
-    pub fn settled(&mut self, settings: &Settings, slid: bool) -> bool {
-        let view = self.view(settings, slid);
-        !view.checking
-    }
-
     /// What the panel shows for a view of `settings`; asks the worker for
     /// what is missing.
     pub fn view(&mut self, settings: &Settings, slid: bool) -> LiveView {
