@@ -102,50 +102,14 @@ pub struct ComparePass {
     targets: Option<(Offscreen, Offscreen)>,
 }
 
-fn compile(gl: &glow::Context, kind: u32, text: &str) -> Result<glow::Shader, String> {
-    // SAFETY: shader object calls on the current context; deleted on error.
-    unsafe {
-        let s = gl.create_shader(kind)?;
-        gl.shader_source(s, text);
-        gl.compile_shader(s);
-        if !gl.get_shader_compile_status(s) {
-            let log = gl.get_shader_info_log(s);
-            gl.delete_shader(s);
-            return Err(format!("the comparison's shader does not compile: {log}"));
-        }
-        Ok(s)
-    }
-}
-
 impl ComparePass {
     /// Builds the pass's program on the current context (OpenGL 4.1 core
     /// or newer: the course's folders need it anyway).
     pub fn new(gl: &Arc<glow::Context>) -> Result<Self, String> {
-        let vs = compile(gl, glow::VERTEX_SHADER, VERTEX)?;
-        let fs = match compile(gl, glow::FRAGMENT_SHADER, FRAGMENT) {
-            Ok(fs) => fs,
-            Err(e) => {
-                // SAFETY: the vertex shader was created above and is unused.
-                unsafe { gl.delete_shader(vs) };
-                return Err(e);
-            }
-        };
-        // SAFETY: program and vertex array creation on the current
-        // context; the shaders are deleted once linked.
+        let program = crate::probe::tool_program(gl, "the comparison", VERTEX, FRAGMENT)?;
+        // SAFETY: vertex array creation on the current context; the
+        // program is deleted if it fails.
         unsafe {
-            let program = gl.create_program()?;
-            gl.attach_shader(program, vs);
-            gl.attach_shader(program, fs);
-            gl.link_program(program);
-            for s in [vs, fs] {
-                gl.detach_shader(program, s);
-                gl.delete_shader(s);
-            }
-            if !gl.get_program_link_status(program) {
-                let log = gl.get_program_info_log(program);
-                gl.delete_program(program);
-                return Err(format!("the comparison's program does not link: {log}"));
-            }
             let vao = match gl.create_vertex_array() {
                 Ok(v) => v,
                 Err(e) => {

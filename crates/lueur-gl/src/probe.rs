@@ -63,49 +63,71 @@ pub struct Probe {
     vbo: glow::Buffer,
 }
 
-fn compile(gl: &glow::Context, kind: u32, text: &str) -> Result<glow::Shader, String> {
-    // SAFETY: shader object calls on the current context; deleted on error.
-    unsafe {
-        let s = gl.create_shader(kind)?;
-        gl.shader_source(s, text);
-        gl.compile_shader(s);
-        if !gl.get_shader_compile_status(s) {
-            let log = gl.get_shader_info_log(s);
-            gl.delete_shader(s);
-            return Err(format!("the probe's shader does not compile: {log}"));
+/// Compiles and links a program of lueur's own tools (the probe, the
+/// comparison pass) from a vertex and a fragment shader written for 4.1
+/// core; `what` names it in the error. Nothing is left behind on error.
+pub(crate) fn tool_program(
+    gl: &glow::Context,
+    what: &str,
+    vertex: &str,
+    fragment: &str,
+) -> Result<glow::Program, String> {
+    let compile = |kind: u32, text: &str| -> Result<glow::Shader, String> {
+        // SAFETY: shader object calls on the current context; deleted on error.
+        unsafe {
+            let s = gl.create_shader(kind)?;
+            gl.shader_source(s, text);
+            gl.compile_shader(s);
+            if !gl.get_shader_compile_status(s) {
+                let log = gl.get_shader_info_log(s);
+                gl.delete_shader(s);
+                return Err(format!("{what}'s shader does not compile: {log}"));
+            }
+            Ok(s)
         }
-        Ok(s)
+    };
+    let vs = compile(glow::VERTEX_SHADER, vertex)?;
+    let fs = match compile(glow::FRAGMENT_SHADER, fragment) {
+        Ok(fs) => fs,
+        Err(e) => {
+            // SAFETY: the vertex shader was created above and is unused.
+            unsafe { gl.delete_shader(vs) };
+            return Err(e);
+        }
+    };
+    // SAFETY: program calls on the current context; the shaders are
+    // deleted once linked, the program on a failed link.
+    unsafe {
+        let program = match gl.create_program() {
+            Ok(p) => p,
+            Err(e) => {
+                gl.delete_shader(vs);
+                gl.delete_shader(fs);
+                return Err(e);
+            }
+        };
+        gl.attach_shader(program, vs);
+        gl.attach_shader(program, fs);
+        gl.link_program(program);
+        for s in [vs, fs] {
+            gl.detach_shader(program, s);
+            gl.delete_shader(s);
+        }
+        if !gl.get_program_link_status(program) {
+            let log = gl.get_program_info_log(program);
+            gl.delete_program(program);
+            return Err(format!("{what}'s program does not link: {log}"));
+        }
+        Ok(program)
     }
 }
 
 impl Probe {
     /// Builds the probe's program on the current context.
     pub fn new(gl: &Arc<glow::Context>) -> Result<Self, String> {
-        let vs = compile(gl, glow::VERTEX_SHADER, VERTEX)?;
-        let fs = match compile(gl, glow::FRAGMENT_SHADER, FRAGMENT) {
-            Ok(fs) => fs,
-            Err(e) => {
-                // SAFETY: the vertex shader was created above and is unused.
-                unsafe { gl.delete_shader(vs) };
-                return Err(e);
-            }
-        };
-        // SAFETY: program, buffer and vertex array creation on the current
-        // context; the shaders are deleted once linked.
+        let program = tool_program(gl, "the probe", VERTEX, FRAGMENT)?;
+        // SAFETY: buffer and vertex array creation on the current context.
         unsafe {
-            let program = gl.create_program()?;
-            gl.attach_shader(program, vs);
-            gl.attach_shader(program, fs);
-            gl.link_program(program);
-            for s in [vs, fs] {
-                gl.detach_shader(program, s);
-                gl.delete_shader(s);
-            }
-            if !gl.get_program_link_status(program) {
-                let log = gl.get_program_info_log(program);
-                gl.delete_program(program);
-                return Err(format!("the probe's program does not link: {log}"));
-            }
             let vao = gl.create_vertex_array()?;
             let vbo = gl.create_buffer()?;
             gl.bind_vertex_array(Some(vao));
