@@ -36,4 +36,5 @@ mod viewer_cli;
 mod window;
 mod window_context;
 mod windows_paths;
+mod wine;
 mod xwindow;

@@ -11,7 +11,9 @@ use std::time::Duration;
 
 use crate::xwindow::{Xvfb, pngs, wait_exit, wait_until};
 
-fn press_and_capture(x: &Xvfb, dir: &Path, keys: &[&str]) -> image::RgbaImage {
+/// Types `keys` into the focused viewer, lets a few frames go by, and
+/// returns the screenshot F12 then writes into `dir`.
+pub fn press_and_capture(x: &Xvfb, dir: &Path, keys: &[&str]) -> image::RgbaImage {
     let before = pngs(dir).len();
     for k in keys {
         x.xdotool(&["key", k]);

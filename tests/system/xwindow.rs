@@ -88,12 +88,17 @@ impl Xvfb {
         pointer: (u32, u32),
         stderr: Stdio,
     ) -> (Killed, String) {
-        let viewer = Command::new(viewer_binary())
-            .args(args)
-            .current_dir(dir)
+        let mut viewer = Command::new(viewer_binary());
+        viewer.args(args).current_dir(dir).stderr(stderr);
+        self.open_window(viewer, pointer)
+    }
+
+    /// [`Self::open_viewer`] for a viewer started by `command` (the
+    /// Windows build under Wine, say), given this display.
+    pub fn open_window(&self, mut command: Command, pointer: (u32, u32)) -> (Killed, String) {
+        let viewer = command
             .env("DISPLAY", &self.display)
             .stdout(Stdio::null())
-            .stderr(stderr)
             .spawn()
             .expect("the viewer starts");
         let mut viewer = Killed(viewer);

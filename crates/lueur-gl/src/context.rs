@@ -1,12 +1,14 @@
 //! OpenGL core contexts, made only here: headless with `create_headless`
-//! (an EGL device, no surface, no X server), and on a window with
-//! `WindowContext::new` (any glutin display; lueur-platform opens the
-//! window and calls it); in a browser, a WebGL2 context on a canvas
-//! (`webgl`), and there the glutin half of this file is left out. Both ask for the newest core profile the driver
-//! gives, down to OpenGL 4.1 (the newest macOS offers), and refuse an
-//! older one with an error that says so. macOS has no EGL, so no headless
-//! context there: [`create_headless`] says so. Context creation needs
-//! `unsafe`, which only this crate may use.
+//! (an EGL device, no surface, no X server; on Windows, which has no EGL
+//! device, a WGL context made on a hidden window of its own), and on a
+//! window with `WindowContext::new` (any glutin display; lueur-platform
+//! opens the window and calls it); in a browser, a WebGL2 context on a
+//! canvas (`webgl`), and there the glutin half of this file is left out.
+//! Both ask for the newest core profile the driver gives, down to OpenGL
+//! 4.1 (the newest macOS offers), and refuse an older one with an error
+//! that says so. macOS has no EGL, so no headless context there:
+//! [`create_headless`] says so. Context creation needs `unsafe`, which
+//! only this crate may use.
 
 #[cfg(not(target_arch = "wasm32"))]
 use std::ffi::CStr;
@@ -17,12 +19,14 @@ use std::num::NonZeroU32;
 use std::sync::Arc;
 
 use glow::HasContext;
-#[cfg(not(any(target_os = "macos", target_arch = "wasm32")))]
+#[cfg(not(any(target_os = "macos", windows, target_arch = "wasm32")))]
 use glutin::api::egl::{device::Device, display::Display as EglDisplay};
 #[cfg(not(target_arch = "wasm32"))]
 use glutin::config::Config;
 #[cfg(not(any(target_os = "macos", target_arch = "wasm32")))]
-use glutin::config::{Api, ConfigSurfaceTypes, ConfigTemplateBuilder};
+use glutin::config::ConfigTemplateBuilder;
+#[cfg(not(any(target_os = "macos", windows, target_arch = "wasm32")))]
+use glutin::config::{Api, ConfigSurfaceTypes};
 #[cfg(not(target_arch = "wasm32"))]
 use glutin::context::{
     ContextApi, ContextAttributes, ContextAttributesBuilder, GlProfile, NotCurrentGlContext,
@@ -129,6 +133,10 @@ pub enum ContextError {
     /// The context made is older than 4.1.
     #[error("OpenGL 4.1 core is required, the driver gives {0}")]
     TooOld(String),
+    /// Windows: the hidden window of the headless context could not be made.
+    #[cfg(windows)]
+    #[error("could not make the hidden window of a headless context on Windows: {0}")]
+    NoWindow(String),
     /// macOS has no EGL, so no context without a window.
     #[cfg(target_os = "macos")]
     #[error(
@@ -300,10 +308,20 @@ pub struct Headless {
 
 /// What keeps a headless context alive; the context goes before its
 /// display.
-#[cfg(not(any(target_os = "macos", target_arch = "wasm32")))]
+#[cfg(not(any(target_os = "macos", windows, target_arch = "wasm32")))]
 struct HeadlessEgl {
     _context: glutin::api::egl::context::PossiblyCurrentContext,
     _display: EglDisplay,
+}
+
+/// What keeps a headless context alive on Windows: the context, its
+/// surface, then its display, then the hidden window they were made on.
+#[cfg(windows)]
+struct HeadlessEgl {
+    _context: glutin::api::wgl::context::PossiblyCurrentContext,
+    _surface: glutin::api::wgl::surface::Surface<WindowSurface>,
+    _display: glutin::api::wgl::display::Display,
+    _window: hidden_window::HiddenWindow,
 }
 
 /// No headless context is ever made on macOS.
@@ -320,7 +338,7 @@ pub enum DevicePreference {
     Software,
 }
 
-#[cfg(not(any(target_os = "macos", target_arch = "wasm32")))]
+#[cfg(not(any(target_os = "macos", windows, target_arch = "wasm32")))]
 fn is_software_device(device: &Device) -> bool {
     device.extensions().contains("EGL_MESA_device_software")
 }
@@ -332,7 +350,7 @@ pub fn create_headless(_preference: DevicePreference) -> Result<Headless, Contex
 }
 
 /// Makes a headless OpenGL core context, 4.1 or newer, on an EGL device.
-#[cfg(not(any(target_os = "macos", target_arch = "wasm32")))]
+#[cfg(not(any(target_os = "macos", windows, target_arch = "wasm32")))]
 pub fn create_headless(preference: DevicePreference) -> Result<Headless, ContextError> {
     let mut devices: Vec<Device> = Device::query_devices()
         .map_err(|e| ContextError::NoDevice(e.to_string()))?
@@ -355,7 +373,7 @@ pub fn create_headless(preference: DevicePreference) -> Result<Headless, Context
     Err(ContextError::AllDevicesFailed(failures.join("; ")))
 }
 
-#[cfg(not(any(target_os = "macos", target_arch = "wasm32")))]
+#[cfg(not(any(target_os = "macos", windows, target_arch = "wasm32")))]
 fn headless_on(device: &Device) -> Result<Headless, ContextError> {
     // SAFETY: no native display is passed; the display is kept alive in
     // the returned value for as long as the context that uses it.
@@ -388,6 +406,147 @@ fn headless_on(device: &Device) -> Result<Headless, ContextError> {
             _display: display,
         },
     })
+}
+
+/// Makes a headless OpenGL core context, 4.1 or newer, on Windows: WGL
+/// needs a window to choose a pixel format and load its extensions, so
+/// the context is made on a hidden window of its own (it could be made
+/// current without a surface, WGL_ARB_create_context allows that for 3.0
+/// and newer, but Wine refuses it, so the context is current on the hidden
+/// window's surface). Windows has no EGL device; the preference is not
+/// used, WGL gives the system's driver.
+#[cfg(windows)]
+pub fn create_headless(_preference: DevicePreference) -> Result<Headless, ContextError> {
+    use glutin::api::wgl::display::Display as WglDisplay;
+    use raw_window_handle::{RawDisplayHandle, WindowsDisplayHandle};
+
+    let window = hidden_window::HiddenWindow::new().map_err(ContextError::NoWindow)?;
+    let raw_window = window.raw();
+    // SAFETY: the hidden window is valid, made on this thread with its
+    // instance, and outlives the display (both are kept in the value
+    // returned, the window dropped last).
+    let display = unsafe {
+        WglDisplay::new(
+            RawDisplayHandle::Windows(WindowsDisplayHandle::new()),
+            Some(raw_window),
+        )
+    }
+    .map_err(glutin_err("WGL display"))?;
+    let template = ConfigTemplateBuilder::new()
+        .compatible_with_native_window(raw_window)
+        .build();
+    // SAFETY: the template names the hidden window, which is alive.
+    let config = unsafe { display.find_configs(template) }
+        .map_err(glutin_err("WGL pixel formats"))?
+        .next()
+        .ok_or_else(|| ContextError::NoCoreContext("no WGL pixel format".into()))?;
+    let (not_current, requested) = first_core_context(Some(raw_window), |attrs| {
+        // SAFETY: config comes from this display and the window is alive.
+        unsafe { display.create_context(&config, attrs) }
+    })?;
+    // Current on the hidden window's surface, not surfaceless: Wine's WGL
+    // refuses a context made current without a device context, and
+    // nothing is ever drawn to that surface (headless frames go to
+    // offscreen targets).
+    let side = NonZeroU32::new(hidden_window::SIDE).unwrap_or(NonZeroU32::MIN);
+    let attrs = SurfaceAttributesBuilder::<WindowSurface>::new().build(raw_window, side, side);
+    // SAFETY: config comes from this display and the window is alive; the
+    // surface is dropped before the window (field order).
+    let surface = unsafe { display.create_window_surface(&config, &attrs) }
+        .map_err(glutin_err("hidden window surface"))?;
+    let context = not_current
+        .make_current(&surface)
+        .map_err(glutin_err("make current"))?;
+    let gl = load_gl(|name| display.get_proc_address(name));
+    let driver = check_version(&gl)?;
+    Ok(Headless {
+        gl: Arc::new(gl),
+        driver,
+        requested,
+        _egl: HeadlessEgl {
+            _context: context,
+            _surface: surface,
+            _display: display,
+            _window: window,
+        },
+    })
+}
+
+/// A window that is never shown, for the headless context on Windows.
+#[cfg(windows)]
+mod hidden_window {
+    use std::num::NonZeroIsize;
+
+    use raw_window_handle::{RawWindowHandle, Win32WindowHandle};
+    use windows_sys::Win32::Foundation::HWND;
+    use windows_sys::Win32::System::LibraryLoader::GetModuleHandleW;
+    use windows_sys::Win32::UI::WindowsAndMessaging::{
+        CreateWindowExW, DestroyWindow, WS_OVERLAPPEDWINDOW,
+    };
+
+    /// The window's width and height, in pixels.
+    pub(super) const SIDE: u32 = 16;
+
+    /// A hidden window of the system's `STATIC` class (no class of its
+    /// own to register), destroyed when dropped.
+    pub(super) struct HiddenWindow {
+        hwnd: NonZeroIsize,
+        instance: NonZeroIsize,
+    }
+
+    impl HiddenWindow {
+        /// Makes it, on the calling thread, or says why not.
+        pub(super) fn new() -> Result<Self, String> {
+            let wide = |s: &str| s.encode_utf16().chain(Some(0)).collect::<Vec<u16>>();
+            let (class, title) = (wide("STATIC"), wide("lueur headless"));
+            // SAFETY: GetModuleHandleW(null) names this process's module;
+            // CreateWindowExW gets two NUL-terminated UTF-16 strings that
+            // outlive the call, no parent, menu or creation data, and no
+            // WS_VISIBLE, so the window is never shown.
+            let (instance, hwnd) = unsafe {
+                let instance = GetModuleHandleW(std::ptr::null());
+                let hwnd: HWND = CreateWindowExW(
+                    0,
+                    class.as_ptr(),
+                    title.as_ptr(),
+                    WS_OVERLAPPEDWINDOW,
+                    0,
+                    0,
+                    SIDE as i32,
+                    SIDE as i32,
+                    0,
+                    0,
+                    instance,
+                    std::ptr::null(),
+                );
+                (instance, hwnd)
+            };
+            match (NonZeroIsize::new(hwnd), NonZeroIsize::new(instance)) {
+                (Some(hwnd), Some(instance)) => Ok(Self { hwnd, instance }),
+                _ => Err(format!(
+                    "CreateWindowExW failed: {}",
+                    std::io::Error::last_os_error()
+                )),
+            }
+        }
+
+        /// Its handle, for glutin.
+        pub(super) fn raw(&self) -> RawWindowHandle {
+            let mut handle = Win32WindowHandle::new(self.hwnd);
+            handle.hinstance = Some(self.instance);
+            RawWindowHandle::Win32(handle)
+        }
+    }
+
+    impl Drop for HiddenWindow {
+        fn drop(&mut self) {
+            // SAFETY: the window was made by this value on this thread
+            // (GL contexts, and so this value, never leave it).
+            unsafe {
+                DestroyWindow(self.hwnd.get());
+            }
+        }
+    }
 }
 
 #[cfg(not(target_arch = "wasm32"))]
