@@ -8,7 +8,8 @@
 //! cargo run --example minimal -- minimal.png
 //! ```
 //!
-//! It needs OpenGL 4.5, from a GPU or, without one, Mesa's llvmpipe.
+//! It needs OpenGL 4.1 core or newer, from a GPU or, without one, Mesa's
+//! llvmpipe.
 
 use std::sync::Arc;
 
@@ -19,7 +20,6 @@ use lueur_core::extract::extract_frame;
 use lueur_core::{FrameData, Light, Material, Mesh, Resources, Transform, systems};
 use lueur_gl::{
     DevicePreference, Offscreen, OffscreenSpec, Renderer, ShaderLibrary, Target, create_headless,
-    shader_mode_for_driver,
 };
 
 /// Size of the picture, in pixels.
@@ -55,7 +55,8 @@ pub fn spawn_scene(world: &mut World, sphere: Mesh) {
 /// row first.
 pub fn render(width: u32, height: u32) -> anyhow::Result<(FrameData, Vec<u8>)> {
     // The context first: everything GL below is dropped before it.
-    let ctx = create_headless(DevicePreference::Hardware).context("OpenGL 4.5 context")?;
+    let ctx = create_headless(DevicePreference::Hardware)
+        .context("an OpenGL 4.1 (or newer) core context")?;
     let mut renderer = Renderer::new(Arc::clone(&ctx.gl), ShaderLibrary::embedded())?;
     let sphere = lueur_mesh::sphere(1.0, 64, 32);
     let sphere = renderer.add_mesh(&sphere).map_err(anyhow::Error::msg)?;
@@ -68,7 +69,6 @@ pub fn render(width: u32, height: u32) -> anyhow::Result<(FrameData, Vec<u8>)> {
     let _requests = systems::update(&mut world, &mut res, 1.0 / 60.0);
 
     let mut frame = FrameData::default();
-    frame.config.shader_mode = shader_mode_for_driver(&ctx.driver);
     let viewport = UVec2::new(width, height);
     extract_frame(
         &world,

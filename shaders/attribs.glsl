@@ -15,7 +15,7 @@ ATTRIBS vec4 Attribs_couleurDos;            // Gouraud, back face (twoSide)
 flat ATTRIBS vec3 Attribs_lumiPos[NB_LUMIERES]; // camera space
 flat ATTRIBS vec3 Attribs_spotDir[NB_LUMIERES];
 flat ATTRIBS vec2 Attribs_cone;
-#ifdef LUEUR_PLATS
+#ifdef LUEUR_FLAT_INPUTS
 // What the fragment shader's lighting reads from the blocks
 // (eclairageDesBlocs()), filled once per vertex.
 flat ATTRIBS vec4 Attribs_fond;

@@ -106,7 +106,7 @@ const float LUEUR_MIN_EDGE = 1e-6;
 // The band of N.L above 0 over which a light's specular term fades in: a
 // light in the plane of a face has N.L = 0 give or take rounding, and a
 // term that switched on at N.L > 0 would flip from pixel to pixel.
-const float LUEUR_RASANT = 0.02;
+const float LUEUR_GRAZING = 0.02;
 
 // Lengths are taken on u = v / m, m its largest component: the squared
 // length of a vector 1e20 long overflows a float, |u|^2 in [1, 3] cannot.
@@ -174,7 +174,7 @@ float attenuation(float d, vec3 k)
 // What the lighting reads from the blocks, read once: the products of
 // the material's and each light's colours, and the scalars. A fragment
 // shader can take it from flat inputs the vertex shader filled
-// (LUEUR_PLATS): llvmpipe reads a block member in a fragment shader lane
+// (LUEUR_FLAT_INPUTS): llvmpipe reads a block member in a fragment shader lane
 // by lane, with a bounds check for each, where a flat input is one load.
 struct Eclairage
 {
@@ -236,7 +236,7 @@ vec4 calculerReflexion(int j, vec3 lumiDir, vec3 N, vec3 O, float NdotO, vec3 D,
     if (s > 0.0)
         coul += k.speculaire[j]
                 * (pow(s, max(k.reglages.x, 0.0))
-                   * smoothstep(0.0, LUEUR_RASANT, NdotL));
+                   * smoothstep(0.0, LUEUR_GRAZING, NdotL));
     float spot = UTILISE_SPOT ? facteurSpot(dot(L, D), cone, k.exposantSpot) : 1.0;
     return coul * (spot * attenuation(d, k.reglages.yzw));
 }

@@ -11,7 +11,7 @@
 #define ATTRIBS in
 #include "attribs.glsl"
 
-#ifdef LUEUR_PLATS
+#ifdef LUEUR_FLAT_INPUTS
 #define TEMPS_GLISSEMENT Attribs_divers.z
 #endif
 #include "texels.glsl"
@@ -55,7 +55,7 @@ void main()
             discard;
     }
 
-#ifdef LUEUR_PLATS
+#ifdef LUEUR_FLAT_INPUTS
     Eclairage k = Eclairage(Attribs_fond, Attribs_ambiant, Attribs_diffus, Attribs_speculaire,
                             Attribs_reglages, Attribs_divers.x);
     bool deuxFaces = Attribs_divers.y > 0.5;

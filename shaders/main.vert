@@ -30,7 +30,7 @@ void main()
     for (int j = 0; j < NB_LUMIERES; j++)
         Attribs_spotDir[j] = UTILISE_SPOT ? directionSpot(j) : vec3(0.0);
     Attribs_cone = UTILISE_SPOT ? cosinusCone() : vec2(0.0);
-#ifdef LUEUR_PLATS
+#ifdef LUEUR_FLAT_INPUTS
     Eclairage k = eclairageDesBlocs();
     Attribs_fond = k.fond;
     Attribs_ambiant = k.ambiant;

@@ -1,6 +1,6 @@
 // Terrain colour: the heightmap's value, as the spec asks; or lit (and
 // textured) like any other object. The renderer compiles one program per
-// choice, with ECLAIRE_TERRAIN true or false: on a software rasteriser a
+// choice, with LUEUR_TERRAIN_LIT true or false: on a software rasteriser a
 // branch on a uniform runs both sides.
 
 #include "lighting.glsl"
@@ -13,7 +13,7 @@ layout(location = 0) out vec4 FragColor;
 
 void main()
 {
-    if (!ECLAIRE_TERRAIN)
+    if (!LUEUR_TERRAIN_LIT)
     {
         FragColor = sortie(vec4(vec3(Attribs_hauteur), 1.0));
         return;

@@ -32,8 +32,9 @@ float niveauArete(int a, int b)
     vec3 milieu = 0.5 * (AttribsIn[a].position.xyz + AttribsIn[b].position.xyz);
     vec3 m = (matrModel * vec4(milieu, 1.0)).xyz;
     float d = max(distance(m, positionOeil), 1e-3);
-    // The uniform level applies at distance 20; farther edges get fewer.
-    return niveau(TessLevelOuter * 20.0 / d);
+    // The uniform level applies at distance LUEUR_LOD_DISTANCE (defined
+    // by lueur, from terrain_layout.rs); farther edges get fewer.
+    return niveau(TessLevelOuter * LUEUR_LOD_DISTANCE / d);
 }
 
 void main()

@@ -437,7 +437,35 @@ fn colour_and_normal_textures_together_match_the_reference() {
                 normal.label(),
                 space.label()
             );
-            assert_matches(&name, SIZE, &frame.color, &reference, 3_000);
+            let c = assert_matches(&name, SIZE, &frame.color, &reference, 3_000);
+            // The reference bumps only where the normal map was sampled:
+            // it must have been at every compared pixel, and bumping must
+            // matter there, or a draw that never applied the map would
+            // match too.
+            let sampled = frame
+                .covered()
+                .filter(|&i| frame.texel_normal[i][3] > 0.5)
+                .count();
+            assert_eq!(
+                sampled, c.pixels,
+                "{name}: the normal map was not sampled everywhere"
+            );
+            let unbumped: Vec<Option<[f32; 4]>> = frame
+                .position
+                .iter()
+                .zip(&frame.normal)
+                .map(|(p, n)| {
+                    (p[3] > 0.5).then(|| {
+                        l.shade(Vec3::new(p[0], p[1], p[2]), Vec3::new(n[0], n[1], n[2]))
+                            .to_array()
+                    })
+                })
+                .collect();
+            let flat = compare_lighting(SIZE, &frame.color, &times_texel(&unbumped, &frame, &l));
+            assert!(
+                flat.beyond_fraction() > 0.05,
+                "{name}: the picture is the unbumped one: {flat}"
+            );
         }
     }
 }

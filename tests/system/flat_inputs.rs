@@ -1,4 +1,4 @@
-//! Flat inputs (`LUEUR_PLATS`): the lit fragment shaders take what they
+//! Flat inputs (`LUEUR_FLAT_INPUTS`): the lit fragment shaders take what they
 //! read from the blocks (the material's and lights' colour products, the
 //! shininess, the attenuation, the spot exponent, two-sided lighting and
 //! the slide offset) from flat inputs main.vert fills, instead of reading

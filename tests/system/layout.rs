@@ -6,7 +6,7 @@
 
 use lueur_core::gpu::std140_blocks;
 
-use crate::support::{context, render_rgba8, tp_app};
+use crate::support::{context, press, render_rgba8, tp_app};
 
 /// The member names of each `uniform NAME { … }` block of the lighting
 /// shader, in order, without array sizes.
@@ -109,18 +109,50 @@ fn tp_block_sizes_are_the_full_std140_sizes() {
 }
 
 #[test]
-fn every_frame_uploads_the_full_blocks() {
+fn each_frame_uploads_every_block_whose_data_changed_and_no_other() {
     let ctx = context();
     let mut app = tp_app(&ctx);
-    let _ = render_rgba8(&mut app, 32, 32);
-    let stats = app.renderer.stats();
     let sizes = app.renderer.block_sizes(3).expect("block sizes");
-    // LightSource and LightModel whole, and at least one draw's
-    // FrontMaterial and varsUnif.
+    let frame = |app: &mut lueur::App, what: &str| {
+        let _ = render_rgba8(app, 32, 32);
+        let stats = app.renderer.stats();
+        println!(
+            "{what}: {} bytes in {} writes",
+            stats.uniform_bytes, stats.uniform_writes
+        );
+        (stats.uniform_bytes, stats.uniform_writes)
+    };
+    // The first frame: LightSource and LightModel whole, and the buffer of
+    // the draws' FrontMaterial and varsUnif, at least one draw's.
+    let (bytes, writes) = frame(&mut app, "first");
     let least = sizes.light_source + sizes.light_model + sizes.material + sizes.vars;
     assert!(
-        stats.uniform_bytes >= least,
-        "{} bytes written, the blocks need {least}",
-        stats.uniform_bytes
+        bytes >= least,
+        "{bytes} bytes written, the blocks need {least}"
     );
+    assert_eq!(writes, 3, "the first frame's writes");
+    // The same frame again: nothing changed, nothing is written.
+    assert_eq!(frame(&mut app, "unchanged"), (0, 0), "an unchanged frame");
+    // Time turns the lights and the model: LightSource alone (the model's
+    // matrix is a uniform of its own, in no block).
+    press(&mut app, "space");
+    app.step(0.5);
+    press(&mut app, "space");
+    assert_eq!(
+        frame(&mut app, "turned"),
+        (sizes.light_source, 1),
+        "the lights turned"
+    );
+    // A shininess key changes one material: the draws' buffer alone.
+    press(&mut app, "h");
+    let (bytes, writes) = frame(&mut app, "shininess");
+    assert_eq!(writes, 1, "a material changed");
+    assert!(bytes >= sizes.material, "{bytes} bytes for a material");
+    // `r` flips a varsUnif switch (utiliseBlinn): the draws' buffer alone.
+    press(&mut app, "r");
+    let (bytes, writes) = frame(&mut app, "blinn");
+    assert_eq!(writes, 1, "a switch changed");
+    assert!(bytes >= sizes.vars, "{bytes} bytes for a switch");
+    // And nothing again.
+    assert_eq!(frame(&mut app, "unchanged"), (0, 0), "an unchanged frame");
 }

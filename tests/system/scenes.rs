@@ -111,10 +111,29 @@ fn largest_step(a: &Picture, b: &Picture) -> f64 {
 /// The app's current state drawn by the specialised programs, and its
 /// largest difference from the uniform programs' picture, in 8-bit steps.
 fn specialised_against_uniform(app: &mut App, width: u32, height: u32) -> (Picture, f64) {
+    // Two pictures of one program would agree too: each mode must have
+    // built its own (the lit meshes' programs: `Some` switches compiled
+    // in, or `None` for the uniform-driven one).
+    // A scene of a terrain alone has no lit mesh to build them for.
+    let built = |app: &App| app.renderer.mesh_program_features();
+    let had_uniform = built(app).contains(&None);
+    let meshes = !app.frame.draws.is_empty();
     app.shader_mode = ShaderMode::Specialized;
     let special = render_picture(app, width, height);
+    assert!(
+        !meshes || built(app).iter().any(Option::is_some),
+        "the specialised mode built no specialised program"
+    );
+    assert!(
+        had_uniform || !built(app).contains(&None),
+        "the specialised mode built the uniform-driven program"
+    );
     app.shader_mode = ShaderMode::Uniform;
     let uniform = render_picture(app, width, height);
+    assert!(
+        !meshes || built(app).contains(&None),
+        "the uniform mode built no uniform-driven program"
+    );
     let worst = largest_step(&special, &uniform);
     (special, worst)
 }

@@ -23,6 +23,7 @@ pub mod scene_file;
 pub mod settings;
 pub mod state;
 pub mod systems;
+pub mod terrain_layout;
 pub mod time;
 
 pub use camera::Camera;

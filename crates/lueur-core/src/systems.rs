@@ -533,6 +533,7 @@ mod tests {
     use super::*;
     use crate::camera_control::CameraInput;
     use crate::commands::{KEY_TABLE, parse_input_sequence};
+    use crate::components::Hidden;
     use crate::scene::{TpScene, spawn_tp_scene};
     use crate::settings::{
         ColorTexture, Illumination, ModelKind, NormalTexture, Projection, Specular, SpotStyle,
@@ -1071,12 +1072,56 @@ mod tests {
         assert_eq!(res.camera, res.camera_home);
     }
 
+    /// Everything a key can change: the modes, the camera, what the step
+    /// asked of the application, and each entity's components.
+    fn observe(world: &World, res: &Resources, asked: Requests) -> String {
+        let mut out = format!("{:?} {:?} {asked:?}", res.settings, res.camera);
+        let mut query = world.query::<(
+            Option<&Transform>,
+            Option<&Material>,
+            Option<&Light>,
+            Option<&Spot>,
+            Option<&LightRig>,
+            Option<&TextureSet>,
+            Option<&Mesh>,
+            Option<&Selected>,
+            Option<&Hidden>,
+            Option<&Terrain>,
+            Option<&Spin>,
+        )>();
+        for components in query.iter() {
+            out.push_str(&format!("\n{components:?}"));
+        }
+        out
+    }
+
     #[test]
     fn the_key_table_drives_every_command() {
-        // Every bound key parses and is applied without panicking.
-        let (mut world, mut res, _) = tp();
+        // Each bound key, pressed on the TP's start, changes what it sees:
+        // a key whose command were lost or sent elsewhere would not. `0`
+        // restores the camera and the drags' turns, so it is pressed after
+        // a camera key and a drag have moved them; `z` puts the slide and
+        // the turns back at zero, so it is pressed after a second of both.
         for b in KEY_TABLE {
-            press(&mut world, &mut res, b.key);
+            let (mut world, mut res, _) = tp();
+            match b.key {
+                "0" => {
+                    press(&mut world, &mut res, "left lmb:300,0");
+                }
+                "z" => {
+                    press(&mut world, &mut res, "a space");
+                    update(&mut world, &mut res, 1.0);
+                }
+                _ => {}
+            }
+            let before = observe(&world, &res, Requests::default());
+            let asked = press(&mut world, &mut res, b.key);
+            assert!(
+                observe(&world, &res, asked) != before,
+                "`{}` ({:?}) changed nothing",
+                b.key,
+                b.command
+            );
         }
     }
 }

@@ -5,9 +5,11 @@
 //! `pow(0, 0)`, equal `smoothstep` edges, squared lengths that overflow,
 //! and a specular term that would flip at grazing incidence.
 //!
-//! It mirrors the GLSL operation by operation in f32, so a rendered
-//! pixel can be compared with it at a tolerance of a couple of 8-bit
-//! steps. Both looks are here: the course's, which lights the stored
+//! It computes `lighting.glsl`'s formulas with the same guards, in f32,
+//! but it is written for reading, not as a line-by-line copy: the two
+//! round differently here and there, so the picture tests compare a
+//! rendered pixel with it at a tolerance of a couple of 8-bit steps, and
+//! fail where the formulas part ways. Both looks are here: the course's, which lights the stored
 //! 8-bit values, and sRGB-correct lighting, which decodes the colour
 //! texels from sRGB, lights in linear space and encodes the result as the
 //! sRGB framebuffer stores it ([`Lighting::shade_stored`]). It depends on
@@ -29,7 +31,7 @@ pub const ZERO_LENGTH2: f32 = 1e-12;
 pub const MIN_SMOOTHSTEP_WIDTH: f32 = 1e-6;
 
 /// Width of the band of N·L above 0 over which a light's specular term
-/// fades in (`LUEUR_RASANT` in the shaders): at grazing incidence N·L is
+/// fades in (`LUEUR_GRAZING` in the shaders): at grazing incidence N·L is
 /// zero give or take rounding, and a term that switched on at N·L > 0
 /// would flip from pixel to pixel.
 pub const GRAZING_FADE: f32 = 0.02;

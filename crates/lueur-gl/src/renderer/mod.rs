@@ -241,7 +241,7 @@ impl Renderer {
     }
 
     /// Whether the lit fragment shaders take what they read from the
-    /// blocks from flat inputs the vertex shader fills (`LUEUR_PLATS`):
+    /// blocks from flat inputs the vertex shader fills (`LUEUR_FLAT_INPUTS`):
     /// forced with `Some`, or by default (`None`) on a software
     /// rasteriser, where a block read in a fragment shader is a gather
     /// with a bounds check per lane and a flat input one load. Either

@@ -95,7 +95,7 @@ pub(crate) enum ProgramKey {
         pass: MeshPass,
         srgb: Option<SrgbEncoding>,
         /// The fragment shader reads the blocks' lighting values from
-        /// flat inputs (`LUEUR_PLATS`, [`Output::flat`]).
+        /// flat inputs (`LUEUR_FLAT_INPUTS`, [`Output::flat`]).
         flat: bool,
     },
     /// The terrain: tessellated, or a grid built on the CPU (`grid`).
@@ -174,11 +174,11 @@ impl Output {
 /// cone), and per light (its position and its spot's direction).
 const SLOTS: (usize, usize) = (7, 2);
 
-/// Vec4 slots `LUEUR_PLATS` adds (background, settings, the scalars),
+/// Vec4 slots `LUEUR_FLAT_INPUTS` adds (background, settings, the scalars),
 /// and per light (its three colour products).
 const FLAT_SLOTS: (usize, usize) = (3, 3);
 
-/// Whether main.vert's outputs with `LUEUR_PLATS` fit in
+/// Whether main.vert's outputs with `LUEUR_FLAT_INPUTS` fit in
 /// `max_components` for a scene of `lights` lights, counting a vec4 slot
 /// for each output and each array element as a driver may pack them.
 pub(crate) fn flat_inputs_fit(lights: usize, max_components: u32) -> bool {
@@ -320,7 +320,7 @@ impl ProgramKey {
                     defines.push(("LUEUR_AOV".into(), "1".into()));
                 }
                 if flat {
-                    defines.push(("LUEUR_PLATS".into(), "1".into()));
+                    defines.push(("LUEUR_FLAT_INPUTS".into(), "1".into()));
                 }
                 let fragment = match pass {
                     MeshPass::Depth => "depth.frag",
@@ -347,7 +347,11 @@ impl ProgramKey {
                 srgb,
             } => {
                 let mut defines = common(lights, features, srgb);
-                defines.push(("ECLAIRE_TERRAIN".into(), lit.to_string()));
+                defines.push(("LUEUR_TERRAIN_LIT".into(), lit.to_string()));
+                defines.push((
+                    "LUEUR_LOD_DISTANCE".into(),
+                    lueur_core::terrain_layout::lod_distance_glsl(),
+                ));
                 let stages = if grid {
                     vec![
                         stage(glow::VERTEX_SHADER, "terrain_grid.vert"),

@@ -9,6 +9,7 @@ use glow::HasContext;
 use lueur_core::TerrainDraw;
 use lueur_core::extract::{FrameData, normal_matrix};
 use lueur_core::settings::TerrainMesh;
+use lueur_core::terrain_layout::{patch_st, plane_point};
 
 use super::blocks::BlockLayout;
 use super::capture::Feedback;
@@ -67,20 +68,14 @@ impl TerrainPatches {
         }
         let corners = (patches * patches * 4) as usize;
         let mut data: Vec<f32> = Vec::with_capacity(corners * CORNER_FLOATS);
-        let n = patches as f32;
         for j in 0..patches {
             for i in 0..patches {
-                // Corners (s, t): (0,0) (1,0) (1,1) (0,1); s along +x, t along −z.
-                for (ds, dt) in [(0, 0), (1, 0), (1, 1), (0, 1)] {
-                    let s = (i + ds) as f32 / n;
-                    let t = (j + dt) as f32 / n;
-                    data.extend_from_slice(&[
-                        -half_size + 2.0 * half_size * s,
-                        0.0,
-                        half_size - 2.0 * half_size * t,
-                        s,
-                        t,
-                    ]);
+                // Corners (s, t): (0,0) (1,0) (1,1) (0,1), the order
+                // terrain.tesc names them in.
+                for (ds, dt) in [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+                    let (s, t) = patch_st(patches, i, j, ds, dt);
+                    let p = plane_point(half_size, s, t);
+                    data.extend_from_slice(&[p.x, p.y, p.z, s, t]);
                 }
             }
         }

@@ -11,6 +11,7 @@ use std::sync::Arc;
 use glam::{Mat4, Vec3, Vec4};
 use lueur_core::TerrainDraw;
 use lueur_core::gpu::GpuVarsUnif;
+use lueur_core::terrain_layout::{lod_edge_level, patch_st, plane_point};
 use lueur_mesh::{MeshData, equal_spacing_level, subdivide_quad};
 
 use super::terrain::TerrainPatches;
@@ -41,16 +42,11 @@ pub(crate) struct TerrainGrid {
 }
 
 /// A corner of patch `(i, j)` of an `n × n` grid, `(ds, dt)` in {0, 1}²,
-/// in the terrain's local space: the same expression as the patches the
-/// tessellation shaders draw, so that shared edges agree.
+/// in the terrain's local space, placed as the patches the tessellation
+/// shaders draw are, so that shared edges agree.
 fn corner(half_size: f32, n: u32, i: u32, j: u32, ds: u32, dt: u32) -> Vec3 {
-    let s = (i + ds) as f32 / n as f32;
-    let t = (j + dt) as f32 / n as f32;
-    Vec3::new(
-        -half_size + 2.0 * half_size * s,
-        0.0,
-        half_size - 2.0 * half_size * t,
-    )
+    let (s, t) = patch_st(n, i, j, ds as f32, dt as f32);
+    plane_point(half_size, s, t)
 }
 
 /// The levels of every patch, row by row along t, as `terrain.tesc` sets
@@ -69,9 +65,7 @@ pub(crate) fn patch_levels(
     let edge_level = |a: Vec3, b: Vec3| {
         let middle = 0.5 * (a + b);
         let m = (model * Vec4::new(middle.x, middle.y, middle.z, 1.0)).truncate();
-        let d = m.distance(eye).max(1e-3);
-        // The uniform level applies at distance 20, as in terrain.tesc.
-        (vars.tess_level_outer * 20.0 / d).max(1.0)
+        lod_edge_level(vars.tess_level_outer, m.distance(eye))
     };
     let mut out = Vec::with_capacity((n * n) as usize);
     for j in 0..n {
@@ -110,13 +104,8 @@ fn grid_mesh(half_size: f32, levels: &[PatchLevels]) -> MeshData {
         let patch = subdivide_quad(l.inner, l.outer);
         let base = mesh.positions.len() as u32;
         for [u, v] in patch.uv {
-            let s = (i as f32 + u) / n as f32;
-            let t = (j as f32 + v) / n as f32;
-            mesh.positions.push([
-                -half_size + 2.0 * half_size * s,
-                0.0,
-                half_size - 2.0 * half_size * t,
-            ]);
+            let (s, t) = patch_st(n, i, j, u, v);
+            mesh.positions.push(plane_point(half_size, s, t).to_array());
             mesh.uvs.push([s, t]);
         }
         mesh.indices

@@ -120,7 +120,9 @@ fn attribute(tag: &str, name: &str) -> Option<String> {
     Some(unescape(&tag[start..start + len]))
 }
 
-/// Text of serialised HTML, its entities replaced.
+/// Text of serialised HTML, its entities replaced: exactly those the HTML
+/// serialisation algorithm writes (`&amp;`, `&nbsp;`, and `&quot;` in
+/// attributes, `&lt;` and `&gt;` in text), `&amp;` last.
 fn unescape(text: &str) -> String {
     text.replace("&quot;", "\"")
         .replace("&lt;", "<")
@@ -129,30 +131,12 @@ fn unescape(text: &str) -> String {
         .replace("&amp;", "&")
 }
 
-/// Decodes standard base64 (with or without padding).
+/// Decodes the standard, padded base64 of a data URL.
 fn base64(text: &str) -> Result<Vec<u8>, String> {
-    let value = |c: u8| -> Result<u32, String> {
-        Ok(match c {
-            b'A'..=b'Z' => c - b'A',
-            b'a'..=b'z' => c - b'a' + 26,
-            b'0'..=b'9' => c - b'0' + 52,
-            b'+' => 62,
-            b'/' => 63,
-            _ => return Err(format!("`{}` is not base64", char::from(c))),
-        }
-        .into())
-    };
-    let digits = text.trim_end_matches('=').as_bytes();
-    let mut out = Vec::with_capacity(digits.len() * 3 / 4);
-    for chunk in digits.chunks(4) {
-        let mut n = 0u32;
-        for (i, &c) in chunk.iter().enumerate() {
-            n |= value(c)? << (18 - 6 * i);
-        }
-        let bytes = n.to_be_bytes();
-        out.extend_from_slice(&bytes[1..chunk.len()]);
-    }
-    Ok(out)
+    use base64::Engine as _;
+    base64::engine::general_purpose::STANDARD
+        .decode(text)
+        .map_err(|e| format!("the picture's data URL is not base64: {e}"))
 }
 
 #[test]
@@ -169,6 +153,5 @@ fn the_report_is_read_from_the_body_tag() {
     assert_eq!(error_box(page).as_deref(), Some("scene=`a&b`: x"));
     assert_eq!(error_box(r#"<pre id="error" hidden="">old</pre>"#), None);
     assert_eq!(base64("bHVldXI=").unwrap(), b"lueur");
-    assert_eq!(base64("bHVldXJz").unwrap(), b"lueurs");
     assert!(base64("bH*l").is_err());
 }

@@ -132,10 +132,9 @@ impl CourseHost {
             return;
         }
         let mut data = Vec::with_capacity(20);
-        for (x, z) in [(-half, -half), (-half, half), (half, -half), (half, half)] {
-            let s = (x + half) / (2.0 * half);
-            let t = (half - z) / (2.0 * half);
-            data.extend_from_slice(&[x, 0.0, z, s, t]);
+        for (s, t) in [(0.0, 1.0), (0.0, 0.0), (1.0, 1.0), (1.0, 0.0)] {
+            let p = lueur_core::terrain_layout::plane_point(half, s, t);
+            data.extend_from_slice(&[p.x, p.y, p.z, s, t]);
         }
         self.patch
             .fill(bytemuck::cast_slice(&data), glow::STATIC_DRAW);
