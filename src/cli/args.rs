@@ -49,8 +49,9 @@ pub struct Cli {
     /// Seconds per frame; in a window, fixes the step instead of the clock.
     #[arg(long)]
     pub dt: Option<f64>,
-    /// Picture to write, PNG or JPEG by its extension (headless; default
-    /// `shot.png`).
+    /// Picture to write, PNG or JPEG by its extension: headless, the
+    /// frame drawn (default `shot.png`); in a window, the 3-D view of the
+    /// last frame, when the window closes after --frames or `q`.
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Headless: stop the run after SECS seconds, saying what it was

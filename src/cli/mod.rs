@@ -84,6 +84,9 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     if cli.headless {
         screenshot::check_output(&cli.out_path())?;
         cli.time_limit()?;
+    } else if let Some(out) = &cli.out {
+        // In a window, `--out` writes the last frame's view at the end.
+        screenshot::check_output(out)?;
     }
     let options = args::app_options(&cli)?;
     if cli.headless {

@@ -10,7 +10,7 @@ use lueur_platform::{Flow, GlInterface, WindowApp, WindowOptions, run_window};
 
 use super::args::Cli;
 use super::print_messages;
-use super::screenshot::save_screenshot;
+use super::screenshot::{save_screenshot, write_image};
 use crate::app::{App, AppOptions};
 use crate::hud::Hud;
 use crate::live::LiveCheck;
@@ -28,6 +28,10 @@ struct Windowed {
     times: Vec<f64>,
     frames_seen: u64,
     frames_left: Option<u32>,
+    /// `--out`: where the last frame's 3-D view is written.
+    out: Option<std::path::PathBuf>,
+    /// The last frame's 3-D view (before the panel), kept for `--out`.
+    last_view: Option<(u32, u32, Vec<u8>)>,
     /// What the start-up script asked, acted on with the first frame.
     pending: Requests,
     /// The grader's check of the course folder, if one draws.
@@ -96,6 +100,12 @@ impl WindowApp for Windowed {
         // The driver compiles a program when it is first drawn with: the
         // frame that waited for a slow one says which it was.
         self.app.note_frame_time(start.elapsed().as_secs_f64());
+        let closing = requests.quit || matches!(self.frames_left, Some(n) if n <= 1);
+        if closing && self.out.is_some() {
+            let gl = Arc::clone(self.app.renderer.gl());
+            let rgba = lueur_gl::read_default_rgba8(&gl, width, height);
+            self.last_view = Some((width, height, rgba));
+        }
         if requests.screenshot {
             let gl = Arc::clone(self.app.renderer.gl());
             let rgba = lueur_gl::read_default_rgba8(&gl, width, height);
@@ -126,6 +136,21 @@ impl WindowApp for Windowed {
     fn exit(&mut self) {
         if let Some(hud) = &mut self.hud {
             hud.destroy();
+        }
+        // `--out`: the 3-D view of the last frame drawn, as F12 writes it.
+        // A window closed by its button ends before a frame reads it: then
+        // nothing is written, and that is said.
+        if let Some(out) = &self.out {
+            match &self.last_view {
+                Some((w, h, rgba)) => match write_image(out, *w, *h, rgba) {
+                    Ok(()) => eprintln!("viewer: wrote {}", out.display()),
+                    Err(e) => eprintln!("viewer: {e:#}"),
+                },
+                None => eprintln!(
+                    "viewer: --out {}: not written, the window closed before its last frame was drawn (end with --frames N or q)",
+                    out.display()
+                ),
+            }
         }
         if let Some(s) = FrameStats::of(&self.times) {
             eprintln!("{s}");
@@ -160,6 +185,7 @@ pub(crate) fn run_windowed(
     let stats = cli.stats;
     let print_state = cli.print_state;
     let frames_left = cli.frames;
+    let out = cli.out.clone();
     let no_hud = cli.no_hud;
     run_window(
         window,
@@ -204,6 +230,8 @@ pub(crate) fn run_windowed(
                 times: Vec::new(),
                 frames_seen: 0,
                 frames_left,
+                out,
+                last_view: None,
                 pending,
                 live: options
                     .course_shaders

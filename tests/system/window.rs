@@ -271,3 +271,60 @@ fn a_saved_course_file_changes_the_panel_s_verdict_and_back() {
     assert!(wait_exit(&mut viewer, Duration::from_secs(60)).is_some());
     let _ = std::fs::remove_dir_all(dir);
 }
+
+#[test]
+#[ignore = "needs Xvfb and xdotool: cargo test --test system -- --ignored"]
+fn out_in_a_window_writes_the_last_frame_s_view_as_headless_draws_it() {
+    use lueur::picture::{Expected, Limits, Picture, STEP};
+
+    let x = Xvfb::start("800x600x24");
+    let dir = std::env::temp_dir().join(format!("lueur-window-out-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let run = |headless: bool, keys: &str, png: &str| {
+        let mut c = std::process::Command::new(crate::viewer_cli::viewer_binary());
+        if headless {
+            c.arg("--headless");
+        }
+        let out = c
+            .args(["--size", "320x240", "--dt", "0.016", "--frames", "5"])
+            .args(["--keys", keys, "--out"])
+            .arg(dir.join(png))
+            .env("DISPLAY", &x.display)
+            .output()
+            .expect("the viewer starts");
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        Picture::load(&dir.join(png)).expect("--out wrote a picture")
+    };
+    let window = run(false, "p", "window.png");
+    let headless = run(true, "p", "headless.png");
+    let start = run(true, "", "start.png");
+    // The window's framebuffer and the offscreen target round a few
+    // pixels a step apart; nothing more.
+    let limits = Limits {
+        tolerance: STEP,
+        max_beyond_fraction: 0.0,
+        min_pixels: 320 * 240 - 1,
+        ..Limits::default()
+    };
+    let c = limits
+        .compare(&window, &Expected::all(&headless))
+        .expect("same size");
+    assert!(
+        limits.violations(&c).is_empty(),
+        "window against headless: {c}"
+    );
+    // And it is the state the keys reached, not the start.
+    let from_start = limits
+        .compare(&window, &Expected::all(&start))
+        .expect("same size");
+    assert!(
+        from_start.beyond_fraction() > 0.05,
+        "the window's picture is the start's: {from_start}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
