@@ -580,6 +580,7 @@ impl App {
             },
             driver: self.renderer.limits().driver.renderer.clone(),
             gl: GlState::of(&self.renderer.limits().driver),
+            frame_times: None,
         }
     }
 }
@@ -637,6 +638,10 @@ pub struct AppState {
     pub driver: String,
     /// The context's version and profile.
     pub gl: GlState,
+    /// With `--stats`, the frame times the run measured (the same numbers
+    /// as its statistics line).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub frame_times: Option<crate::stats::FrameStats>,
 }
 
 #[cfg(test)]

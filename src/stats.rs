@@ -1,13 +1,13 @@
-//! Frame-time statistics: the line the viewer prints for `--stats`, and
-//! the same numbers read back from that line. The bench times its frames
-//! with this type and parses the viewer's line with it, so the two cannot
-//! disagree on a percentile or on the format.
+//! Frame-time statistics: the line the viewer prints for `--stats`, the
+//! same numbers in `--print-state`'s `frame_times`, and the line read
+//! back. The bench times its frames with this type and reads the viewer's
+//! from its state report, so the two cannot disagree on a percentile.
 
 use std::fmt;
 use std::str::FromStr;
 
 /// Frame-time statistics in milliseconds (all zero: nothing measured).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FrameStats {
     /// Frames measured.
     pub frames: usize,

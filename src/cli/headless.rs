@@ -60,10 +60,13 @@ pub(crate) fn run_headless(
     activity.set(format!("writing {}", out.display()));
     write_image(&out, w, h, &pixels)?;
     print_messages(&app);
+    let times = FrameStats::of(&times);
     if cli.print_state {
-        println!("{}", serde_json::to_string_pretty(&app.state())?);
+        let mut state = app.state();
+        state.frame_times = times;
+        println!("{}", serde_json::to_string_pretty(&state)?);
     }
-    if let Some(s) = FrameStats::of(&times) {
+    if let Some(s) = times {
         eprintln!("{s}");
     }
     // A course folder that does not build fails the run, once the picture

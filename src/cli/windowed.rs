@@ -152,11 +152,14 @@ impl WindowApp for Windowed {
                 ),
             }
         }
-        if let Some(s) = FrameStats::of(&self.times) {
+        let times = FrameStats::of(&self.times);
+        if let Some(s) = times {
             eprintln!("{s}");
         }
         if self.print_state {
-            match serde_json::to_string_pretty(&self.app.state()) {
+            let mut state = self.app.state();
+            state.frame_times = times;
+            match serde_json::to_string_pretty(&state) {
                 Ok(json) => println!("{json}"),
                 Err(e) => eprintln!("viewer: {e}"),
             }

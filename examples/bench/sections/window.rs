@@ -111,7 +111,7 @@ pub fn run_in_window(
     let out = Command::new("xvfb-run")
         .args(["-a", "-s", "-screen 0 1280x1024x24"])
         .arg(viewer)
-        .args(["--keys", keys, "--no-vsync", "--stats"])
+        .args(["--keys", keys, "--no-vsync", "--stats", "--print-state"])
         .args([
             "--frames",
             &frames.to_string(),
@@ -121,7 +121,10 @@ pub fn run_in_window(
         .args(args)
         .output()
         .with_context(|| format!("cannot run {}", viewer.display()))?;
-    Ok(viewer_stats(&String::from_utf8_lossy(&out.stderr)))
+    Ok(viewer_stats(
+        &out.stdout,
+        &String::from_utf8_lossy(&out.stderr),
+    ))
 }
 
 /// The newest modification time of the Rust files under `path`, tests
@@ -142,12 +145,14 @@ fn newest_source(path: &std::path::Path) -> Option<std::time::SystemTime> {
         .max()
 }
 
-/// The statistics line of the viewer's stderr, or why there is none
-/// (its last line).
-fn viewer_stats(stderr: &str) -> Result<FrameStats, String> {
-    match stderr.lines().rev().find(|l| l.contains("median:")) {
-        Some(line) => line.parse(),
-        None => Err(stderr.lines().last().unwrap_or("no output").to_string()),
+/// The frame times of the viewer's state report (`--print-state`'s
+/// `frame_times`), or why there are none (its stderr's last line).
+fn viewer_stats(stdout: &[u8], stderr: &str) -> Result<FrameStats, String> {
+    let why = || stderr.lines().last().unwrap_or("no output").to_string();
+    let state: serde_json::Value = serde_json::from_slice(stdout).map_err(|_| why())?;
+    match state.get("frame_times") {
+        Some(times) => serde_json::from_value(times.clone()).map_err(|e| e.to_string()),
+        None => Err(why()),
     }
 }
 
@@ -156,14 +161,18 @@ mod tests {
     use super::*;
 
     #[test]
-    fn viewer_statistics_parse() {
+    fn viewer_statistics_are_read_from_the_state_report() {
         let printed = FrameStats::of(&[0.012, 0.013, 0.026]).unwrap();
-        let t = viewer_stats(&format!("viewer: warning: x\n{printed}\n")).unwrap();
-        assert_eq!(t.frames, 3);
-        assert!((t.median_ms - 13.0).abs() < 1e-9 && (t.p95_ms - 26.0).abs() < 1e-9);
+        let state = serde_json::json!({ "driver": "llvmpipe", "frame_times": printed });
+        let t = viewer_stats(state.to_string().as_bytes(), "").unwrap();
+        assert_eq!(t, printed);
         assert_eq!(
-            viewer_stats("a\nviewer: error: no display\n"),
+            viewer_stats(b"", "a\nviewer: error: no display\n"),
             Err("viewer: error: no display".to_string())
+        );
+        assert_eq!(
+            viewer_stats(b"{\"driver\": \"x\"}", "viewer: only a warning"),
+            Err("viewer: only a warning".to_string())
         );
     }
 }
