@@ -33,7 +33,7 @@ use lueur::app::{App, AppOptions};
 use lueur::class::record::{Built, GradeRecord, Stage};
 use lueur::class::{
     ClassOptions, ClassRun, DEFAULT_MEMORY_LIMIT_MIB, DEFAULT_TIME_LIMIT_SECS, Event, Grader,
-    Limits, grade_class,
+    RunLimits, grade_class,
 };
 use lueur::grade::summary::Summary;
 use lueur::grade::{GradeOptions, SIZES, grade};
@@ -211,7 +211,7 @@ fn class_options(args: &Args, submissions: &Path) -> anyhow::Result<ClassOptions
         submissions: submissions.to_path_buf(),
         out: out.clone(),
         jobs,
-        limits: Limits {
+        limits: RunLimits {
             time: Duration::from_secs(args.time_limit),
             memory_bytes: args.memory_limit << 20,
         },

@@ -9,7 +9,7 @@ use std::collections::HashMap;
 
 use lueur_core::commands::{KEY_TABLE, key_of};
 use lueur_core::{Command, InputEvent};
-use lueur_gl::Limits;
+use lueur_gl::DriverLimits;
 
 /// Why F9 does nothing without a course shader folder.
 pub const COMPARE_NEEDS_COURSE: &str = "compares a course shader folder with lueur's reference: start the viewer with --course-shaders DIR";
@@ -32,7 +32,7 @@ pub struct KeyNotes {
 impl KeyNotes {
     /// The notes that follow from what the context lacks, and F9's,
     /// which needs a course folder (removed when one is in use).
-    pub fn for_limits(limits: &Limits) -> Self {
+    pub fn for_limits(limits: &DriverLimits) -> Self {
         let mut notes = Self::default();
         notes.unavailable(Command::CycleCompare, COMPARE_NEEDS_COURSE);
         if !limits.tessellation {

@@ -325,7 +325,7 @@ for (const table of document.querySelectorAll('table.sortable')) {
 mod tests {
     use super::*;
     use crate::class::table::tests::{graded, student};
-    use crate::class::{Grader, Limits, Outcome, Pair};
+    use crate::class::{Grader, Outcome, Pair, RunLimits};
     use crate::grade::Verdict;
     use std::time::Duration;
 
@@ -334,7 +334,7 @@ mod tests {
             submissions: "class.zip".into(),
             out: "report".into(),
             jobs: 2,
-            limits: Limits {
+            limits: RunLimits {
                 time: Duration::from_secs(3),
                 memory_bytes: 64 << 20,
             },

@@ -17,7 +17,7 @@ const POLL: Duration = Duration::from_millis(20);
 
 /// The limits of one child.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Limits {
+pub struct RunLimits {
     /// Wall-clock time.
     pub time: Duration,
     /// Resident memory, bytes.
@@ -88,7 +88,7 @@ fn stop(child: &mut Child) -> io::Result<()> {
 
 /// Runs `command` under `limits`; an error only when it cannot be
 /// started or waited for.
-pub fn run_limited(mut command: Command, limits: &Limits) -> io::Result<Run> {
+pub fn run_limited(mut command: Command, limits: &RunLimits) -> io::Result<Run> {
     let started = Instant::now();
     let mut child = command.spawn()?;
     let pid = child.id();
@@ -161,7 +161,7 @@ mod tests {
         c
     }
 
-    const ROOMY: Limits = Limits {
+    const ROOMY: RunLimits = RunLimits {
         time: Duration::from_secs(20),
         memory_bytes: 1 << 30,
     };
@@ -182,7 +182,7 @@ mod tests {
 
     #[test]
     fn a_child_past_its_time_is_killed_at_the_limit() {
-        let limits = Limits {
+        let limits = RunLimits {
             time: Duration::from_millis(300),
             ..ROOMY
         };
@@ -195,7 +195,7 @@ mod tests {
     #[test]
     fn a_child_past_its_memory_is_killed_and_its_peak_is_seen() {
         // A shell growing a string past 64 MiB, doubling it each step.
-        let limits = Limits {
+        let limits = RunLimits {
             memory_bytes: 64 << 20,
             ..ROOMY
         };

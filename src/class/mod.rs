@@ -44,7 +44,7 @@ use record::{GradeRecord, Stage};
 
 pub use archive::{MAX_NESTED_ZIP_BYTES, MAX_SUBMISSION_BYTES, MAX_ZIP_DEPTH, MAX_ZIP_ENTRIES};
 pub use intake::MAX_FOLDER_FILES;
-pub use isolate::{Ended, Limits, Run, describe, run_limited};
+pub use isolate::{Ended, Run, RunLimits, describe, run_limited};
 pub use similar::{Fingerprint, LISTED_FROM, Pair, SHINGLE, similar_pairs, tokens};
 pub use tree::{MAX_FOLDER_DEPTH, MAX_ITEMS};
 
@@ -80,7 +80,7 @@ pub struct ClassOptions {
     /// Submissions graded at a time.
     pub jobs: usize,
     /// The limits of each submission's grade.
-    pub limits: Limits,
+    pub limits: RunLimits,
     /// The grader of one folder.
     pub grader: Grader,
 }

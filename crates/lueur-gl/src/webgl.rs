@@ -1,7 +1,7 @@
 //! The browser's context: WebGL2 on a page's canvas, through web-sys, as
 //! glow's WebGL2 backend wants it. The same renderer draws into it; what
 //! WebGL2 lacks (tessellation shaders, `glPolygonMode`) the renderer's
-//! [`Limits`](crate::Limits) say, and the renderer does without.
+//! [`DriverLimits`](crate::DriverLimits) say, and the renderer does without.
 //!
 //! The canvas is opaque, single-sampled and has a depth buffer, like the
 //! window of the native viewer, so that the same state draws the same

@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use anyhow::Context as _;
-use lueur::class::{ClassOptions, Event, Grader, Limits, grade_class};
+use lueur::class::{ClassOptions, Event, Grader, RunLimits, grade_class};
 use lueur_gl::renderer::course::COURSE_FILES;
 
 use crate::context::Bench;
@@ -34,7 +34,7 @@ pub const PROCESSES: [usize; 2] = [1, 2];
 /// hanging ones are stopped at 60 s rather than the default 120 s, and
 /// the memory limit of 1 GiB (against the default 2 GiB; a grade peaks
 /// at 300 to 650 MiB) stops the large arrays' compile before the clock.
-pub const LIMITS: Limits = Limits {
+pub const LIMITS: RunLimits = RunLimits {
     time: Duration::from_secs(60),
     memory_bytes: 1 << 30,
 };

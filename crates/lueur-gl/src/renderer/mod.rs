@@ -67,7 +67,7 @@ pub const GRID_MAX_LEVEL: u32 = 64;
 
 /// What the driver allows.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Limits {
+pub struct DriverLimits {
     /// `GL_MAX_TESS_GEN_LEVEL`, or [`GRID_MAX_LEVEL`] without
     /// tessellation shaders.
     pub max_tess_gen_level: u32,
@@ -91,7 +91,7 @@ pub struct Limits {
     pub driver: DriverInfo,
 }
 
-impl Limits {
+impl DriverLimits {
     /// Reads the limits from the current context.
     pub fn query(gl: &glow::Context) -> Self {
         let dialect = Dialect::of(gl);
@@ -156,7 +156,7 @@ pub struct Renderer {
     patches: TerrainPatches,
     grid: TerrainGrid,
     timer: GpuTimer,
-    limits: Limits,
+    limits: DriverLimits,
     stats: RenderStats,
     last_mesh_program: Option<glow::Program>,
     course: Option<course::CourseHost>,
@@ -201,7 +201,7 @@ impl Renderer {
             patches: TerrainPatches::new(&gl).map_err(gl_err)?,
             grid: TerrainGrid::default(),
             timer: GpuTimer::new(&gl),
-            limits: Limits::query(&gl),
+            limits: DriverLimits::query(&gl),
             stats: RenderStats::default(),
             last_mesh_program: None,
             course: None,
@@ -221,7 +221,7 @@ impl Renderer {
     }
 
     /// What the driver allows.
-    pub fn limits(&self) -> &Limits {
+    pub fn limits(&self) -> &DriverLimits {
         &self.limits
     }
 

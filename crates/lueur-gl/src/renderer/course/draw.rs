@@ -11,7 +11,7 @@ use glow::HasContext;
 use lueur_core::extract::{FrameData, normal_matrix};
 
 use super::reflect::{BLOCKS, Value, write};
-use super::{CourseHost, CourseProgram, Linked, Renderer};
+use super::{CourseHost, CourseProgram, LinkedCourse, Renderer};
 use crate::renderer::begin_frame;
 use crate::renderer::store::Store;
 use crate::target::Target;
@@ -69,7 +69,7 @@ fn values(frame: &FrameData, slot: usize, block: usize) -> Vec<(&'static str, Va
 
 impl CourseHost {
     /// Writes the blocks `linked` declares for slot `slot` and binds them.
-    fn bind_blocks(&self, linked: &Linked, frame: &FrameData, slot: usize) {
+    fn bind_blocks(&self, linked: &LinkedCourse, frame: &FrameData, slot: usize) {
         let gl = &self.gl;
         for (i, block) in linked.reflection.blocks.iter().enumerate() {
             let Some(block) = block else { continue };
@@ -96,7 +96,7 @@ impl CourseHost {
     }
 
     /// Makes `linked` current with the camera and this draw's matrices.
-    fn set_matrices(&self, linked: &Linked, frame: &FrameData, model: Mat4) {
+    fn set_matrices(&self, linked: &LinkedCourse, frame: &FrameData, model: Mat4) {
         let gl = &self.gl;
         let u = &linked.uniforms;
         let normal = normal_matrix(frame.view * model);
@@ -146,7 +146,7 @@ impl CourseHost {
     /// unit 0 and the patch's vertex array. `false` without a terrain.
     pub(super) fn bind_terrain(
         &mut self,
-        linked: &Linked,
+        linked: &LinkedCourse,
         frame: &FrameData,
         store: &Store,
     ) -> bool {

@@ -60,7 +60,7 @@ struct Uniforms {
 }
 
 /// A linked course program; dropping it deletes the GL program.
-struct Linked {
+struct LinkedCourse {
     gl: Arc<glow::Context>,
     raw: glow::Program,
     reflection: Reflection,
@@ -71,7 +71,7 @@ struct Linked {
     silent: Option<String>,
 }
 
-impl Drop for Linked {
+impl Drop for LinkedCourse {
     fn drop(&mut self) {
         // SAFETY: the program belongs to this context and nothing uses it
         // after this value is gone.
@@ -95,13 +95,13 @@ fn build(
     gl: &Arc<glow::Context>,
     shaders: &CourseShaders,
     which: CourseProgram,
-) -> Result<Linked, ShaderError> {
+) -> Result<LinkedCourse, ShaderError> {
     let raw = sources::link(gl, shaders, which)?;
     Ok(wrap(gl, raw, which))
 }
 
 /// A linked program with what the host finds in it.
-fn wrap(gl: &Arc<glow::Context>, raw: glow::Program, which: CourseProgram) -> Linked {
+fn wrap(gl: &Arc<glow::Context>, raw: glow::Program, which: CourseProgram) -> LinkedCourse {
     let reflection = reflect::reflect(gl, raw, which != CourseProgram::Terrain);
     if !reflection.missing.is_empty() {
         log::warn!(
@@ -138,7 +138,7 @@ fn wrap(gl: &Arc<glow::Context>, raw: glow::Program, which: CourseProgram) -> Li
             tex_norm: loc("laTextureNorm"),
         }
     };
-    Linked {
+    LinkedCourse {
         gl: Arc::clone(gl),
         raw,
         reflection,
@@ -179,7 +179,7 @@ pub struct CourseReport {
 /// blocks are written to and the terrain's patch. Dropping it frees them.
 pub(crate) struct CourseHost {
     shaders: CourseShaders,
-    programs: HashMap<Key, Linked>,
+    programs: HashMap<Key, LinkedCourse>,
     failed: HashMap<Key, ShaderError>,
     buffers: [glow::Buffer; 4],
     patch: FloatVertices,
