@@ -23,25 +23,28 @@ pub const DENSE: MeshDetail = MeshDetail {
 
 /// A TP state with a budget, reached by keys from the viewer's start.
 /// The budgets are set against the course's own program (a C++ solution
-/// of the TP on the course's skeleton, measured beside lueur in a
-/// 900×600 window under Xvfb on llvmpipe): without multisampling, at most
-/// the larger of half its frame and 1.1 × lueur's floor for the state
-/// (for the meshes that floor was measured with the budgets; for the
-/// terrain the bench measures it, as the same triangles from the CPU grid);
-/// with 4× multisampling, at most half its frame as it ships (4×).
+/// of the TP on the course's skeleton, measured beside lueur in 900×600
+/// windows under Xvfb on llvmpipe, medians of the better of two rounds):
+/// without multisampling, at most the larger of half its frame with
+/// multisampling refused and 1.1 × lueur's floor for the state, measured
+/// here in the same place (headless or window); with 4× multisampling,
+/// at most half its frame as it ships (4×).
 pub struct BudgetState {
     pub name: &'static str,
     pub keys: String,
-    /// Without multisampling, ms (for the terrain, the half of the course
-    /// program's frame only: see [`BudgetState::budget_with_floor`]).
+    /// The course program's frame as it ships (4× multisampling), ms.
+    pub course_msaa_ms: f64,
+    /// Without multisampling, ms: half the course program's frame, before
+    /// the floor raises it ([`BudgetState::budget_with_floor`]).
     pub budget_ms: f64,
     /// With 4× multisampling, ms.
     pub msaa_budget_ms: f64,
 }
 
 impl BudgetState {
-    /// Whether the budget rises to 1.1 × the floor the bench measures.
-    pub fn floor_sets_budget(&self) -> bool {
+    /// Whether the floor is the same triangles from the CPU grid rather
+    /// than the same meshes with a texel-only shader.
+    pub fn is_terrain(&self) -> bool {
         self.name.starts_with("terrain")
     }
 
@@ -49,8 +52,8 @@ impl BudgetState {
     /// same place (headless or window).
     pub fn budget_with_floor(&self, floor_ms: Option<f64>) -> f64 {
         match floor_ms {
-            Some(f) if self.floor_sets_budget() => self.budget_ms.max(FLOOR_MARGIN * f),
-            _ => self.budget_ms,
+            Some(f) => self.budget_ms.max(FLOOR_MARGIN * f),
+            None => self.budget_ms,
         }
     }
 }
@@ -63,24 +66,27 @@ pub fn budget_states() -> Vec<BudgetState> {
         let ups = vec!["u"; (n - 8) as usize].join(" ");
         format!("9 {ups}").trim().to_string()
     };
-    let s = |name, keys: &str, budget_ms, msaa_budget_ms| BudgetState {
+    // The course program's frames (ms) with multisampling refused and as
+    // it ships (4×), measured in the same run as the table.
+    let s = |name, keys: &str, course_ms: f64, course_msaa_ms: f64| BudgetState {
         name,
         keys: keys.to_string(),
-        budget_ms,
-        msaa_budget_ms,
+        course_msaa_ms,
+        budget_ms: course_ms / 2.0,
+        msaa_budget_ms: course_msaa_ms / 2.0,
     };
     vec![
-        s("Gouraud cube", "p", 1.3, 3.36),
-        s("Phong cube", "", 4.0, 6.85),
-        s("Phong cube + Earth", "t", 4.0, 7.48),
-        s("Phong checker + bubbles", "t t e e", 4.3, 6.86),
-        s("Phong checker + bubbles + spots", "t t e e y", 4.3, 7.06),
-        s("sphere + spots", "m m y", 3.3, 9.14),
-        s("torus Phong + spots", "m y", 4.5, 12.41),
-        s("torus Gouraud + spots", "m p y", 1.9, 4.14),
-        s("terrain level 8", &level(8), 0.54, 2.38),
-        s("terrain level 16", &level(16), 0.69, 2.88),
-        s("terrain level 32", &level(32), 1.07, 3.45),
+        s("Gouraud cube", "p", 2.03, 8.98),
+        s("Phong cube", "", 9.64, 17.16),
+        s("Phong cube + Earth", "t", 8.96, 17.98),
+        s("Phong checker + bubbles", "t t e e", 11.57, 16.18),
+        s("Phong checker + bubbles + spots", "t t e e y", 9.03, 20.17),
+        s("sphere + spots", "m m y", 7.89, 24.37),
+        s("torus Phong + spots", "m y", 13.96, 37.63),
+        s("torus Gouraud + spots", "m p y", 4.16, 15.04),
+        s("terrain level 8", &level(8), 2.17, 9.64),
+        s("terrain level 16", &level(16), 1.97, 11.14),
+        s("terrain level 32", &level(32), 3.17, 14.55),
     ]
 }
 
@@ -228,7 +234,8 @@ impl Plan {
             .map(|&part| match part {
                 Part::Budgets => 2 * states + 1 + 2 * textured,
                 Part::Window => states,
-                Part::Floor => states * self.floor_rounds,
+                // Each round, every state, then once more with the window's surface.
+                Part::Floor => states * self.floor_rounds * if self.window { 2 } else { 1 },
                 Part::Density => density,
                 Part::Specular => specular,
                 Part::Bump => bump,
@@ -264,7 +271,13 @@ mod tests {
         assert_eq!(model_keys(ModelKind::Teapot), "m m m");
         let t8 = &states[8];
         assert_eq!(t8.budget_with_floor(Some(1.0)), 1.1);
-        assert_eq!(t8.budget_with_floor(Some(0.1)), 0.54);
-        assert_eq!(states[0].budget_with_floor(Some(9.0)), 1.3);
+        assert_eq!(t8.budget_with_floor(Some(0.1)), 1.085);
+        // Every state's budget is half the course program's frame, or
+        // 1.1 × its floor where that is more.
+        let cube = &states[0];
+        assert_eq!(cube.budget_with_floor(None), 1.015);
+        assert_eq!(cube.budget_with_floor(Some(0.5)), 1.015);
+        assert!((cube.budget_with_floor(Some(9.0)) - 9.9).abs() < 1e-12);
+        assert_eq!(cube.msaa_budget_ms, 4.49);
     }
 }

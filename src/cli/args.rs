@@ -106,6 +106,13 @@ pub struct Cli {
     /// rasteriser, where 4× costs two to nine times the frame, 4× on a GPU.
     #[arg(long, value_name = "N")]
     pub msaa: Option<u32>,
+    /// With `--msaa N` in a window: draw into a window framebuffer of N
+    /// samples that the window system resolves when it shows a frame (as
+    /// the course's program does), instead of lueur's own multisampled
+    /// buffer resolved into the window. F8's other counts go through
+    /// lueur's buffer.
+    #[arg(long, conflicts_with = "headless", requires = "msaa")]
+    pub msaa_surface: bool,
     /// Draw every lit object with a program that writes only its colour
     /// texel: the cost floor under the lighting, for measuring.
     #[arg(long)]

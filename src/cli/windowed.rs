@@ -4,6 +4,7 @@
 use std::sync::Arc;
 use std::time::Instant;
 
+use glow::HasContext;
 use lueur_core::{InputEvent, Requests};
 use lueur_gl::Target;
 use lueur_platform::{Flow, GlInterface, WindowApp, WindowOptions, run_window};
@@ -34,6 +35,8 @@ struct Windowed {
     last_view: Option<(u32, u32, Vec<u8>)>,
     /// What the start-up script asked, acted on with the first frame.
     pending: Requests,
+    /// Samples of the window's own framebuffer (`GL_SAMPLES`).
+    surface_samples: u32,
     /// The grader's check of the course folder, if one draws.
     live: Option<LiveCheck>,
     /// What the check last said in the terminal.
@@ -96,7 +99,11 @@ impl WindowApp for Windowed {
         let requests =
             std::mem::take(&mut self.pending) | self.app.step(self.fixed_dt.unwrap_or(delta_secs));
         let start = Instant::now();
-        self.app.render(Target::Default { width, height });
+        self.app.render(Target::Default {
+            width,
+            height,
+            samples: self.surface_samples,
+        });
         // The driver compiles a program when it is first drawn with: the
         // frame that waited for a slow one says which it was.
         self.app.note_frame_time(start.elapsed().as_secs_f64());
@@ -159,6 +166,7 @@ impl WindowApp for Windowed {
         if self.print_state {
             let mut state = self.app.state();
             state.frame_times = times;
+            state.window_samples = Some(self.surface_samples);
             match serde_json::to_string_pretty(&state) {
                 Ok(json) => println!("{json}"),
                 Err(e) => eprintln!("viewer: {e}"),
@@ -182,7 +190,13 @@ pub(crate) fn run_windowed(
         } else {
             GlInterface::Native
         },
+        samples: if cli.msaa_surface {
+            cli.msaa.unwrap_or(0)
+        } else {
+            0
+        },
     };
+    let surface_asked = window.samples;
     let options = options.clone();
     let fixed_dt = cli.dt;
     let stats = cli.stats;
@@ -202,7 +216,7 @@ pub(crate) fn run_windowed(
             let hud = if no_hud {
                 None
             } else {
-                Some(Hud::new(window, gl)?)
+                Some(Hud::new(window, Arc::clone(&gl))?)
             };
             // The folder whose files draw the models: the course's, if any.
             let watched = options
@@ -219,6 +233,16 @@ pub(crate) fn run_windowed(
                 },
                 None => None,
             };
+            // SAFETY: a query of the window's framebuffer, bound at start.
+            let surface_samples = unsafe { gl.get_parameter_i32(glow::SAMPLES) }.max(0) as u32;
+            if surface_asked > 1 {
+                log::info!("the window's framebuffer has {surface_samples} samples");
+                if surface_samples != surface_asked {
+                    app.messages.push(format!(
+                        "--msaa-surface: the window system has no {surface_asked}-sample framebuffer ({surface_samples} given); {surface_asked}× goes through lueur's buffer"
+                    ));
+                }
+            }
             print_messages(&app);
             let size = window.inner_size();
             app.set_viewport(size.width, size.height);
@@ -235,6 +259,7 @@ pub(crate) fn run_windowed(
                 frames_left,
                 out,
                 last_view: None,
+                surface_samples,
                 pending,
                 live: options
                     .course_shaders

@@ -328,3 +328,79 @@ fn out_in_a_window_writes_the_last_frame_s_view_as_headless_draws_it() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+#[ignore = "needs Xvfb and xdotool: cargo test --test system -- --ignored"]
+fn msaa_surface_draws_into_a_multisampled_window_and_other_samples_through_the_buffer() {
+    use lueur::picture::{Expected, Limits, Picture};
+
+    let x = Xvfb::start("800x600x24");
+    let dir = std::env::temp_dir().join(format!("lueur-window-surface-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let run = |args: &[&str], keys: &str, png: &str| {
+        let out = std::process::Command::new(crate::viewer_cli::viewer_binary())
+            .args([
+                "--size",
+                "320x240",
+                "--frames",
+                "5",
+                "--no-hud",
+                "--print-state",
+            ])
+            .args(args)
+            .args(["--keys", keys, "--out"])
+            .arg(dir.join(png))
+            .env("DISPLAY", &x.display)
+            .output()
+            .expect("the viewer starts");
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let state: serde_json::Value =
+            serde_json::from_slice(&out.stdout).expect("--print-state's JSON");
+        let picture = Picture::load(&dir.join(png)).expect("--out wrote a picture");
+        (state, picture)
+    };
+    let samples = |s: &serde_json::Value| {
+        (
+            s["window_samples"].as_u64(),
+            s["settings"]["msaa_samples"].as_u64(),
+        )
+    };
+    let (surface, surface_4) = run(&["--msaa", "4", "--msaa-surface"], "", "surface.png");
+    let (buffer, buffer_4) = run(&["--msaa", "4"], "", "buffer.png");
+    // F8 from 4× turns multisampling off: drawn single-sampled into the
+    // buffer, copied into every sample of the window's.
+    let (f8, surface_1) = run(&["--msaa", "4", "--msaa-surface"], "f8", "f8.png");
+    let headless_1 = {
+        let out = std::process::Command::new(crate::viewer_cli::viewer_binary())
+            .args(["--headless", "--size", "320x240", "--out"])
+            .arg(dir.join("headless.png"))
+            .output()
+            .expect("the viewer starts");
+        assert!(out.status.success());
+        Picture::load(&dir.join("headless.png")).unwrap()
+    };
+    assert_eq!(samples(&surface), (Some(4), Some(4)), "{surface}");
+    assert_eq!(samples(&buffer), (Some(0), Some(4)), "{buffer}");
+    assert_eq!(samples(&f8), (Some(4), Some(1)), "{f8}");
+    let exact = Limits::exact();
+    let same = |a: &Picture, b: &Picture| {
+        let c = exact.compare(a, &Expected::all(b)).expect("same size");
+        (exact.violations(&c).is_empty(), c)
+    };
+    // Without samples the picture is the headless one, pixel for pixel.
+    let (equal, c) = same(&surface_1, &headless_1);
+    assert!(equal, "1× in a 4× window against headless 1×: {c}");
+    // With them the outline is smoothed: the picture is not the 1× one,
+    // and differs from it over a few edge pixels only.
+    let (equal, c) = same(&surface_4, &headless_1);
+    assert!(!equal, "4× into the window's samples drew the 1× picture");
+    assert!(c.beyond_fraction() < 0.05, "4× surface against 1×: {c}");
+    let (_, c) = same(&buffer_4, &headless_1);
+    assert!(c.beyond_fraction() < 0.05, "4× buffer against 1×: {c}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

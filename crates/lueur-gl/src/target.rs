@@ -20,6 +20,10 @@ pub enum Target<'a> {
         width: u32,
         /// Height in pixels.
         height: u32,
+        /// The samples of the window's own framebuffer (0 or 1: none),
+        /// fixed when its context was made: a frame asking for as many is
+        /// drawn into it and resolved by the window system when shown.
+        samples: u32,
     },
     /// An offscreen framebuffer.
     Offscreen(&'a Offscreen),
@@ -29,7 +33,7 @@ impl Target<'_> {
     /// Width and height in pixels.
     pub fn size(&self) -> (u32, u32) {
         match self {
-            Target::Default { width, height } => (*width, *height),
+            Target::Default { width, height, .. } => (*width, *height),
             Target::Offscreen(o) => (o.spec.width, o.spec.height),
         }
     }

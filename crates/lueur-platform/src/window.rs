@@ -34,6 +34,10 @@ pub struct WindowOptions {
     pub vsync: bool,
     /// Which interface opens the OpenGL context.
     pub interface: GlInterface,
+    /// Samples of the window's own framebuffer (0 or 1: none); the
+    /// window system resolves them when a frame is shown. Where no
+    /// configuration has that many, the one with the most below it.
+    pub samples: u32,
 }
 
 /// The interface between OpenGL and the window system.
@@ -118,6 +122,7 @@ impl Runner<'_> {
                 self.options.height.max(1),
             ));
         let template = ConfigTemplateBuilder::new().with_depth_size(24);
+        let samples = self.options.samples;
         let preference = match self.options.interface {
             GlInterface::Native => ApiPreference::FallbackEgl,
             GlInterface::Egl => ApiPreference::PreferEgl,
@@ -126,13 +131,17 @@ impl Runner<'_> {
             .with_preference(preference)
             .with_window_attributes(Some(attrs))
             .build(event_loop, template, |configs| {
-                // A 24-bit depth buffer, then an sRGB-capable colour buffer
+                // A 24-bit depth buffer, then the samples asked for (the
+                // most up to them), then an sRGB-capable colour buffer
                 // (for sRGB-correct lighting), then the fewest samples.
+                let wanted = samples.clamp(1, u32::from(u8::MAX)) as u8;
                 let rank = |c: &glutin::config::Config| {
+                    let n = c.num_samples().max(1);
                     (
                         c.depth_size() >= 24,
+                        (n <= wanted).then_some(n),
                         c.srgb_capable(),
-                        std::cmp::Reverse(c.num_samples()),
+                        std::cmp::Reverse(n),
                     )
                 };
                 configs

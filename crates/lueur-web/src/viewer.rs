@@ -288,6 +288,7 @@ impl Viewer {
         app.render(Target::Default {
             width: w,
             height: h,
+            samples: 0,
         });
         let gl = Arc::clone(app.renderer.gl());
         match self.phase {

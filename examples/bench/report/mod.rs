@@ -209,12 +209,13 @@ impl Report<'_> {
              with a fragment shader that writes only the texel (`--floor`), and for the terrain \
              the same triangles from the CPU grid, without tessellation shaders (`--terrain-mesh \
              grid`). Cells: lueur / floor, ms (median), the ratio, the verdict. Budgets without \
-             multisampling: the larger of half the course program's frame without multisampling \
-             and {FLOOR_MARGIN} × lueur's floor (for the terrain, the floor measured in the same \
-             place); with 4×, half the course program's frame as it ships (4×). The CPU column is \
-             systems + extract + upload per frame, headless.\n\n\
-             | State | Budget, ms | Headless | Window (Xvfb, `--no-hud`) | Budget 4×, ms | Headless 4× | Window 4× | CPU, µs |\n\
-             |---|---|---|---|---|---|---|---|\n"
+             multisampling: the larger of half the course program's frame with multisampling \
+             refused and {FLOOR_MARGIN} × lueur's floor measured in the same place; with 4×, half \
+             the course program's frame as it ships (4×), and the last columns give lueur's 4× \
+             frame over the course program's (headless / window). The CPU column is systems + \
+             extract + upload per frame, headless.\n\n\
+             | State | Budget, ms | Headless | Window (Xvfb, `--no-hud`) | Budget 4×, ms | Headless 4× | Window 4× | 4× / course 4× | CPU, µs |\n\
+             |---|---|---|---|---|---|---|---|---|\n"
         );
         let cell = |name: &str, samples: u32, window: bool| {
             verdicts
@@ -232,20 +233,26 @@ impl Report<'_> {
             let Some((lueur, _)) = self.floor_pair(state.name, 1) else {
                 continue;
             };
-            let budget = if state.floor_sets_budget() {
-                format!("{:.2} or {FLOOR_MARGIN} × floor", state.budget_ms)
-            } else {
-                format!("{:.1}", state.budget_ms)
+            let budget = format!("{:.2} or {FLOOR_MARGIN} × floor", state.budget_ms);
+            let ratio = |window: bool| {
+                verdicts
+                    .iter()
+                    .find(|x| x.0 == state.name && x.1 == 4 && x.2 == window)
+                    .map_or("–".into(), |x| {
+                        format!("{:.2}", x.3 / state.course_msaa_ms)
+                    })
             };
             let _ = writeln!(
                 s,
-                "| {} | {budget} | {} | {} | {:.2} | {} | {} | {:.1} |",
+                "| {} | {budget} | {} | {} | {:.2} | {} | {} | {} / {} | {:.1} |",
                 state.name,
                 cell(state.name, 1, false),
                 cell(state.name, 1, true),
                 state.msaa_budget_ms,
                 cell(state.name, 4, false),
                 cell(state.name, 4, true),
+                ratio(false),
+                ratio(true),
                 lueur.cost.map_or(f64::NAN, |c| c.cpu_us)
             );
         }
@@ -264,6 +271,62 @@ impl Report<'_> {
             count(1, true),
             count(4, false),
             count(4, true)
+        );
+        s
+    }
+
+    /// 4× in the window both ways: lueur's multisampled buffer resolved
+    /// into the window (the default), and the window's own multisampled
+    /// framebuffer resolved by the window system (`--msaa-surface`).
+    fn surface_table(&self) -> String {
+        let mut s = String::from(
+            "4× in the window both ways: lueur's multisampled buffer resolved into the window \
+             (what the viewer does by default) and a multisampled window framebuffer that the \
+             window system resolves when it shows the frame (`--msaa-surface`, the way the \
+             course's program draws). Median ms, best of the rounds.\n\n\
+             | State | lueur's buffer | window's surface | faster |\n|---|---|---|---|\n",
+        );
+        let mut faster = [0usize; 2];
+        let mut changes = Vec::new();
+        for state in budget_states() {
+            let Some(buffer) = self
+                .find(Section::Floor, state.name, "lueur 4×")
+                .and_then(|r| r.window)
+            else {
+                continue;
+            };
+            let Some(surface) = self
+                .find(Section::Floor, state.name, crate::sections::floor::SURFACE)
+                .and_then(|r| r.window)
+            else {
+                continue;
+            };
+            let surface_wins = surface.median_ms < buffer.median_ms;
+            faster[usize::from(surface_wins)] += 1;
+            changes.push((surface.median_ms - buffer.median_ms) / buffer.median_ms);
+            let _ = writeln!(
+                s,
+                "| {} | {:.2} | {:.2} | {} ({:+.0} %) |",
+                state.name,
+                buffer.median_ms,
+                surface.median_ms,
+                if surface_wins { "surface" } else { "buffer" },
+                100.0 * (surface.median_ms - buffer.median_ms) / buffer.median_ms
+            );
+        }
+        if faster == [0, 0] {
+            return String::new();
+        }
+        changes.sort_by(f64::total_cmp);
+        let median = changes[changes.len() / 2];
+        let _ = writeln!(
+            s,
+            "\nlueur's buffer is faster in {} of {} states and the window's surface in {}, by a median of {:+.0} % for the surface; {}",
+            faster[0],
+            faster[0] + faster[1],
+            faster[1],
+            100.0 * median,
+            surface_verdict(median)
         );
         s
     }
@@ -422,6 +485,10 @@ impl Report<'_> {
                 "Budgets against the floor (900×600, vsync off)",
                 self.floor_table(),
             ),
+            (
+                "4× in the window: lueur's buffer or the window's",
+                self.surface_table(),
+            ),
             ("What the missed budgets would need", self.miss_table()),
             (
                 "Budgets by shader mode (900×600, vsync off)",
@@ -498,8 +565,9 @@ impl Report<'_> {
         s.push_str(&self.notes_md());
         let _ = write!(
             s,
-            "\n{}\n{}\n{}\n{}{}\n![Cost against error, one panel per knob; filled points are on the Pareto front]({link}/pareto.svg)\n\n{}\n",
+            "\n{}\n{}\n{}\n{}\n{}{}\n![Cost against error, one panel per knob; filled points are on the Pareto front]({link}/pareto.svg)\n\n{}\n",
             self.floor_table(),
+            self.surface_table(),
             self.miss_table(),
             self.budget_table(),
             self.cpu_lines(),
@@ -581,4 +649,37 @@ pub fn update_readme(path: &Path, section: &str) -> anyhow::Result<()> {
         _ => format!("{}\n## Measurements\n\n{body}\n", text.trim_end()),
     };
     std::fs::write(path, new).with_context(|| format!("cannot write {}", path.display()))
+}
+
+/// Which way of drawing 4× into a window the viewer should keep, given the
+/// median relative change of the window's surface against lueur's buffer:
+/// a change within the run-to-run noise of two cores under llvmpipe
+/// (±10 %) keeps the buffer, which draws the headless picture and lets F8
+/// change the samples.
+fn surface_verdict(median: f64) -> &'static str {
+    if median <= -SURFACE_NOISE {
+        "the surface is the faster here: pass `--msaa-surface` on this driver."
+    } else if median < SURFACE_NOISE {
+        "that is within this machine's run-to-run noise, so the viewer keeps its buffer, which draws the headless picture and lets F8 change the samples."
+    } else {
+        "the viewer's buffer (its default) is the faster here."
+    }
+}
+
+/// Run-to-run spread of a frame's median on two cores under llvmpipe.
+const SURFACE_NOISE: f64 = 0.10;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_window_s_surface_is_kept_only_when_it_is_faster_beyond_the_noise() {
+        assert!(surface_verdict(-0.25).contains("pass `--msaa-surface`"));
+        assert!(surface_verdict(-0.08).contains("keeps its buffer"));
+        assert!(surface_verdict(0.0).contains("keeps its buffer"));
+        assert!(surface_verdict(0.09).contains("keeps its buffer"));
+        assert!(surface_verdict(0.3).contains("is the faster here"));
+        assert!(!surface_verdict(0.3).contains("--msaa-surface"));
+    }
 }

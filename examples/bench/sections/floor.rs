@@ -60,7 +60,7 @@ fn viewer_args(state: &BudgetState, v: Variant) -> Vec<String> {
     ];
     if v.floor {
         args.push("--floor".into());
-        if state.floor_sets_budget() {
+        if state.is_terrain() {
             args.extend(["--terrain-mesh".into(), "grid".into()]);
         }
     }
@@ -107,7 +107,7 @@ pub fn floor(b: &mut Bench) -> anyhow::Result<()> {
                 set_state(&mut b.app, &state.keys)?;
                 b.app.floor = v.floor;
                 b.app.res.settings.msaa_samples = v.samples.min(b.app.res.settings.max_samples);
-                if v.floor && state.floor_sets_budget() {
+                if v.floor && state.is_terrain() {
                     b.app.res.settings.terrain_mesh = TerrainMesh::Grid;
                 }
                 let cost = measure(&mut b.app, &t, runs);
@@ -158,9 +158,12 @@ pub fn floor(b: &mut Bench) -> anyhow::Result<()> {
                 ..Row::new(Section::Floor, state.name, v.label)
             });
         }
-        raise_terrain_budget(b, state);
+        raise_budget_to_floor(b, state);
     }
     b.app.floor = false;
+    if let Some(viewer) = &window {
+        window_surface(b, viewer, &states, rounds, frames)?;
+    }
     block_reads(b, &t, &states, &best)?;
     empty_frames(b, &t, window.as_deref(), rounds, frames)?;
     set_state(&mut b.app, "")?;
@@ -211,6 +214,52 @@ fn block_reads(
         "Flat inputs: the Phong states headless with their fragment shaders reading the blocks instead: {}.",
         parts.join(", ")
     ));
+    Ok(())
+}
+
+/// The row variant of a state drawn with 4× into the window's own
+/// multisampled framebuffer (`--msaa-surface`), which the window system
+/// resolves when the frame is shown, as the course's program draws.
+pub const SURFACE: &str = "lueur 4× surface";
+
+/// Each state in the window with 4× drawn into a multisampled window
+/// framebuffer instead of lueur's buffer: rows `SURFACE`, window only,
+/// the best median of the rounds.
+fn window_surface(
+    b: &mut Bench,
+    viewer: &std::path::Path,
+    states: &[BudgetState],
+    rounds: usize,
+    frames: usize,
+) -> anyhow::Result<()> {
+    let mut best = vec![Best::default(); states.len()];
+    for _ in 0..rounds {
+        for (state, best) in states.iter().zip(&mut best) {
+            let args = ["--no-hud", "--msaa", "4", "--msaa-surface"];
+            match run_in_window(viewer, &state.keys, &args, frames)? {
+                Ok(s) => {
+                    if best.window.is_none_or(|x| s.median_ms < x.median_ms) {
+                        best.window = Some(s);
+                    }
+                }
+                Err(e) => b.notes.push(format!(
+                    "Floor: the window run of `{}` with --msaa-surface gave no statistics: {e}",
+                    state.name
+                )),
+            }
+            b.tick(state.name);
+        }
+    }
+    for (state, best) in states.iter().zip(best) {
+        b.rows.push(Row {
+            keys: state.keys.clone(),
+            size: SIZE,
+            window: best.window,
+            budget_ms: Some(state.msaa_budget_ms),
+            param: 4.0,
+            ..Row::new(Section::Floor, state.name, SURFACE)
+        });
+    }
     Ok(())
 }
 
@@ -306,9 +355,9 @@ fn empty_frames(
     Ok(())
 }
 
-/// A terrain's budget rises to 1.1 × its headless floor: the budget
-/// rows the budgets section wrote say so.
-fn raise_terrain_budget(b: &mut Bench, state: &BudgetState) {
+/// A state's budget rises to 1.1 × its headless floor where that is
+/// more: the budget rows the budgets section wrote say so.
+fn raise_budget_to_floor(b: &mut Bench, state: &BudgetState) {
     let floor = b
         .rows
         .iter()
@@ -332,7 +381,7 @@ mod tests {
     fn the_terrain_s_floor_is_the_grid_and_every_run_names_its_samples() {
         let states = budget_states();
         let cube = &states[0];
-        let terrain = states.iter().find(|s| s.floor_sets_budget()).unwrap();
+        let terrain = states.iter().find(|s| s.is_terrain()).unwrap();
         assert_eq!(viewer_args(cube, VARIANTS[0]), ["--no-hud", "--msaa", "1"]);
         assert_eq!(
             viewer_args(cube, VARIANTS[3]),

@@ -161,6 +161,9 @@ pub struct Renderer {
     last_mesh_program: Option<glow::Program>,
     course: Option<course::CourseHost>,
     msaa: MsaaBuffer,
+    /// A single-sampled buffer between the multisampled one and a window
+    /// multisampled otherwise (a blit needs equal sample counts).
+    bridge: MsaaBuffer,
     /// Whether the window's framebuffer encodes sRGB, asked once.
     default_srgb: Option<bool>,
     /// Where the last frame encoded sRGB-correct lighting.
@@ -206,6 +209,7 @@ impl Renderer {
             last_mesh_program: None,
             course: None,
             msaa: MsaaBuffer::new(&gl),
+            bridge: MsaaBuffer::new(&gl),
             default_srgb: None,
             last_srgb: None,
             flat_inputs: None,
@@ -297,7 +301,9 @@ impl Renderer {
         if w == 0 || h == 0 {
             return;
         }
-        let Some(samples) = msaa::samples_for(frame, target, self.limits.max_samples) else {
+        let Some(samples) =
+            msaa::samples_for(frame.config.msaa_samples, target, self.limits.max_samples)
+        else {
             self.render_into(frame, target, w, h);
             return;
         };
@@ -308,7 +314,23 @@ impl Renderer {
                 // target can encode the average again.
                 let linear = self.last_srgb == Some(SrgbEncoding::Framebuffer)
                     && self.target_encodes(target);
-                msaa::resolve(&self.gl, &buffer, target, frame, (w, h), linear);
+                let multisampled_window =
+                    matches!(target, Target::Default { samples: s, .. } if s > 1);
+                if samples > 1 && multisampled_window {
+                    match self.bridge.take(target, 1) {
+                        Ok(bridge) => {
+                            let via = Target::Offscreen(&bridge);
+                            msaa::resolve(&self.gl, &buffer, via, frame, (w, h), linear);
+                            msaa::resolve(&self.gl, &bridge, target, frame, (w, h), linear);
+                            self.bridge.put(bridge);
+                        }
+                        Err(e) => self.bridge.report(format!(
+                            "{samples}× multisampling into a multisampled window: {e}"
+                        )),
+                    }
+                } else {
+                    msaa::resolve(&self.gl, &buffer, target, frame, (w, h), linear);
+                }
                 self.msaa.put(buffer);
             }
             Err(e) => {

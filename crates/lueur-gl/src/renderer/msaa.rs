@@ -4,7 +4,12 @@
 //! target with `glBlitFramebuffer` — the window's framebuffer or a plain
 //! offscreen one alike, so a key can change the samples while the viewer
 //! runs (a window's own framebuffer is multisampled or not for good when
-//! its context is made).
+//! its context is made). A window opened with a multisampled framebuffer
+//! (`--msaa-surface`) is drawn into directly while the frame asks for its
+//! samples, and the window system resolves it when it is shown, as the
+//! course's program does; other sample counts go through the buffer, a
+//! single-sampled one for none, whose pixels the blit copies into every
+//! sample, so the picture is the one without samples.
 
 use std::sync::Arc;
 
@@ -13,17 +18,20 @@ use lueur_core::extract::FrameData;
 
 use crate::target::{ColorFormat, Offscreen, Target};
 
-/// The samples a frame is drawn with into `target`, or `None` to draw
-/// into the target itself: without a request, on a target that is
-/// multisampled already or has AOVs (the tests' per-pixel inputs, which
-/// samples would blur), or on a driver without multisampling.
-pub(crate) fn samples_for(frame: &FrameData, target: Target<'_>, max_samples: u32) -> Option<u32> {
-    let asked = frame.config.msaa_samples.min(max_samples);
-    let plain = match target {
-        Target::Default { .. } => true,
-        Target::Offscreen(o) => o.spec.samples <= 1 && !o.spec.aov,
-    };
-    (asked > 1 && plain).then_some(asked)
+/// The samples of the buffer a frame is drawn into before `target`, or
+/// `None` to draw into the target itself: without a request, on an
+/// offscreen target that is multisampled already or has AOVs (the tests'
+/// per-pixel inputs, which samples would blur), on a driver without
+/// multisampling, or into a window whose framebuffer has the samples
+/// asked. A multisampled window asked for other samples gets a buffer of
+/// those, 1 for none.
+pub(crate) fn samples_for(asked: u32, target: Target<'_>, max_samples: u32) -> Option<u32> {
+    let asked = asked.min(max_samples).max(1);
+    match target {
+        Target::Default { samples, .. } if samples > 1 => (asked != samples).then_some(asked),
+        Target::Default { .. } => (asked > 1).then_some(asked),
+        Target::Offscreen(o) => (asked > 1 && o.spec.samples <= 1 && !o.spec.aov).then_some(asked),
+    }
 }
 
 /// The colour format a target's frames are resolved into.
@@ -135,5 +143,39 @@ pub(crate) fn resolve(
         );
         gl.disable(glow::FRAMEBUFFER_SRGB);
         gl.bind_framebuffer(glow::FRAMEBUFFER, None);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn window(samples: u32) -> Target<'static> {
+        Target::Default {
+            width: 64,
+            height: 32,
+            samples,
+        }
+    }
+
+    #[test]
+    fn a_plain_window_draws_through_the_buffer_only_when_samples_are_asked() {
+        assert_eq!(samples_for(1, window(0), 4), None);
+        assert_eq!(samples_for(0, window(1), 4), None);
+        assert_eq!(samples_for(4, window(0), 4), Some(4));
+        // More than the driver has is its most; a driver without any, none.
+        assert_eq!(samples_for(8, window(0), 4), Some(4));
+        assert_eq!(samples_for(4, window(0), 0), None);
+    }
+
+    #[test]
+    fn a_multisampled_window_is_drawn_into_at_its_samples_and_through_the_buffer_otherwise() {
+        assert_eq!(samples_for(4, window(4), 4), None);
+        assert_eq!(samples_for(8, window(4), 4), None);
+        assert_eq!(samples_for(2, window(4), 4), Some(2));
+        // None asked: a single-sampled buffer, whose pixels the blit
+        // copies into every sample of the window's.
+        assert_eq!(samples_for(1, window(4), 4), Some(1));
+        assert_eq!(samples_for(0, window(4), 4), Some(1));
     }
 }
