@@ -11,7 +11,7 @@ use hecs::World;
 use lueur_core::extract::{FrameData, extract_frame};
 use lueur_core::scene::{TpCatalog, spawn_tp_scene};
 use lueur_core::systems::{Resources, update};
-use lueur_core::{Material, Transform};
+use lueur_core::{Material, RenderChoices, RenderConfig, Transform};
 
 /// The TP scene plus `extra` small cubes on a square grid.
 fn world_with(extra: usize) -> (World, Resources) {
@@ -57,6 +57,7 @@ fn bench_frame(c: &mut Criterion) {
                     &res.camera,
                     &res.light_model,
                     UVec2::new(900, 600),
+                    RenderConfig::new(&res.settings, RenderChoices::default()),
                     &mut frame,
                 );
                 black_box(frame.draws.len())

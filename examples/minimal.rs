@@ -17,7 +17,9 @@ use anyhow::Context as _;
 use glam::{UVec2, Vec4};
 use hecs::World;
 use lueur_core::extract::extract_frame;
-use lueur_core::{FrameData, Light, Material, Mesh, Resources, Transform, systems};
+use lueur_core::{
+    FrameData, Light, Material, Mesh, RenderChoices, RenderConfig, Resources, Transform, systems,
+};
 use lueur_gl::{
     DevicePreference, Offscreen, OffscreenSpec, Renderer, ShaderLibrary, Target, create_headless,
 };
@@ -76,6 +78,7 @@ pub fn render(width: u32, height: u32) -> anyhow::Result<(FrameData, Vec<u8>)> {
         &res.camera,
         &res.light_model,
         viewport,
+        RenderConfig::new(&res.settings, RenderChoices::default()),
         &mut frame,
     );
 

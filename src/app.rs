@@ -11,7 +11,7 @@ use hecs::World;
 use lueur_core::Command;
 use lueur_core::InputEvent;
 use lueur_core::extract::{FrameData, extract_frame};
-use lueur_core::render_config::ShaderMode;
+use lueur_core::render_config::{RenderChoices, RenderConfig, ShaderMode};
 use lueur_core::scene::spawn_tp_scene;
 use lueur_core::scene_file::{
     MAX_SCENE_FILE_BYTES, MeshDesc, ObjectDesc, ScaleDesc, SceneDesc, parse_scene,
@@ -114,6 +114,16 @@ pub enum SceneSource {
     Obj(PathBuf),
 }
 
+/// The first [`Selected`](lueur_core::Selected) entity spawned: the TP's
+/// model, or a scene's first object that spins.
+fn first_selected(world: &World) -> Option<hecs::Entity> {
+    world
+        .query::<(hecs::Entity, &lueur_core::Selected)>()
+        .iter()
+        .map(|(e, _)| e)
+        .min_by_key(|e| e.id())
+}
+
 /// How near the split view's line (in pixels) a drag grabs it.
 const SPLIT_LINE_GRAB_PIXELS: f32 = 6.0;
 
@@ -181,16 +191,19 @@ pub struct App {
     pub frame: FrameData,
     /// Warnings for the user (missing textures, shader errors).
     pub messages: Vec<String>,
-    /// How the lit programs read their switches, written into each
-    /// frame's config: the driver's choice for the TP, specialised for a
-    /// scene, unless `--shader-mode` says otherwise.
-    pub shader_mode: ShaderMode,
+    /// The render options that are not settings, built with the
+    /// settings into each frame's config ([`RenderConfig::new`]): the
+    /// driver's choices ([`lueur_gl::render_choices_for_driver`]),
+    /// specialised programs for a scene, and what `--shader-mode` and
+    /// `--floor` force.
+    pub render: RenderChoices,
     /// What commands do differently here, shown beside their keys.
     pub key_notes: KeyNotes,
     reloads_shaders: bool,
-    /// Written into each frame's config: the lit meshes drawn by the
-    /// texel-only program (the bench's floor).
-    pub floor: bool,
+    /// What the input asked since the last frame (the key script's
+    /// requests wait for the first), acted on or handed to the front
+    /// door by [`Self::frame`].
+    requests: Requests,
     /// What the app is doing, said before each step that may take long.
     pub activity: Activity,
     viewport: UVec2,
@@ -213,7 +226,7 @@ impl App {
             None => ShaderLibrary::embedded(),
         };
         let mut renderer = Renderer::new(gl, shaders)?;
-        let mut shader_mode = lueur_gl::shader_mode_for_driver(&renderer.limits().driver);
+        let mut render = lueur_gl::render_choices_for_driver(&renderer.limits().driver);
         let mut messages = Vec::new();
         let mut world = World::new();
         let mut res = Resources::default();
@@ -243,7 +256,6 @@ impl App {
                 let tp = spawn_tp_scene(&mut world, &catalog);
                 res.catalog = Some(catalog);
                 SceneEntities {
-                    model: Some(tp.model),
                     lights: tp.lights.to_vec(),
                     terrain: tp.terrain,
                     left_out: Vec::new(),
@@ -276,7 +288,7 @@ impl App {
                 };
                 // A scene pays only for what it declares: programs are
                 // specialised to the features its entities use.
-                shader_mode = ShaderMode::Specialized;
+                render.shader_mode = ShaderMode::Specialized;
                 split = desc.split.clone();
                 let entities = load_scene(
                     &mut world,
@@ -290,7 +302,7 @@ impl App {
                 .map_err(|e| AppError::Scene(format!("{}: {e}", path.display())))?;
                 // The model was all that was asked for: without it there
                 // is nothing to show, and saying why is the answer.
-                if let (SceneSource::Obj(_), None) = (source, entities.model) {
+                if let (SceneSource::Obj(_), None) = (source, first_selected(&world)) {
                     let why = match entities.left_out.is_empty() {
                         true => format!("{}: nothing to draw", path.display()),
                         false => entities.left_out.join("; "),
@@ -301,8 +313,9 @@ impl App {
             }
         };
         if let Some(mode) = options.shader_mode {
-            shader_mode = mode;
+            render.shader_mode = mode;
         }
+        render.floor = options.floor;
         if let Some(mesh) = options.terrain_mesh {
             res.settings.terrain_mesh = mesh;
         }
@@ -317,10 +330,10 @@ impl App {
             renderer,
             frame: FrameData::default(),
             messages,
-            shader_mode,
+            render,
             key_notes,
             reloads_shaders: !options.files.is_memory(),
-            floor: options.floor,
+            requests: Requests::default(),
             activity: options.activity.clone(),
             viewport: UVec2::new(1, 1),
             shader_reloads: 0,
@@ -346,6 +359,13 @@ impl App {
             app.messages.push(format!("course shaders: {e}"));
         }
         Ok(app)
+    }
+
+    /// The model the object keys act on and the panel and the state
+    /// report describe: the first [`Selected`](lueur_core::Selected)
+    /// entity (the TP's model, or a scene's first object that spins).
+    pub fn model(&self) -> Option<hecs::Entity> {
+        first_selected(&self.world)
     }
 
     /// Queues input for the next step; a command unavailable here is
@@ -406,11 +426,38 @@ impl App {
         self.viewport
     }
 
-    /// Runs the systems for `delta_secs`, then a shader reload if `v` asked,
-    /// and returns what the input asked: the app has reloaded the shaders
-    /// (unless its files are in memory: a browser's page fetches them and
-    /// calls [`Self::reload_shaders_from`]); quitting and screenshots are
-    /// the front door's.
+    /// One frame, the same for every front door (window, headless, the
+    /// browser's page): the systems for `delta_secs`, the requests acted
+    /// on, and the frame drawn into `target` at its size (`None`: time
+    /// passes and nothing is drawn, for a headless run's frames that are
+    /// neither shown nor timed). Returns the requests that are the front
+    /// door's: quitting, screenshots, and a shader reload where the app's
+    /// files are in memory (a browser's page fetches them and calls
+    /// [`Self::reload_shaders_from`]); with its files on disk the app has
+    /// reloaded the shaders itself.
+    pub fn frame(&mut self, delta_secs: f64, target: Option<Target<'_>>) -> Requests {
+        if let Some(t) = target {
+            let (w, h) = t.size();
+            self.set_viewport(w, h);
+        }
+        let step = self.step(delta_secs);
+        let mut requests = std::mem::take(&mut self.requests) | step;
+        if requests.reload_shaders && self.reloads_shaders {
+            self.reload_shaders();
+            requests.reload_shaders = false;
+        }
+        if let Some(t) = target {
+            let start = web_time::Instant::now();
+            self.render(t);
+            // The driver compiles a program when it is first drawn with:
+            // the frame that waited for a slow one says which it was.
+            self.note_frame_time(start.elapsed().as_secs_f64());
+        }
+        requests
+    }
+
+    /// Runs the systems for `delta_secs` and returns what the input asked;
+    /// nothing is acted on, and nothing drawn (see [`Self::frame`]).
     pub fn step(&mut self, delta_secs: f64) -> Requests {
         self.res.input.viewport = self.viewport;
         let requests = update(&mut self.world, &mut self.res, delta_secs);
@@ -420,10 +467,19 @@ impl App {
             // A scene file may ask for it; the context cannot.
             self.res.settings.terrain_mesh = TerrainMesh::Grid;
         }
-        if requests.reload_shaders && self.reloads_shaders {
-            self.reload_shaders();
-        }
         requests
+    }
+
+    /// Keeps what steps outside a frame asked (the key script's), for
+    /// the next [`Self::frame`] to act on.
+    pub fn keep_requests(&mut self, requests: Requests) {
+        self.requests |= requests;
+    }
+
+    /// The config a frame drawn with `settings` gets: the one place it
+    /// is built.
+    fn config_for(&self, settings: &lueur_core::Settings) -> RenderConfig {
+        RenderConfig::new(settings, self.render)
     }
 
     /// Reloads the shaders; on error the last good programs stay and the
@@ -473,10 +529,9 @@ impl App {
             &self.res.camera,
             &self.res.light_model,
             self.viewport,
+            self.config_for(&self.res.settings),
             &mut self.frame,
         );
-        self.frame.config.shader_mode = self.shader_mode;
-        self.frame.config.floor = self.floor;
     }
 
     /// Extracts and draws the frame into `target`. With a split view, the
@@ -508,11 +563,10 @@ impl App {
                 &self.res.camera,
                 &self.res.light_model,
                 size,
+                self.config_for(&settings),
                 &mut self.frame,
             );
             self.frame.origin = origin;
-            self.frame.config.shader_mode = self.shader_mode;
-            self.frame.config.floor = self.floor;
             self.say_drawing();
             self.renderer.render(&self.frame, target);
         }

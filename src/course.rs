@@ -70,7 +70,7 @@ impl App {
         } else {
             SLIDE_PER_SEC
         };
-        if let Some(model) = self.scene.model {
+        if let Some(model) = self.model() {
             if let Ok(mut t) = self.world.get::<&mut TextureSet>(model) {
                 t.slide_per_sec = per_sec;
             }

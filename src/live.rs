@@ -350,7 +350,7 @@ impl LiveCheck {
 
 /// Whether the model's texture of `app` is slid from its start.
 pub fn slid(app: &crate::App) -> bool {
-    app.scene.model.is_some_and(|m| {
+    app.model().is_some_and(|m| {
         app.world
             .get::<&lueur_core::TextureSet>(m)
             .is_ok_and(|t| t.slide_offset != 0.0)

@@ -26,9 +26,6 @@ use crate::files::Files;
 /// The entities of a loaded scene that the viewer drives.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SceneEntities {
-    /// The first [`Selected`] entity (the TP's model, or a scene's first
-    /// object that spins): the one the panel's shininess shows.
-    pub model: Option<Entity>,
     /// The lights, in order.
     pub lights: Vec<Entity>,
     /// The terrain, if any.
@@ -451,7 +448,6 @@ pub fn load_scene(
                     rad_per_sec: speed,
                 };
                 let _ = world.insert(e, (spin, Selected::default()));
-                entities.model.get_or_insert(e);
             }
         }
     }

@@ -161,22 +161,28 @@ fn pass_time(app: &mut App, secs: f64, dt: f64) -> Requests {
     requests
 }
 
-/// Applies a script: input is queued, waits and holds step the app by `dt`.
-pub fn play_script(app: &mut App, script: Vec<ScriptStep>, dt: f64) -> Requests {
-    let mut requests = Requests::default();
+/// Applies a script: input is queued, waits and holds step the app by
+/// `dt`. What the steps asked (a reload, a screenshot, quitting) waits in
+/// the app for its next frame ([`App::frame`]), as a key pressed then
+/// would.
+pub fn play_script(app: &mut App, script: Vec<ScriptStep>, dt: f64) {
     for step in script {
-        match step {
-            ScriptStep::Input(e) => app.push_input(e),
-            ScriptStep::Wait(secs) => requests |= pass_time(app, secs, dt),
+        let requests = match step {
+            ScriptStep::Input(e) => {
+                app.push_input(e);
+                continue;
+            }
+            ScriptStep::Wait(secs) => pass_time(app, secs, dt),
             ScriptStep::Hold(motion, secs) => {
                 let key = |down| InputEvent::Camera(CameraInput::Hold { motion, down });
                 app.push_input(key(true));
-                requests |= pass_time(app, secs, dt);
+                let requests = pass_time(app, secs, dt);
                 app.push_input(key(false));
+                requests
             }
-        }
+        };
+        app.keep_requests(requests);
     }
-    requests
 }
 
 #[cfg(test)]

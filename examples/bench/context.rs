@@ -89,7 +89,7 @@ pub fn swap_mesh(app: &mut App, model: ModelKind, mesh: Mesh) -> anyhow::Result<
 
 /// The TP model's entity.
 pub fn model_entity(app: &App) -> anyhow::Result<hecs::Entity> {
-    app.scene.model.context("the scene has no model")
+    app.model().context("the scene has no model")
 }
 
 pub fn set_model_scale(app: &mut App, scale: f32) -> anyhow::Result<()> {

@@ -19,8 +19,8 @@ impl App {
                     .map(|d| d.display().to_string()),
                 reloads: self.shader_reloads,
                 last_error: self.renderer.last_error().map(str::to_string),
-                mode: self.shader_mode.label(),
-                floor: self.floor,
+                mode: self.render.shader_mode.label(),
+                floor: self.render.floor,
                 set: if self.renderer.course_shaders().is_some() {
                     "course"
                 } else {

@@ -1,6 +1,6 @@
 //! The headless front door: an EGL context with no window that applies
-//! the key script, steps `--frames` frames of `--dt` seconds, writes
-//! `--out` and prints `--print-state`, all within `--time-limit`.
+//! the key script, draws `--frames` frames of `--dt` seconds, writes the
+//! last to `--out` and prints `--print-state`, all within `--time-limit`.
 
 use std::sync::Arc;
 use std::time::Instant;
@@ -35,26 +35,33 @@ pub(crate) fn run_headless(
     let (w, h) = cli.size;
     app.set_viewport(w, h);
     let dt = cli.dt.unwrap_or(DEFAULT_DT_SECS);
-    let mut requests = play_script(&mut app, script, dt);
+    play_script(&mut app, script, dt);
     let target = Offscreen::new(&ctx.gl, OffscreenSpec::rgba8(w, h)).map_err(anyhow::Error::msg)?;
     let mut times = Vec::new();
-    for _ in 0..cli.frames.unwrap_or(1) {
-        requests |= app.step(dt);
+    // Every frame is timed with --stats; otherwise time passes and only
+    // the last is drawn (at least one, the picture written).
+    let frames = cli.frames.unwrap_or(1).max(1);
+    for i in 0..frames {
+        let drawn = cli.stats || i + 1 == frames;
+        let t0 = Instant::now();
+        let requests = app.frame(dt, drawn.then_some(Target::Offscreen(&target)));
         if cli.stats {
-            let t0 = Instant::now();
-            app.render(Target::Offscreen(&target));
             lueur_gl::renderer::finish(&ctx.gl);
             times.push(t0.elapsed().as_secs_f64());
         }
-        if std::mem::take(&mut requests.screenshot) {
-            app.render(Target::Offscreen(&target));
+        if requests.screenshot {
+            if !drawn {
+                app.render(Target::Offscreen(&target));
+            }
             save_screenshot(w, h, &target.read_rgba8(&ctx.gl))?;
         }
         if requests.quit {
+            if !drawn {
+                app.render(Target::Offscreen(&target));
+            }
             break;
         }
     }
-    app.render(Target::Offscreen(&target));
     let pixels = target.read_rgba8(&ctx.gl);
     let out = cli.out_path();
     activity.set(format!("writing {}", out.display()));

@@ -5,7 +5,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use glow::HasContext;
-use lueur_core::{InputEvent, Requests};
+use lueur_core::InputEvent;
 use lueur_gl::Target;
 use lueur_platform::{Flow, GlInterface, WindowApp, WindowOptions, run_window};
 
@@ -33,8 +33,6 @@ struct Windowed {
     out: Option<std::path::PathBuf>,
     /// The last frame's 3-D view (before the panel), kept for `--out`.
     last_view: Option<(u32, u32, Vec<u8>)>,
-    /// What the start-up script asked, acted on with the first frame.
-    pending: Requests,
     /// Samples of the window's own framebuffer (`GL_SAMPLES`).
     surface_samples: u32,
     /// The grader's check of the course folder, if one draws.
@@ -95,18 +93,14 @@ impl WindowApp for Windowed {
                 self.app.push_input(e);
             }
         }
-        self.app.set_viewport(width, height);
-        let requests =
-            std::mem::take(&mut self.pending) | self.app.step(self.fixed_dt.unwrap_or(delta_secs));
-        let start = Instant::now();
-        self.app.render(Target::Default {
+        let target = Target::Default {
             width,
             height,
             samples: self.surface_samples,
-        });
-        // The driver compiles a program when it is first drawn with: the
-        // frame that waited for a slow one says which it was.
-        self.app.note_frame_time(start.elapsed().as_secs_f64());
+        };
+        let requests = self
+            .app
+            .frame(self.fixed_dt.unwrap_or(delta_secs), Some(target));
         let closing = requests.quit || matches!(self.frames_left, Some(n) if n <= 1);
         if closing && self.out.is_some() {
             let gl = Arc::clone(self.app.renderer.gl());
@@ -246,7 +240,7 @@ pub(crate) fn run_windowed(
             print_messages(&app);
             let size = window.inner_size();
             app.set_viewport(size.width, size.height);
-            let pending = play_script(&mut app, script, fixed_dt.unwrap_or(DEFAULT_DT_SECS));
+            play_script(&mut app, script, fixed_dt.unwrap_or(DEFAULT_DT_SECS));
             Ok(Box::new(Windowed {
                 app,
                 hud,
@@ -260,7 +254,6 @@ pub(crate) fn run_windowed(
                 out,
                 last_view: None,
                 surface_samples,
-                pending,
                 live: options
                     .course_shaders
                     .clone()

@@ -129,8 +129,7 @@ impl<'a> Camera<'a> {
             })
             .collect();
         let material = app
-            .scene
-            .model
+            .model()
             .and_then(|m| app.world.get::<&Material>(m).ok().map(|m| *m));
         let ambient = app.res.light_model.ambient;
         Self {
@@ -257,7 +256,7 @@ impl<'a> Camera<'a> {
             None
         };
         let app = &mut *self.app;
-        if let Some(model) = app.scene.model {
+        if let Some(model) = app.model() {
             if let Ok(mut t) = app.world.get::<&mut TextureSet>(model) {
                 t.slide_offset = shot.slide.unwrap_or(spec.slide);
                 if let (Some(id), Some(slot)) = (rolled, t.color.as_mut()) {

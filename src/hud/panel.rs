@@ -92,7 +92,7 @@ fn lighting(ui: &mut egui::Ui, app: &App, events: &mut Vec<InputEvent>) {
     );
     // The material `h`/`b` change: the selected object's, or with
     // nothing selected, every one (the first stands for them).
-    let model_material = match app.scene.model {
+    let model_material = match app.model() {
         Some(e) => app.world.get::<&Material>(e).ok().map(|m| *m),
         None => app.world.query::<&Material>().iter().next().copied(),
     };

@@ -160,7 +160,7 @@ fn spot_stage(app: &mut lueur::App, angle_deg: f32, exponent: f32, style: SpotSt
         .renderer
         .add_mesh(&lueur_mesh::plane(10.0, 64))
         .expect("plane");
-    let _ = app.world.despawn(app.scene.model.unwrap());
+    let _ = app.world.despawn(app.model().unwrap());
     app.world.spawn((
         plane,
         Transform {
@@ -361,7 +361,7 @@ fn spot_and_shininess_extremes_are_finite_and_agree_with_the_reference() {
     app.res.settings.spots = false;
     for shininess in [0.0, 1e-6, 1e6] {
         app.world
-            .get::<&mut Material>(app.scene.model.unwrap())
+            .get::<&mut Material>(app.model().unwrap())
             .unwrap()
             .shininess = shininess;
         render_extreme(&mut app, &format!("extreme-shininess-{shininess}"));

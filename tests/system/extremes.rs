@@ -47,7 +47,7 @@ fn mean_covered(frame: &AovFrame) -> f32 {
 
 fn set_shininess(app: &mut lueur::App, s: f32) {
     app.world
-        .get::<&mut Material>(app.scene.model.unwrap())
+        .get::<&mut Material>(app.model().unwrap())
         .unwrap()
         .shininess = s;
     app.step(0.0);
@@ -91,7 +91,7 @@ fn shininess_at_its_limits_spreads_or_removes_the_highlight() {
     finite_in_unit_range(&huge, "shininess 1e6");
     matches_reference(&app, &huge, "shininess-1e6");
     app.world
-        .get::<&mut Material>(app.scene.model.unwrap())
+        .get::<&mut Material>(app.model().unwrap())
         .unwrap()
         .specular = glam::Vec4::ZERO;
     app.step(0.0);
@@ -149,7 +149,7 @@ fn after_a_billion_seconds_the_slide_offset_is_still_exact() {
     let short = render_picture(&mut app, SIZE, SIZE);
     let expected = app
         .world
-        .get::<&TextureSet>(app.scene.model.unwrap())
+        .get::<&TextureSet>(app.model().unwrap())
         .unwrap()
         .slide_offset;
     app.push_input(lueur_core::InputEvent::Command(
@@ -160,7 +160,7 @@ fn after_a_billion_seconds_the_slide_offset_is_still_exact() {
     app.step(0.25);
     let offset = app
         .world
-        .get::<&TextureSet>(app.scene.model.unwrap())
+        .get::<&TextureSet>(app.model().unwrap())
         .unwrap()
         .slide_offset;
     // 10⁹ s × 0.05 widths/s is a whole number of widths: the offset is the

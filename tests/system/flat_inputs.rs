@@ -63,13 +63,14 @@ fn write_scene(name: &str, text: &str) -> PathBuf {
 /// largest channel difference in 8-bit steps, and whether the two drew
 /// with different programs.
 fn flat_against_blocks(app: &mut App, width: u32, height: u32) -> (f64, bool) {
-    app.renderer.set_flat_inputs(Some(true));
+    let chosen = app.render.flat_inputs;
+    app.render.flat_inputs = true;
     let flat = render_picture(app, width, height);
     let flat_program = app.renderer.main_program_id();
-    app.renderer.set_flat_inputs(Some(false));
+    app.render.flat_inputs = false;
     let blocks = render_picture(app, width, height);
     let block_program = app.renderer.main_program_id();
-    app.renderer.set_flat_inputs(None);
+    app.render.flat_inputs = chosen;
     let worst = compare(&flat, &Expected::all(&blocks), 0.0)
         .expect("pictures of one size")
         .max_steps();
@@ -79,7 +80,7 @@ fn flat_against_blocks(app: &mut App, width: u32, height: u32) -> (f64, bool) {
 
 fn assert_same_both_ways(app: &mut App, what: &str) {
     for mode in [ShaderMode::Specialized, ShaderMode::Uniform] {
-        app.shader_mode = mode;
+        app.render.shader_mode = mode;
         let (worst, other_program) = flat_against_blocks(app, 160, 120);
         assert!(
             other_program,
@@ -97,7 +98,7 @@ fn flat_inputs_draw_exactly_what_the_block_reads_draw() {
     let ctx = context();
     let app = tp_app(&ctx);
     assert!(
-        app.renderer.uses_flat_inputs(3),
+        app.render.flat_inputs && app.renderer.flat_inputs_fit(3),
         "llvmpipe takes flat inputs by default for the TP's three lights (limit {} components)",
         app.renderer.limits().max_varying_components
     );
@@ -139,7 +140,7 @@ fn flat_inputs_draw_exactly_what_the_block_reads_draw() {
     press(&mut app, "a");
     app.step(0.25);
     assert_eq!(app.frame.light_count, 4);
-    assert!(app.renderer.uses_flat_inputs(4));
+    assert!(app.render.flat_inputs && app.renderer.flat_inputs_fit(4));
     assert_same_both_ways(&mut app, "four attenuated lights, two-sided");
 }
 
@@ -153,7 +154,7 @@ fn flat_inputs_stay_off_where_they_would_not_fit() {
     for lights in 0..=8 {
         let n = lights.max(1);
         assert_eq!(
-            app.renderer.uses_flat_inputs(lights),
+            app.render.flat_inputs && app.renderer.flat_inputs_fit(lights),
             4 * (10 + 5 * n) <= max as usize,
             "{lights} lights under a limit of {max}"
         );
@@ -166,17 +167,17 @@ fn flat_inputs_stay_off_where_they_would_not_fit() {
     );
     app.step(0.0);
     assert_eq!(app.frame.light_count, 8);
-    app.renderer.set_flat_inputs(Some(true));
+    app.render.flat_inputs = true;
     assert_eq!(
-        app.renderer.uses_flat_inputs(8),
+        app.renderer.flat_inputs_fit(8),
         4 * (10 + 5 * 8) <= max as usize
     );
     let forced = render_picture(&mut app, 64, 64);
     let forced_program = app.renderer.main_program_id();
-    app.renderer.set_flat_inputs(Some(false));
+    app.render.flat_inputs = false;
     let blocks = render_picture(&mut app, 64, 64);
     assert!(drawn_fraction(&blocks) > 0.05);
-    if !app.renderer.uses_flat_inputs(8) {
+    if !app.renderer.flat_inputs_fit(8) {
         assert_eq!(forced_program, app.renderer.main_program_id());
     }
     let worst = compare(&forced, &Expected::all(&blocks), 0.0)

@@ -22,7 +22,7 @@ fn the_floor_writes_the_texel_the_lit_program_samples_in_one_pass() {
     // front faces, then its back faces), then the shading.
     let lit_draws = app.renderer.stats().draw_calls;
 
-    app.floor = true;
+    app.render.floor = true;
     let floor = render_picture(&mut app, SIZE, SIZE);
     assert!(app.frame.config.floor);
     assert_eq!(
@@ -69,7 +69,7 @@ fn an_untextured_floor_is_white_and_the_state_report_says_floor() {
     let covered: Vec<usize> = render_aov(&mut app, SIZE, SIZE, ColorFormat::Rgba8)
         .covered()
         .collect();
-    app.floor = true;
+    app.render.floor = true;
     let floor = render_picture(&mut app, SIZE, SIZE);
     assert!(covered.len() > 5_000, "{} pixels covered", covered.len());
     assert!(

@@ -277,7 +277,7 @@ fn rasterised_sphere_normals_match_the_ray_cast_even_with_non_uniform_scale() {
     // from the model matrix (not its inverse transpose), or from before
     // the last rotation, fails.
     {
-        let e = app.scene.model.unwrap();
+        let e = app.model().unwrap();
         app.world.get::<&mut Transform>(e).unwrap().scale = Vec3::new(6.0, 2.5, 4.0);
         app.world.get::<&mut Selected>(e).unwrap().user_rotation =
             Quat::from_axis_angle(Vec3::new(1.0, 1.0, 0.0).normalize(), 0.6);

@@ -118,7 +118,7 @@ fn specialised_against_uniform(app: &mut App, width: u32, height: u32) -> (Pictu
     let built = |app: &App| app.renderer.mesh_program_features();
     let had_uniform = built(app).contains(&None);
     let meshes = !app.frame.draws.is_empty();
-    app.shader_mode = ShaderMode::Specialized;
+    app.render.shader_mode = ShaderMode::Specialized;
     let special = render_picture(app, width, height);
     assert!(
         !meshes || built(app).iter().any(Option::is_some),
@@ -128,7 +128,7 @@ fn specialised_against_uniform(app: &mut App, width: u32, height: u32) -> (Pictu
         had_uniform || !built(app).contains(&None),
         "the specialised mode built the uniform-driven program"
     );
-    app.shader_mode = ShaderMode::Uniform;
+    app.render.shader_mode = ShaderMode::Uniform;
     let uniform = render_picture(app, width, height);
     assert!(
         !meshes || built(app).contains(&None),

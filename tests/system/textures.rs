@@ -26,14 +26,14 @@ fn texture(file: &str) -> TextureData {
 fn neutralise_lighting(app: &mut lueur::App) {
     let mut m = app
         .world
-        .get::<&mut Material>(app.scene.model.unwrap())
+        .get::<&mut Material>(app.model().unwrap())
         .unwrap();
     m.emission = Vec4::ONE;
 }
 
 fn set_rotation(app: &mut lueur::App, q: Quat) {
     app.world
-        .get::<&mut Selected>(app.scene.model.unwrap())
+        .get::<&mut Selected>(app.model().unwrap())
         .unwrap()
         .user_rotation = q;
     app.step(0.0);
@@ -297,7 +297,7 @@ fn the_earth_slides_eastward_by_the_expected_amount() {
     let second = render_rgba8(&mut app, W, W);
     let slide = app
         .world
-        .get::<&TextureSet>(app.scene.model.unwrap())
+        .get::<&TextureSet>(app.model().unwrap())
         .unwrap()
         .slide_per_sec;
     // Where a point of the equator facing the camera goes when the
@@ -334,7 +334,7 @@ fn after_ten_million_seconds_the_picture_is_the_same_as_after_the_wrapped_time()
     let short = render_picture(&mut app, 128, 128);
     let offset_short = app
         .world
-        .get::<&TextureSet>(app.scene.model.unwrap())
+        .get::<&TextureSet>(app.model().unwrap())
         .unwrap()
         .slide_offset;
     app.res.input.events.push(lueur_core::InputEvent::Command(
@@ -346,10 +346,7 @@ fn after_ten_million_seconds_the_picture_is_the_same_as_after_the_wrapped_time()
     }
     app.step(3.7);
     let long = render_picture(&mut app, 128, 128);
-    let ts = *app
-        .world
-        .get::<&TextureSet>(app.scene.model.unwrap())
-        .unwrap();
+    let ts = *app.world.get::<&TextureSet>(app.model().unwrap()).unwrap();
     assert!((0.0..1.0).contains(&ts.slide_offset));
     assert!(
         (ts.slide_offset - offset_short).abs() < 1e-9,

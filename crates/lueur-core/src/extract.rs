@@ -128,13 +128,10 @@ pub struct FrameData {
     pub lines: Vec<LineVertex>,
     /// Light markers.
     pub light_markers: Vec<LightMarker>,
-    /// Polygons as lines.
-    pub wireframe: bool,
     /// Background colour.
     pub clear_color: [f32; 4],
-    /// How to draw it: extraction fills the options the settings hold
-    /// (the texture filter, the colour space); the application sets the rest (the shader
-    /// mode), which this frame keeps from the previous one.
+    /// How to draw it: the options extraction was handed, built from the
+    /// settings and the application's choices ([`RenderConfig::new`]).
     pub config: RenderConfig,
     scratch_lights: Vec<(Entity, Light, Option<Spot>)>,
 }
@@ -218,13 +215,14 @@ fn textured_vars(base: GpuVarsUnif, textures: Option<&TextureSet>) -> GpuVarsUni
     }
 }
 
-/// Fills `out` with what the frame draws.
+/// Fills `out` with what the frame draws, to be drawn with `config`.
 pub fn extract_frame(
     world: &World,
     settings: &Settings,
     camera: &Camera,
     light_model: &LightModel,
     viewport: UVec2,
+    config: RenderConfig,
     out: &mut FrameData,
 ) {
     out.viewport = viewport;
@@ -232,11 +230,8 @@ pub fn extract_frame(
     out.eye = camera.eye();
     out.view = camera.view_from(out.eye);
     out.projection = camera.projection(settings.projection, viewport.x, viewport.y);
-    out.wireframe = settings.wireframe;
     out.clear_color = CLEAR_COLOR;
-    out.config.texture_filter = settings.texture_filter;
-    out.config.color_space = settings.color_space;
-    out.config.msaa_samples = settings.msaa_samples;
+    out.config = config;
     out.light_model = GpuLightModel {
         ambient: vec4(light_model.ambient),
         two_side: light_model.two_side as u32,
@@ -376,6 +371,7 @@ fn extract_overlay(settings: &Settings, out: &mut FrameData) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::render_config::RenderChoices;
     use glam::Quat;
 
     #[test]
@@ -416,7 +412,16 @@ mod tests {
         let settings = Settings::default();
         let camera = Camera::default();
         let model = LightModel::default();
-        extract_frame(&world, &settings, &camera, &model, UVec2::ONE, &mut frame);
+        let config = RenderConfig::new(&settings, RenderChoices::default());
+        extract_frame(
+            &world,
+            &settings,
+            &camera,
+            &model,
+            UVec2::ONE,
+            config,
+            &mut frame,
+        );
         let mut mirrored: Vec<(f32, bool)> = frame
             .draws
             .iter()

@@ -32,7 +32,7 @@ pub use commands::{Command, InputEvent, KEY_TABLE, KeyBinding, Modifiers, MouseB
 pub use components::*;
 pub use extract::{DrawItem, FrameData, LineVertex, TerrainDraw};
 pub use gpu::{GpuLightModel, GpuLightSource, GpuMaterial, GpuVarsUnif, MAX_LIGHTS};
-pub use render_config::{RenderConfig, ShaderMode};
+pub use render_config::{RenderChoices, RenderConfig, ShaderMode};
 pub use settings::Settings;
 pub use systems::{Input, Requests, Resources};
 pub use time::Time;

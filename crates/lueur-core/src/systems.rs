@@ -754,6 +754,7 @@ mod tests {
             &res.camera,
             &res.light_model,
             UVec2::new(900, 600),
+            crate::RenderConfig::default(),
             &mut frame,
         );
         frame.draws.iter().map(|d| d.mesh).collect()

@@ -313,7 +313,7 @@ fn draw_solid(
     f.projection = camera.projection(Projection::Perspective, SIZE, SIZE);
     f.lines.clear();
     f.light_markers.clear();
-    f.wireframe = wireframe;
+    f.config.wireframe = wireframe;
     f.materials[0].emission = [0.5, 0.5, 0.5, 1.0];
     f.draws[0].model = model;
     f.draws[0].normal_matrix = Mat3::from_mat4(f.view * model).inverse().transpose();

@@ -17,7 +17,7 @@ use lueur::hud::Hud;
 use lueur::script::{
     DEFAULT_DT_SECS, MAX_STEPS, ScriptStep, Terms, parse_script, play_script, script_steps, secs,
 };
-use lueur_core::{Command, Requests};
+use lueur_core::Command;
 use lueur_gl::Target;
 use lueur_platform::InputTranslator;
 use wasm_bindgen::JsValue;
@@ -75,7 +75,6 @@ pub struct Viewer {
     inbox: Inbox<Incoming>,
     cache: Rc<RefCell<FileCache>>,
     phase: Phase,
-    pending: Requests,
     last_frame: Option<Instant>,
     published_messages: usize,
 }
@@ -104,7 +103,6 @@ impl Viewer {
             inbox: Rc::default(),
             cache: Rc::default(),
             phase: Phase::Loading,
-            pending: Requests::default(),
             last_frame: None,
             published_messages: 0,
         })
@@ -275,7 +273,7 @@ impl Viewer {
             }
             app.set_viewport(w, h);
             let script = std::mem::take(&mut self.script);
-            self.pending |= play_script(app, script, self.options.dt.unwrap_or(DEFAULT_DT_SECS));
+            play_script(app, script, self.options.dt.unwrap_or(DEFAULT_DT_SECS));
             self.phase = Phase::Settling(0);
         }
         if let Some(hud) = &mut self.hud {
@@ -283,13 +281,12 @@ impl Viewer {
                 app.push_input(e);
             }
         }
-        app.set_viewport(w, h);
-        let requests = std::mem::take(&mut self.pending) | app.step(dt);
-        app.render(Target::Default {
+        let target = Target::Default {
             width: w,
             height: h,
             samples: 0,
-        });
+        };
+        let requests = app.frame(dt, Some(target));
         let gl = Arc::clone(app.renderer.gl());
         match self.phase {
             Phase::Settling(n) => {

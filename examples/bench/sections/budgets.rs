@@ -37,7 +37,7 @@ pub fn budgets(b: &mut Bench) -> anyhow::Result<()> {
     let t = target(&b.app, w, h, 0)?;
     let runs = b.plan.runs;
     for state in budget_states() {
-        b.app.shader_mode = ShaderMode::Uniform;
+        b.app.render.shader_mode = ShaderMode::Uniform;
         set_state(&mut b.app, &state.keys)?;
         let cost = measure(&mut b.app, &t, runs);
         let uniform = Expected::all(&read(&b.app, &t)?);
@@ -77,7 +77,7 @@ pub fn budgets(b: &mut Bench) -> anyhow::Result<()> {
         });
         b.tick(state.name);
 
-        b.app.shader_mode = ShaderMode::Specialized;
+        b.app.render.shader_mode = ShaderMode::Specialized;
         set_state(&mut b.app, &state.keys)?;
         let cost = measure(&mut b.app, &t, runs);
         let steps = compare(&read(&b.app, &t)?, &uniform, 0.0)?.max_steps();
@@ -104,7 +104,7 @@ pub fn budgets(b: &mut Bench) -> anyhow::Result<()> {
     }
     // Everything after this runs in the renderer's default mode for this
     // driver, as the viewer does.
-    b.app.shader_mode = shader_mode_for_driver(&b.ctx.driver);
+    b.app.render.shader_mode = shader_mode_for_driver(&b.ctx.driver);
 
     // The floor under every state: clear, axes, light markers, no model.
     set_state(&mut b.app, "")?;
@@ -128,7 +128,7 @@ pub fn budgets(b: &mut Bench) -> anyhow::Result<()> {
 /// instead of trilinear filtering. Measurements to explain a miss, not
 /// candidate fixes.
 fn attribute_textures(b: &mut Bench, state: &BudgetState, t: &Offscreen) -> anyhow::Result<()> {
-    b.app.shader_mode = shader_mode_for_driver(&b.ctx.driver);
+    b.app.render.shader_mode = shader_mode_for_driver(&b.ctx.driver);
     let model = model_entity(&b.app)?;
     let cases = [
         (

@@ -105,7 +105,7 @@ pub fn floor(b: &mut Bench) -> anyhow::Result<()> {
             let mut line = format!("{:<34}", state.name);
             for (v, best) in VARIANTS.into_iter().zip(best.iter_mut()) {
                 set_state(&mut b.app, &state.keys)?;
-                b.app.floor = v.floor;
+                b.app.render.floor = v.floor;
                 b.app.res.settings.msaa_samples = v.samples.min(b.app.res.settings.max_samples);
                 if v.floor && state.is_terrain() {
                     b.app.res.settings.terrain_mesh = TerrainMesh::Grid;
@@ -160,7 +160,7 @@ pub fn floor(b: &mut Bench) -> anyhow::Result<()> {
         }
         raise_budget_to_floor(b, state);
     }
-    b.app.floor = false;
+    b.app.render.floor = false;
     if let Some(viewer) = &window {
         window_surface(b, viewer, &states, rounds, frames)?;
     }
@@ -181,7 +181,7 @@ fn block_reads(
     best: &[[Best; VARIANTS.len()]],
 ) -> anyhow::Result<()> {
     let lights = b.app.frame.light_count;
-    if !b.app.renderer.uses_flat_inputs(lights) {
+    if !(b.app.render.flat_inputs && b.app.renderer.flat_inputs_fit(lights)) {
         b.notes.push(format!(
             "Flat inputs: off on this driver for {lights} lights (its fragment shaders read the blocks)."
         ));
@@ -199,11 +199,11 @@ fn block_reads(
             continue;
         }
         b.app.res.settings.msaa_samples = 1;
-        b.app.renderer.set_flat_inputs(Some(false));
+        b.app.render.flat_inputs = false;
         let blocks = (0..b.plan.floor_rounds.max(1))
             .map(|_| measure(&mut b.app, t, b.plan.runs).frame_ms.median_ms)
             .fold(f64::INFINITY, f64::min);
-        b.app.renderer.set_flat_inputs(None);
+        b.app.render.flat_inputs = true;
         parts.push(format!(
             "{} {blocks:.2} ms ({:+.0} % with them)",
             state.name,

@@ -40,7 +40,7 @@ fn back_faces_hidden(frame: &FrameData, model: &Mat4, sphere: &BoundingSphere) -
         && p.z_axis.w == -1.0
         && p.w_axis.w == 0.0
         && p.z_axis.z < -1.0;
-    if !perspective || frame.wireframe {
+    if !perspective || frame.config.wireframe {
         return false;
     }
     // glam's right-handed GL projection: z_axis.z = (f + n) / (n - f),
@@ -170,7 +170,7 @@ impl Renderer {
                         }
                     }
                 }
-                if frame.wireframe && !self.limits.polygon_mode {
+                if frame.config.wireframe && !self.limits.polygon_mode {
                     mesh.draw_edges(gl);
                 } else if pass == MeshPass::Depth && split_depth {
                     // SAFETY: plain state; culling is off again after.

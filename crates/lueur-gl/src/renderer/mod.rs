@@ -38,9 +38,9 @@ mod timer;
 use std::sync::Arc;
 
 use glow::HasContext;
-use lueur_core::TextureId;
 use lueur_core::extract::FrameData;
 use lueur_core::settings::ColorSpace;
+use lueur_core::{RenderChoices, TextureId};
 
 pub use blocks::BlockSizes;
 pub use capture::TerrainVertex;
@@ -126,6 +126,18 @@ impl DriverLimits {
     }
 }
 
+/// The render choices a driver runs best ([`shader_mode_for_driver`]),
+/// and flat inputs on a software rasteriser, where a block read in a
+/// fragment shader is a gather with a bounds check per lane and a flat
+/// input one load; no floor.
+pub fn render_choices_for_driver(driver: &DriverInfo) -> RenderChoices {
+    RenderChoices {
+        shader_mode: shader_mode_for_driver(driver),
+        flat_inputs: driver.is_software(),
+        floor: false,
+    }
+}
+
 /// What the last frame cost on the CPU side and wrote.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct RenderStats {
@@ -168,8 +180,6 @@ pub struct Renderer {
     default_srgb: Option<bool>,
     /// Where the last frame encoded sRGB-correct lighting.
     last_srgb: Option<SrgbEncoding>,
-    /// Flat inputs forced on or off (`None`: on a software rasteriser).
-    flat_inputs: Option<bool>,
 }
 
 fn gl_err(e: String) -> ShaderError {
@@ -212,7 +222,6 @@ impl Renderer {
             bridge: MsaaBuffer::new(&gl),
             default_srgb: None,
             last_srgb: None,
-            flat_inputs: None,
             gl,
         };
         r.ensure_program(ProgramKey::Unlit)?;
@@ -244,22 +253,17 @@ impl Renderer {
         self.last_error.as_deref()
     }
 
-    /// Whether the lit fragment shaders take what they read from the
-    /// blocks from flat inputs the vertex shader fills (`LUEUR_FLAT_INPUTS`):
-    /// forced with `Some`, or by default (`None`) on a software
-    /// rasteriser, where a block read in a fragment shader is a gather
-    /// with a bounds check per lane and a flat input one load. Either
-    /// way only where the inputs fit the driver's limit; the pictures
-    /// are the same.
-    pub fn set_flat_inputs(&mut self, on: Option<bool>) {
-        self.flat_inputs = on;
+    /// Whether the lit fragment shaders of a frame of `lights` lights can
+    /// take what they read from the blocks from flat inputs: whether the
+    /// inputs fit the driver's limit. A frame whose config asks for them
+    /// ([`lueur_core::RenderConfig::flat_inputs`]) gets them where they fit.
+    pub fn flat_inputs_fit(&self, lights: usize) -> bool {
+        program::flat_inputs_fit(lights, self.limits.max_varying_components)
     }
 
-    /// Whether a frame of `lights` lights is drawn with flat inputs.
-    pub fn uses_flat_inputs(&self, lights: usize) -> bool {
-        self.flat_inputs
-            .unwrap_or_else(|| self.limits.driver.is_software())
-            && program::flat_inputs_fit(lights, self.limits.max_varying_components)
+    /// Whether `frame` is drawn with flat inputs.
+    pub(crate) fn uses_flat_inputs(&self, frame: &FrameData) -> bool {
+        frame.config.flat_inputs && self.flat_inputs_fit(frame.light_count)
     }
 
     /// What the last frame cost and wrote.
@@ -352,7 +356,7 @@ impl Renderer {
         }
         let aov = target.has_aov();
         let srgb = frame.config.color_space == ColorSpace::Srgb;
-        let flat = self.uses_flat_inputs(frame.light_count);
+        let flat = self.uses_flat_inputs(frame);
         let out = Output::of(frame, aov, srgb && self.target_encodes(target), flat);
         self.last_srgb = out.srgb;
         if srgb {
@@ -378,7 +382,7 @@ impl Renderer {
         let gl = Arc::clone(&self.gl);
         begin_frame(&gl, frame, target, w, h);
         let layout = self.upload_blocks(frame, sizes);
-        let polygons = if frame.wireframe {
+        let polygons = if frame.config.wireframe {
             glow::LINE
         } else {
             glow::FILL

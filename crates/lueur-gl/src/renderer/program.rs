@@ -152,7 +152,7 @@ pub(crate) struct Output {
     /// (`LUEUR_SRGB`).
     pub srgb: Option<SrgbEncoding>,
     /// The lit fragment shaders take the blocks' lighting values from
-    /// flat inputs ([`Renderer::set_flat_inputs`]).
+    /// flat inputs ([`lueur_core::RenderConfig::flat_inputs`]).
     pub flat: bool,
 }
 
@@ -243,7 +243,7 @@ impl ProgramKey {
             features: features_for(frame, vars),
             feedback,
             grid: !tessellation || frame.terrain.is_some_and(|t| t.mesh == TerrainMesh::Grid),
-            wireframe: frame.wireframe,
+            wireframe: frame.config.wireframe,
             lit: frame.terrain.is_some_and(|t| t.lit),
             srgb,
         }
@@ -499,7 +499,7 @@ impl Renderer {
         if self.course.is_some() {
             return self.prepare_course(frame);
         }
-        let flat = self.uses_flat_inputs(frame.light_count);
+        let flat = self.uses_flat_inputs(frame);
         self.prepare_for(frame, Output::of(frame, aov, true, flat))
     }
 

@@ -212,7 +212,9 @@ impl Renderer {
             if let (true, Some(mesh)) = (grid, self.grid.mesh()) {
                 match feedback {
                     Some(f) => f.capture(gl, glow::TRIANGLES, || mesh.draw(gl)),
-                    None if frame.wireframe && !self.limits.polygon_mode => mesh.draw_edges(gl),
+                    None if frame.config.wireframe && !self.limits.polygon_mode => {
+                        mesh.draw_edges(gl)
+                    }
                     None => mesh.draw(gl),
                 }
                 return;

@@ -116,9 +116,9 @@ fn native(gl: &Arc<glow::Context>, keys: &str, scene: Option<&str>) -> Picture {
     app.set_viewport(w, h);
     let script = parse_script(keys, DT, &Terms::CLI).expect("the key script");
     play_script(&mut app, script, DT);
-    app.step(DT);
     let target = Offscreen::new(gl, OffscreenSpec::rgba8(w, h)).expect("an offscreen target");
-    app.render(Target::Offscreen(&target));
+    // The frame the page draws after its script.
+    app.frame(DT, Some(Target::Offscreen(&target)));
     let pixels = target.read_rgba8(gl);
     target.delete(gl);
     Picture::from_rgba8(w, h, &pixels).expect("a whole frame")

@@ -188,7 +188,7 @@ impl CourseHost {
     }
 
     fn draw_terrain(&mut self, frame: &FrameData, store: &Store) -> u32 {
-        let key = (CourseProgram::Terrain, frame.wireframe);
+        let key = (CourseProgram::Terrain, frame.config.wireframe);
         let Some(linked) = self.programs.remove(&key) else {
             return 0;
         };
@@ -264,7 +264,7 @@ impl Renderer {
         }
         let gl = Arc::clone(&self.gl);
         begin_frame(&gl, frame, target, w, h);
-        let polygons = if frame.wireframe {
+        let polygons = if frame.config.wireframe {
             glow::LINE
         } else {
             glow::FILL

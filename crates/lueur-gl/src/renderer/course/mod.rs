@@ -284,7 +284,7 @@ fn keys_of(frame: &FrameData) -> Vec<Key> {
         }
     };
     if frame.terrain.is_some() {
-        add((CourseProgram::Terrain, frame.wireframe));
+        add((CourseProgram::Terrain, frame.config.wireframe));
     }
     for d in &frame.draws {
         let vars = &frame.vars[d.slot as usize];
