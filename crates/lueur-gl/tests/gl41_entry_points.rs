@@ -154,7 +154,7 @@ fn no_source_calls_a_gl_function_newer_than_4_1() {
     assert!(
         files
             .iter()
-            .any(|f| f.ends_with("crates/lueur-gl/src/shader.rs")),
+            .any(|f| f.ends_with("crates/lueur-gl/src/shader/mod.rs")),
         "the scan did not reach lueur-gl's sources under {}",
         root.display()
     );
