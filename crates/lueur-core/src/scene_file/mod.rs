@@ -5,7 +5,7 @@
 //! and the line and column (or the entry) at fault, and no input makes it
 //! panic (it is fuzzed).
 //!
-//! The description (`desc.rs`, what serde reads) and its checks
+//! The description (`desc/`, what serde reads) and its checks
 //! (`check.rs`, what the values must respect) are apart; this file parses
 //! one and runs the other. Turning a description into entities, meshes
 //! and textures is the application's job; this module only reads and
