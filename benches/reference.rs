@@ -8,8 +8,10 @@ use std::hint::black_box;
 
 use criterion::Criterion;
 use glam::{Vec3, Vec4};
-use lueur_core::gpu::{GpuLightModel, GpuLightSource, GpuMaterial, GpuVarsUnif};
+use lueur_core::gpu::{GpuLightModel, GpuLightSource, GpuMaterial};
 use lueur_core::scene::tp_lights;
+use lueur_core::settings::Illumination;
+use lueur_core::switches::Switches;
 use lueur_core::{Camera, Material};
 use lueur_shading::{Lighting, bump_simplified, bump_tangent_space};
 
@@ -41,13 +43,20 @@ fn lighting(blinn: bool, spot: bool) -> Lighting {
         two_side: 1,
         _pad: [0; 3],
     };
-    let vars = GpuVarsUnif {
-        type_illumination: 1,
-        utilise_blinn: blinn as u32,
-        utilise_spot: spot as u32,
-        ..GpuVarsUnif::default()
+    let switches = Switches {
+        illumination: Illumination::Phong,
+        blinn,
+        spot,
+        ..Switches::default()
     };
-    Lighting::from_blocks(&ls, 3, &material, &model, &vars, Camera::default().view())
+    Lighting::from_blocks(
+        &ls,
+        3,
+        &material,
+        &model,
+        &switches,
+        Camera::default().view(),
+    )
 }
 
 /// Points and normals of a unit sphere of radius 5 seen by the TP camera.

@@ -58,40 +58,11 @@ layout(std140) uniform varsUnif
     bool jeterFonces;       // discard dark colour texels (the TP's rule)
 };
 
-// The switches of varsUnif, each a macro named after its uniform. The
-// default is the uniform itself (the spec's way, switchable at run time);
-// a specialised program defines the macro as a constant before this file
-// and the compiler drops the unused branches.
-#ifndef TYPE_ILLUMINATION
-#define TYPE_ILLUMINATION typeIllumination
-#endif
-#ifndef UTILISE_BLINN
-#define UTILISE_BLINN utiliseBlinn
-#endif
-#ifndef UTILISE_SPOT
-#define UTILISE_SPOT utiliseSpot
-#endif
-#ifndef UTILISE_DIRECT
-#define UTILISE_DIRECT utiliseDirect
-#endif
-#ifndef AFFICHE_NORMALES
-#define AFFICHE_NORMALES afficheNormales
-#endif
-#ifndef ITEXCOUL
-#define ITEXCOUL iTexCoul
-#endif
-#ifndef ITEXNORM
-#define ITEXNORM iTexNorm
-#endif
-#ifndef UTILISE_TANGENTES
-#define UTILISE_TANGENTES utiliseTangentes
-#endif
-#ifndef ITEXNUIT
-#define ITEXNUIT iTexNuit
-#endif
-#ifndef JETER_FONCES
-#define JETER_FONCES jeterFonces
-#endif
+// The switches of varsUnif are read through macros (UTILISE_BLINN for
+// utiliseBlinn, ...), which the program builder defines before this file:
+// as the uniform itself in the spec's program, switchable at run time, or
+// as a constant in a specialised one, whose unused branches the compiler
+// drops. The table of them is crates/lueur-gl/src/renderer/features.rs.
 
 uniform mat4 matrModel;
 uniform mat4 matrVisu;

@@ -11,7 +11,7 @@ use std::path::Path;
 use std::sync::{Arc, Mutex};
 
 use lueur_core::extract::FrameData;
-use lueur_core::settings::TerrainMesh;
+use lueur_core::settings::{Illumination, TerrainMesh};
 use lueur_gl::CourseProgram;
 
 use crate::app::App;
@@ -85,8 +85,8 @@ impl App {
                 add_course(CourseProgram::Terrain);
             }
             for d in &frame.draws {
-                let vars = &frame.vars[d.slot as usize];
-                add_course(CourseProgram::for_illumination(vars.type_illumination));
+                let illumination = frame.vars[d.slot as usize].switches.illumination;
+                add_course(CourseProgram::for_illumination(illumination));
             }
         } else {
             let dir = self.renderer.shaders().dir();
@@ -114,16 +114,16 @@ impl App {
                 });
             }
             for d in &frame.draws {
-                let vars = &frame.vars[d.slot as usize];
+                let illumination = frame.vars[d.slot as usize].switches.illumination;
                 add(if frame.config.floor {
                     format!(
                         "lueur's floor program ({})",
                         files(&["main.vert", "floor.frag"])
                     )
                 } else {
-                    let name = match vars.type_illumination {
-                        0 => "Gouraud",
-                        _ => "Phong",
+                    let name = match illumination {
+                        Illumination::Gouraud => "Gouraud",
+                        Illumination::Phong => "Phong",
                     };
                     format!(
                         "lueur's {name} program ({})",

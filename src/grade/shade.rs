@@ -101,9 +101,9 @@ impl Lights {
             specular: Vec4::from(m.specular),
             shininess: m.shininess,
             model_ambient: Vec4::from(frame.light_model.ambient),
-            blinn: vars.utilise_blinn != 0,
-            spot: vars.utilise_spot != 0,
-            direct3d: vars.utilise_direct != 0,
+            blinn: vars.switches.blinn,
+            spot: vars.switches.spot,
+            direct3d: vars.switches.direct3d,
             exponent: ls.spot_exponent,
             angle_deg: ls.spot_angle_deg,
             attenuation: [
@@ -322,7 +322,10 @@ impl<'a> ModelReference<'a> {
         normal_map: Option<&'a TextureData>,
     ) -> Self {
         let slot = frame.draws.first().map_or(0, |d| d.slot as usize);
-        let applied = frame.vars.get(slot).is_some_and(|v| v.i_tex_norm != 0);
+        let applied = frame
+            .vars
+            .get(slot)
+            .is_some_and(|v| v.switches.normal_texture);
         Self {
             spec,
             scene,
@@ -453,7 +456,9 @@ impl<'a> ModelReference<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use lueur_core::gpu::{GpuLightModel, GpuMaterial, GpuVarsUnif};
+    use lueur_core::gpu::{GpuLightModel, GpuMaterial};
+    use lueur_core::settings::Illumination;
+    use lueur_core::switches::{DrawVars, Switches};
 
     fn frame(blinn: bool, spot: bool, direct3d: bool) -> FrameData {
         let mut f = FrameData::default();
@@ -467,12 +472,15 @@ mod tests {
             shininess: 90.0,
             _pad: [0.0; 3],
         }];
-        f.vars = vec![GpuVarsUnif {
-            type_illumination: 1,
-            utilise_blinn: blinn.into(),
-            utilise_spot: spot.into(),
-            utilise_direct: direct3d.into(),
-            ..GpuVarsUnif::default()
+        f.vars = vec![DrawVars {
+            switches: Switches {
+                illumination: Illumination::Phong,
+                blinn,
+                spot,
+                direct3d,
+                ..Switches::default()
+            },
+            ..DrawVars::default()
         }];
         f.light_model = GpuLightModel {
             ambient: [0.2, 0.2, 0.2, 1.0],

@@ -9,8 +9,8 @@
 
 use glam::Vec3;
 use lueur::picture::{Limits, Picture, STEP};
-use lueur_core::Terrain;
 use lueur_core::settings::{Projection, TerrainMesh};
+use lueur_core::{GpuVarsUnif, Terrain};
 use lueur_gl::{Offscreen, OffscreenSpec, Target};
 use lueur_mesh::TextureData;
 
@@ -144,7 +144,8 @@ fn levels_stay_between_one_and_the_driver_maximum() {
         (max, max)
     );
     app.extract();
-    let vars = app.frame.vars[app.frame.terrain.expect("terrain").slot as usize];
+    let vars =
+        GpuVarsUnif::from(&app.frame.vars[app.frame.terrain.expect("terrain").slot as usize]);
     assert_eq!(
         (vars.tess_level_inner, vars.tess_level_outer),
         (max as f32, max as f32)

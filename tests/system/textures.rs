@@ -9,7 +9,7 @@ use glam::{Quat, Vec3, Vec4};
 use lueur::picture::{Limits, STEP, compare};
 use lueur_core::settings::TextureFilter;
 use lueur_core::settings::{ColorTexture, Illumination, ModelKind};
-use lueur_core::{Material, Selected, TextureSet};
+use lueur_core::{GpuVarsUnif, Material, Selected, TextureSet};
 use lueur_gl::ColorFormat;
 use lueur_mesh::TextureData;
 
@@ -356,7 +356,8 @@ fn after_ten_million_seconds_the_picture_is_the_same_as_after_the_wrapped_time()
         "{} vs {offset_short}",
         ts.slide_offset
     );
-    let sent = app.frame.vars[app.frame.draws[0].slot as usize].temps_glissement;
+    let sent =
+        GpuVarsUnif::from(&app.frame.vars[app.frame.draws[0].slot as usize]).temps_glissement;
     assert!((0.0..1.0).contains(&sent));
     // The picture after 10⁷ s is the one after 3.7 s.
     assert_same("slide-1e7", &long, &short);

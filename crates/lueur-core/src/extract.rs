@@ -11,11 +11,12 @@ use hecs::{Entity, World};
 
 use crate::camera::Camera;
 use crate::components::{
-    Hidden, Light, Material, Mesh, Spot, Terrain, TextureId, TextureSet, Transform,
+    Hidden, Light, Material, Mesh, Spot, Terrain, TextureId, TextureSet, TextureSlot, Transform,
 };
-use crate::gpu::{GpuLightModel, GpuLightSource, GpuMaterial, GpuVarsUnif, MAX_LIGHTS};
+use crate::gpu::{GpuLightModel, GpuLightSource, GpuMaterial, MAX_LIGHTS};
 use crate::render_config::RenderConfig;
-use crate::settings::{BumpMode, Illumination, Settings, Specular, SpotStyle, TerrainMesh};
+use crate::settings::{BumpMode, Settings, Specular, SpotStyle, TerrainMesh};
+use crate::switches::{DrawVars, Switches, TextureNumbers};
 
 /// The global lighting terms (the spec's `LightModel`).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
@@ -118,8 +119,9 @@ pub struct FrameData {
     pub light_model: GpuLightModel,
     /// `FrontMaterial` of each slot.
     pub materials: Vec<GpuMaterial>,
-    /// `varsUnif` of each slot.
-    pub vars: Vec<GpuVarsUnif>,
+    /// The switches and the rest of `varsUnif` of each slot, typed: the
+    /// renderer writes the block from them when it uploads.
+    pub vars: Vec<DrawVars>,
     /// Meshes to draw.
     pub draws: Vec<DrawItem>,
     /// The terrain, when shown.
@@ -161,26 +163,25 @@ fn vec4(v: Vec4) -> [f32; 4] {
     v.to_array()
 }
 
-/// The per-frame switches of `varsUnif`, before the per-draw fields.
-fn global_vars(settings: &Settings, spots_present: bool) -> GpuVarsUnif {
-    GpuVarsUnif {
-        type_illumination: match settings.illumination {
-            Illumination::Gouraud => 0,
-            Illumination::Phong => 1,
+/// The per-frame switches and levels, before the per-draw textures.
+fn global_vars(settings: &Settings, spots_present: bool) -> DrawVars {
+    DrawVars {
+        switches: Switches {
+            illumination: settings.illumination,
+            blinn: settings.specular == Specular::Blinn,
+            spot: settings.spots && spots_present,
+            direct3d: settings.spot_style == SpotStyle::Direct3D,
+            show_normals: settings.show_normals,
+            tangents: settings.bump_mode == BumpMode::TangentSpace,
+            discard_dark: true,
+            color_texture: false,
+            normal_texture: false,
+            night_texture: false,
         },
-        utilise_blinn: (settings.specular == Specular::Blinn) as u32,
-        utilise_spot: (settings.spots && spots_present) as u32,
-        utilise_direct: (settings.spot_style == SpotStyle::Direct3D) as u32,
-        affiche_normales: settings.show_normals as u32,
-        temps_glissement: 0.0,
-        i_tex_coul: 0,
-        i_tex_norm: 0,
-        utilise_tangentes: (settings.bump_mode == BumpMode::TangentSpace) as u32,
-        tess_level_inner: settings.tess_inner as f32,
-        tess_level_outer: settings.tess_outer as f32,
-        i_tex_nuit: 0,
-        jeter_fonces: 1,
-        _pad: [0; 3],
+        slide: 0.0,
+        tess_inner: settings.tess_inner as f32,
+        tess_outer: settings.tess_outer as f32,
+        texture_numbers: TextureNumbers::default(),
     }
 }
 
@@ -205,15 +206,27 @@ fn wrap_unit(x: f64) -> f64 {
     }
 }
 
-fn textured_vars(base: GpuVarsUnif, textures: Option<&TextureSet>) -> GpuVarsUnif {
+fn textured_vars(base: DrawVars, textures: Option<&TextureSet>) -> DrawVars {
     let Some(t) = textures else { return base };
-    GpuVarsUnif {
+    // The spec's number 0 is "no texture".
+    let numbered = |slot: Option<TextureSlot>| slot.map(|s| s.number).filter(|&n| n != 0);
+    let (color, normal, night) = (numbered(t.color), numbered(t.normal), numbered(t.night));
+    let fallback = TextureNumbers::default();
+    DrawVars {
+        switches: Switches {
+            color_texture: color.is_some(),
+            normal_texture: normal.is_some(),
+            night_texture: night.is_some(),
+            discard_dark: t.discard_dark,
+            ..base.switches
+        },
         // Wrapped on the CPU in f64, so the f32 the shader gets is in [0, 1).
-        temps_glissement: wrap_unit(t.slide_offset) as f32 % 1.0,
-        i_tex_coul: t.color.map_or(0, |s| s.number),
-        i_tex_norm: t.normal.map_or(0, |s| s.number),
-        i_tex_nuit: t.night.map_or(0, |s| s.number),
-        jeter_fonces: t.discard_dark as u32,
+        slide: wrap_unit(t.slide_offset) as f32 % 1.0,
+        texture_numbers: TextureNumbers {
+            color: color.unwrap_or(fallback.color),
+            normal: normal.unwrap_or(fallback.normal),
+            night: night.unwrap_or(fallback.night),
+        },
         ..base
     }
 }
@@ -438,6 +451,66 @@ mod tests {
                 (27.0, false)
             ]
         );
+    }
+
+    #[test]
+    fn a_draw_sends_its_textures_numbers_and_the_frame_its_switches() {
+        use crate::gpu::GpuVarsUnif;
+        use crate::settings::Illumination;
+
+        let mut world = World::new();
+        let slot = |number| {
+            Some(TextureSlot {
+                id: TextureId(7),
+                number,
+            })
+        };
+        let textured = TextureSet {
+            color: slot(2),
+            night: slot(3),
+            slide_offset: 1.25,
+            ..TextureSet::default()
+        };
+        // A number of 0 is the spec's "no texture".
+        let unnumbered = TextureSet {
+            color: slot(0),
+            discard_dark: false,
+            ..TextureSet::default()
+        };
+        world.spawn((Mesh(0), Transform::default(), textured));
+        world.spawn((Mesh(1), Transform::default(), unnumbered));
+        let settings = Settings {
+            illumination: Illumination::Phong,
+            specular: Specular::Blinn,
+            tess_inner: 5,
+            tess_outer: 9,
+            ..Settings::default()
+        };
+        let mut frame = FrameData::default();
+        let (camera, model) = (Camera::default(), LightModel::default());
+        extract_frame(&world, &settings, &camera, &model, UVec2::ONE, &mut frame);
+        let block = |mesh: Mesh| {
+            let d = frame.draws.iter().find(|d| d.mesh == mesh).expect("drawn");
+            GpuVarsUnif::from(&frame.vars[d.slot as usize])
+        };
+        let frame_wide = GpuVarsUnif {
+            type_illumination: 1,
+            utilise_blinn: 1,
+            tess_level_inner: 5.0,
+            tess_level_outer: 9.0,
+            ..GpuVarsUnif::default()
+        };
+        assert_eq!(
+            block(Mesh(0)),
+            GpuVarsUnif {
+                temps_glissement: 0.25,
+                i_tex_coul: 2,
+                i_tex_nuit: 3,
+                jeter_fonces: 1,
+                ..frame_wide
+            }
+        );
+        assert_eq!(block(Mesh(1)), frame_wide);
     }
 
     #[test]

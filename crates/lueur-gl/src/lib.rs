@@ -32,8 +32,7 @@ pub use renderer::course::{
     TessPrimitives,
 };
 pub use renderer::{
-    BlockSizes, DriverLimits, Features, Renderer, SrgbEncoding, TerrainVertex,
-    shader_mode_for_driver,
+    BlockSizes, DriverLimits, Renderer, SrgbEncoding, TerrainVertex, shader_mode_for_driver,
 };
 pub use shader::{Bindings, GLSL_VERSION, MAX_SHADER_FILE_BYTES, ShaderError, ShaderLibrary};
 pub use target::{Aov, ColorFormat, Offscreen, OffscreenSpec, Target, read_default_rgba8};

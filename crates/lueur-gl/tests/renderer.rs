@@ -10,9 +10,9 @@
 use glam::{Mat3, Mat4, UVec2, Vec3};
 use glow::HasContext;
 use lueur_core::extract::{DrawItem, FrameData, LightMarker, LineVertex, TerrainDraw};
-use lueur_core::settings::{Projection, TextureFilter};
+use lueur_core::settings::{Illumination, Projection, TextureFilter};
 use lueur_core::{
-    Camera, GpuMaterial, GpuVarsUnif, Mesh, RenderConfig, ShaderMode, Terrain, TextureId,
+    Camera, DrawVars, GpuMaterial, Mesh, RenderConfig, ShaderMode, Switches, Terrain, TextureId,
 };
 use lueur_gl::{
     DevicePreference, Headless, Offscreen, OffscreenSpec, Renderer, ShaderLibrary, Target,
@@ -73,14 +73,17 @@ fn checker() -> TextureData {
     }
 }
 
-fn lit_vars(texture: bool) -> GpuVarsUnif {
-    GpuVarsUnif {
-        type_illumination: 1,
-        i_tex_coul: i32::from(texture),
-        jeter_fonces: 1,
-        tess_level_inner: 4.0,
-        tess_level_outer: 4.0,
-        ..GpuVarsUnif::default()
+fn lit_vars(texture: bool) -> DrawVars {
+    DrawVars {
+        switches: Switches {
+            illumination: Illumination::Phong,
+            color_texture: texture,
+            discard_dark: true,
+            ..Switches::default()
+        },
+        tess_inner: 4.0,
+        tess_outer: 4.0,
+        ..DrawVars::default()
     }
 }
 
@@ -416,7 +419,7 @@ fn a_discarding_solid_s_depth_pass_takes_front_faces_first_and_draws_the_same_pi
             let mut f = frame(&[mesh], Some(texture), None, RenderConfig::default());
             f.lines.clear();
             f.light_markers.clear();
-            f.vars[0].jeter_fonces = u32::from(discard);
+            f.vars[0].switches.discard_dark = discard;
             f.draws[0].model = model;
             f.draws[0].normal_matrix = Mat3::from_mat4(f.view * model).inverse().transpose();
             f.draws[0].mirrored = model.determinant() < 0.0;

@@ -13,13 +13,15 @@
 //! 8-bit values, and sRGB-correct lighting, which decodes the colour
 //! texels from sRGB, lights in linear space and encodes the result as the
 //! sRGB framebuffer stores it ([`Lighting::shade_stored`]). It depends on
-//! glam and on lueur-core's uniform-block mirrors only: no GL.
+//! glam and on lueur-core's uniform-block mirrors and draw switches only:
+//! no GL.
 #![forbid(unsafe_code)]
 
 use glam::{Mat3, Mat4, Vec3, Vec4};
 use lueur_core::extract::FrameData;
-use lueur_core::gpu::{GpuLightModel, GpuLightSource, GpuMaterial, GpuVarsUnif};
+use lueur_core::gpu::{GpuLightModel, GpuLightSource, GpuMaterial};
 use lueur_core::settings::ColorSpace;
+use lueur_core::switches::Switches;
 
 /// Squared length under which a vector counts as zero
 /// (`LUEUR_ZERO2` in the shaders).
@@ -214,13 +216,14 @@ pub struct Lighting {
 }
 
 impl Lighting {
-    /// Reads the blocks exactly as the shaders do, with `n` lights.
+    /// Reads the blocks exactly as the shaders do, with `n` lights, and
+    /// the draw's `switches`.
     pub fn from_blocks<const N: usize>(
         ls: &GpuLightSource<N>,
         n: usize,
         material: &GpuMaterial,
         light_model: &GpuLightModel,
-        vars: &GpuVarsUnif,
+        switches: &Switches,
         view: Mat4,
     ) -> Self {
         let view3 = Mat3::from_mat4(view);
@@ -240,9 +243,9 @@ impl Lighting {
             lights,
             material: *material,
             model_ambient: Vec4::from(light_model.ambient),
-            blinn: vars.utilise_blinn != 0,
-            spot: vars.utilise_spot != 0,
-            direct3d: vars.utilise_direct != 0,
+            blinn: switches.blinn,
+            spot: switches.spot,
+            direct3d: switches.direct3d,
             spot_exponent: ls.spot_exponent,
             spot_angle_deg: ls.spot_angle_deg,
             attenuation: [
@@ -264,7 +267,7 @@ impl Lighting {
                 frame.light_count,
                 &frame.materials[slot],
                 &frame.light_model,
-                &frame.vars[slot],
+                &frame.vars[slot].switches,
                 frame.view,
             )
         }

@@ -200,7 +200,9 @@ impl UniformBuffers {
 
     /// Writes the frame's blocks that changed, padded to the `sizes` the
     /// driver expects, with offsets aligned to `align`; binds the two
-    /// blocks every draw shares unless they are still bound.
+    /// blocks every draw shares unless they are still bound. Each draw's
+    /// `varsUnif` is made here from its typed switches and values, the
+    /// only place the std140 block is built.
     pub(crate) fn upload(&mut self, frame: &FrameData, sizes: BlockSizes, align: usize) -> Upload {
         let slots = frame.materials.len().min(frame.vars.len());
         let layout = BlockLayout::new(sizes, slots, align);
@@ -232,8 +234,9 @@ impl UniformBuffers {
         }
         for (i, v) in frame.vars.iter().take(slots).enumerate() {
             let at = layout.vars_at(i);
+            let block = GpuVarsUnif::from(v);
             self.scratch[at..at + std::mem::size_of::<GpuVarsUnif>()]
-                .copy_from_slice(bytemuck::bytes_of(v));
+                .copy_from_slice(bytemuck::bytes_of(&block));
         }
         written[2] = self.draws.put(gl, &mut self.scratch);
         if SHARED_BINDER.load(Ordering::Relaxed) != self.id {

@@ -224,7 +224,7 @@ impl Renderer {
             .ok_or_else(|| ShaderError::Gl("the frame has no terrain".into()))?;
         let key = ProgramKey::terrain(
             frame,
-            &frame.vars[t.slot as usize],
+            &frame.vars[t.slot as usize].switches,
             true,
             None,
             self.limits.tessellation,

@@ -84,17 +84,18 @@ impl Renderer {
             let Some(mesh) = store.mesh(d.mesh) else {
                 continue;
             };
-            let vars = &frame.vars[d.slot as usize];
+            let switches = &frame.vars[d.slot as usize].switches;
             // Only the units this draw samples, and only when they change:
             // a scene without textures binds none.
             let colour = |id| store.color_texture_or(id, &store.white, srgb);
             // The floor's program samples its colour unit, textured or not.
             let wanted = [
-                (vars.i_tex_coul != 0 || frame.config.floor).then(|| colour(d.color_texture)),
-                (vars.i_tex_norm != 0)
+                (switches.color_texture || frame.config.floor).then(|| colour(d.color_texture)),
+                switches
+                    .normal_texture
                     .then(|| store.texture_or(d.normal_texture, &store.flat_normal)),
                 None,
-                (vars.i_tex_nuit != 0).then(|| colour(d.night_texture)),
+                switches.night_texture.then(|| colour(d.night_texture)),
             ];
             for (unit, texture) in wanted.into_iter().enumerate() {
                 if texture.is_some() && texture != bound[unit] {
@@ -108,8 +109,9 @@ impl Renderer {
                 }
             }
             // The floor culls what lueur culls, so both draw the same
-            // triangles.
-            let discards = vars.i_tex_coul != 0 && vars.jeter_fonces != 0;
+            // triangles: the draw's texels decide, not whether this
+            // program acts on them.
+            let discards = switches.discards_dark_texels();
             let outside = mesh
                 .solid
                 .is_some_and(|s| back_faces_hidden(frame, &d.model, &s));
@@ -133,8 +135,8 @@ impl Renderer {
                 }
             }
             counts.culled += u32::from(cull);
-            for &pass in MeshPass::of(frame, vars) {
-                let key = ProgramKey::mesh(frame, vars, out, pass);
+            for &pass in MeshPass::of(frame, switches) {
+                let key = ProgramKey::mesh(frame, switches, out, pass);
                 let Some(linked) = self.programs.get(&key) else {
                     continue;
                 };

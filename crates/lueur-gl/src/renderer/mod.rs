@@ -44,7 +44,7 @@ use lueur_core::settings::ColorSpace;
 
 pub use blocks::BlockSizes;
 pub use capture::TerrainVertex;
-pub use features::{Features, shader_mode_for_driver};
+pub use features::shader_mode_for_driver;
 pub use program::SrgbEncoding;
 
 use crate::context::DriverInfo;
@@ -402,7 +402,7 @@ impl Renderer {
             .draws
             .first()
             .and_then(|d| {
-                let key = ProgramKey::main(frame, &frame.vars[d.slot as usize], out);
+                let key = ProgramKey::main(frame, &frame.vars[d.slot as usize].switches, out);
                 self.programs.get(&key)
             })
             .map(|p| p.program.raw);

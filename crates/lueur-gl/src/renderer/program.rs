@@ -13,14 +13,15 @@ use std::collections::hash_map::Entry;
 use std::sync::Arc;
 
 use lueur_core::extract::FrameData;
-use lueur_core::gpu::{GpuVarsUnif, declared_lights};
+use lueur_core::gpu::declared_lights;
 use lueur_core::render_config::ShaderMode;
 use lueur_core::settings::{ColorSpace, TerrainMesh};
+use lueur_core::switches::Switches;
 
 use super::Renderer;
 use super::blocks::{BlockSizes, binding};
 use super::capture::{GOURAUD_FEEDBACK, TERRAIN_FEEDBACK};
-use super::features::Features;
+use super::features::{DISCARD_DARK, switch_defines};
 use crate::shader::{
     Bindings, Program, ProgramSpec, ShaderError, ShaderLibrary, Stage, build_program,
 };
@@ -72,10 +73,10 @@ pub(crate) enum MeshPass {
 }
 
 impl MeshPass {
-    /// The passes a draw takes: two when its shader may discard (the
-    /// floor's never does).
-    pub(crate) fn of(frame: &FrameData, vars: &GpuVarsUnif) -> &'static [MeshPass] {
-        if vars.i_tex_coul != 0 && vars.jeter_fonces != 0 && !frame.config.floor {
+    /// The passes a draw takes: two when its shader may discard, which
+    /// the floor's never does.
+    pub(crate) fn of(frame: &FrameData, switches: &Switches) -> &'static [MeshPass] {
+        if switches.discards_dark_texels() && !frame.config.floor {
             &[MeshPass::Depth, MeshPass::Shade]
         } else {
             &[MeshPass::Single]
@@ -90,7 +91,8 @@ pub(crate) enum ProgramKey {
     Main {
         lights: usize,
         aov: bool,
-        features: Option<Features>,
+        /// Compiled in as constants, or `None`: read from `varsUnif`.
+        switches: Option<Switches>,
         feedback: bool,
         pass: MeshPass,
         srgb: Option<SrgbEncoding>,
@@ -101,7 +103,7 @@ pub(crate) enum ProgramKey {
     /// The terrain: tessellated, or a grid built on the CPU (`grid`).
     Terrain {
         lights: usize,
-        features: Option<Features>,
+        switches: Option<Switches>,
         feedback: bool,
         grid: bool,
         // Mesa 22's llvmpipe keeps a tessellation program's polygon mode
@@ -119,15 +121,17 @@ pub(crate) enum ProgramKey {
     /// main.vert as `Main` builds it, then the colour texel, nothing else.
     Floor {
         lights: usize,
-        features: Option<Features>,
+        switches: Option<Switches>,
         srgb: Option<SrgbEncoding>,
     },
     /// Axes, spot directions and light markers.
     Unlit,
 }
 
-fn features_for(frame: &FrameData, vars: &GpuVarsUnif) -> Option<Features> {
-    (frame.config.shader_mode == ShaderMode::Specialized).then(|| Features::of(vars))
+/// The switches compiled into the frame's programs: those of the draw
+/// when specialised, none (the uniforms) otherwise.
+fn compiled_in(frame: &FrameData, switches: &Switches) -> Option<Switches> {
+    (frame.config.shader_mode == ShaderMode::Specialized).then_some(*switches)
 }
 
 /// Where sRGB-correct lighting's linear results become sRGB.
@@ -188,12 +192,17 @@ pub(crate) fn flat_inputs_fit(lights: usize, max_components: u32) -> bool {
 }
 
 impl ProgramKey {
-    /// The program of one pass of a lit mesh drawn with `vars`.
-    pub(crate) fn mesh(frame: &FrameData, vars: &GpuVarsUnif, out: Output, pass: MeshPass) -> Self {
+    /// The program of one pass of a lit mesh drawn with `switches`.
+    pub(crate) fn mesh(
+        frame: &FrameData,
+        switches: &Switches,
+        out: Output,
+        pass: MeshPass,
+    ) -> Self {
         if frame.config.floor {
             return ProgramKey::Floor {
                 lights: declared_lights(frame.light_count),
-                features: features_for(frame, vars),
+                switches: compiled_in(frame, switches),
                 srgb: out.srgb,
             };
         }
@@ -202,7 +211,7 @@ impl ProgramKey {
             // The depth pass writes no colour, so no AOV either, and
             // lights nothing.
             aov: out.aov && pass != MeshPass::Depth,
-            features: features_for(frame, vars),
+            switches: compiled_in(frame, switches),
             feedback: false,
             pass,
             srgb: out.srgb,
@@ -210,9 +219,9 @@ impl ProgramKey {
         }
     }
 
-    /// The single-pass program of a lit mesh drawn with `vars`.
-    pub(crate) fn main(frame: &FrameData, vars: &GpuVarsUnif, out: Output) -> Self {
-        Self::mesh(frame, vars, out, MeshPass::Single)
+    /// The single-pass program of a lit mesh drawn with `switches`.
+    pub(crate) fn main(frame: &FrameData, switches: &Switches, out: Output) -> Self {
+        Self::mesh(frame, switches, out, MeshPass::Single)
     }
 
     /// The spec's uniform-driven lit program for `lights` lights.
@@ -220,7 +229,7 @@ impl ProgramKey {
         ProgramKey::Main {
             lights: declared_lights(lights),
             aov: false,
-            features: None,
+            switches: None,
             feedback,
             pass: MeshPass::Single,
             srgb: None,
@@ -233,14 +242,14 @@ impl ProgramKey {
     /// tessellation shaders.
     pub(crate) fn terrain(
         frame: &FrameData,
-        vars: &GpuVarsUnif,
+        switches: &Switches,
         feedback: bool,
         srgb: Option<SrgbEncoding>,
         tessellation: bool,
     ) -> Self {
         ProgramKey::Terrain {
             lights: declared_lights(frame.light_count),
-            features: features_for(frame, vars),
+            switches: compiled_in(frame, switches),
             feedback,
             grid: !tessellation || frame.terrain.is_some_and(|t| t.mesh == TerrainMesh::Grid),
             wireframe: frame.wireframe,
@@ -254,26 +263,26 @@ impl ProgramKey {
     /// terrain's, or the uniform-driven one for an empty frame.
     pub(crate) fn for_block_sizes(frame: &FrameData, out: Output, tessellation: bool) -> Self {
         match (frame.draws.first(), &frame.terrain) {
-            (Some(d), _) => Self::main(frame, &frame.vars[d.slot as usize], out),
+            (Some(d), _) => Self::main(frame, &frame.vars[d.slot as usize].switches, out),
             (None, Some(t)) => Self::terrain(
                 frame,
-                &frame.vars[t.slot as usize],
+                &frame.vars[t.slot as usize].switches,
                 false,
                 out.srgb,
                 tessellation,
             ),
-            (None, None) => Self::main(frame, &GpuVarsUnif::default(), out),
+            (None, None) => Self::main(frame, &Switches::default(), out),
         }
     }
 
     fn spec(&self) -> ProgramSpec {
         let stage = |kind, file| Stage { kind, file };
-        let common = |lights: usize, features: Option<Features>, srgb: Option<SrgbEncoding>| {
+        let common = |lights: usize, switches: Option<Switches>, srgb: Option<SrgbEncoding>| {
             let mut defines = vec![(
                 "NB_LUMIERES".to_string(),
                 declared_lights(lights).to_string(),
             )];
-            defines.extend(features.iter().flat_map(Features::defines));
+            defines.extend(switch_defines(switches.as_ref()));
             if srgb.is_some() {
                 defines.push(("LUEUR_SRGB".into(), "1".into()));
             }
@@ -293,29 +302,22 @@ impl ProgramKey {
             ProgramKey::Main {
                 lights,
                 aov,
-                features,
+                switches,
                 feedback,
                 pass,
                 srgb,
                 flat,
             } => {
-                let mut defines = match (pass, features) {
-                    // The depth pass has discarded already: this one must not.
-                    (MeshPass::Shade, Some(f)) => common(
-                        lights,
-                        Some(Features {
-                            discard_dark: false,
-                            ..f
-                        }),
-                        srgb,
-                    ),
-                    (MeshPass::Shade, None) => {
-                        let mut d = common(lights, None, srgb);
-                        d.push(("JETER_FONCES".into(), "false".into()));
-                        d
+                let mut defines = common(lights, switches, srgb);
+                if pass == MeshPass::Shade {
+                    // The depth pass has discarded already: this one must
+                    // not, whichever way its other switches are read.
+                    for (name, value) in &mut defines {
+                        if name == DISCARD_DARK {
+                            *value = false.to_string();
+                        }
                     }
-                    _ => common(lights, features, srgb),
-                };
+                }
                 if aov {
                     defines.push(("LUEUR_AOV".into(), "1".into()));
                 }
@@ -339,14 +341,14 @@ impl ProgramKey {
             }
             ProgramKey::Terrain {
                 lights,
-                features,
+                switches,
                 feedback,
                 grid,
                 wireframe: _,
                 lit,
                 srgb,
             } => {
-                let mut defines = common(lights, features, srgb);
+                let mut defines = common(lights, switches, srgb);
                 defines.push(("LUEUR_TERRAIN_LIT".into(), lit.to_string()));
                 defines.push((
                     "LUEUR_LOD_DISTANCE".into(),
@@ -375,7 +377,7 @@ impl ProgramKey {
             }
             ProgramKey::Floor {
                 lights,
-                features,
+                switches,
                 srgb,
             } => ProgramSpec {
                 name: "floor",
@@ -383,7 +385,7 @@ impl ProgramKey {
                     stage(glow::VERTEX_SHADER, "main.vert"),
                     stage(glow::FRAGMENT_SHADER, "floor.frag"),
                 ],
-                defines: common(lights, features, srgb),
+                defines: common(lights, switches, srgb),
                 feedback: Vec::new(),
                 bindings: BINDINGS,
             },
@@ -517,16 +519,16 @@ impl Renderer {
             }
         };
         for d in &frame.draws {
-            let vars = &frame.vars[d.slot as usize];
-            for &pass in MeshPass::of(frame, vars) {
-                add(ProgramKey::mesh(frame, vars, out, pass));
+            let switches = &frame.vars[d.slot as usize].switches;
+            for &pass in MeshPass::of(frame, switches) {
+                add(ProgramKey::mesh(frame, switches, out, pass));
             }
         }
         let tessellation = self.limits.tessellation;
         if let Some(t) = &frame.terrain {
             add(ProgramKey::terrain(
                 frame,
-                &frame.vars[t.slot as usize],
+                &frame.vars[t.slot as usize].switches,
                 false,
                 out.srgb,
                 tessellation,
@@ -544,17 +546,17 @@ impl Renderer {
 
     /// The switches compiled into each lit-mesh program built so far:
     /// `None` for the spec's uniform-driven program.
-    pub fn mesh_program_features(&self) -> Vec<Option<Features>> {
+    pub fn mesh_program_features(&self) -> Vec<Option<Switches>> {
         self.programs
             .programs
             .keys()
             .filter_map(|k| match k {
                 ProgramKey::Main {
-                    features,
+                    switches,
                     feedback: false,
                     pass: MeshPass::Single | MeshPass::Shade,
                     ..
-                } => Some(*features),
+                } => Some(*switches),
                 _ => None,
             })
             .collect()

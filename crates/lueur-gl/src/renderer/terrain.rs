@@ -163,7 +163,7 @@ impl Renderer {
         };
         let key = ProgramKey::terrain(
             frame,
-            &frame.vars[t.slot as usize],
+            &frame.vars[t.slot as usize].switches,
             feedback.is_some(),
             srgb,
             self.limits.tessellation,

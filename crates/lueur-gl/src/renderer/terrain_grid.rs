@@ -10,7 +10,7 @@ use std::sync::Arc;
 
 use glam::{Mat4, Vec3, Vec4};
 use lueur_core::TerrainDraw;
-use lueur_core::gpu::GpuVarsUnif;
+use lueur_core::switches::DrawVars;
 use lueur_core::terrain_layout::{lod_edge_level, patch_st, plane_point};
 use lueur_mesh::{MeshData, equal_spacing_level, subdivide_quad};
 
@@ -54,7 +54,7 @@ fn corner(half_size: f32, n: u32, i: u32, j: u32, ds: u32, dt: u32) -> Vec3 {
 /// clamped to `[1, max]`).
 pub(crate) fn patch_levels(
     t: &TerrainDraw,
-    vars: &GpuVarsUnif,
+    vars: &DrawVars,
     eye: Vec3,
     max: u32,
 ) -> Vec<PatchLevels> {
@@ -65,7 +65,7 @@ pub(crate) fn patch_levels(
     let edge_level = |a: Vec3, b: Vec3| {
         let middle = 0.5 * (a + b);
         let m = (model * Vec4::new(middle.x, middle.y, middle.z, 1.0)).truncate();
-        lod_edge_level(vars.tess_level_outer, m.distance(eye))
+        lod_edge_level(vars.tess_outer, m.distance(eye))
     };
     let mut out = Vec::with_capacity((n * n) as usize);
     for j in 0..n {
@@ -85,8 +85,8 @@ pub(crate) fn patch_levels(
                 }
             } else {
                 PatchLevels {
-                    inner: level(vars.tess_level_inner.max(1.0)),
-                    outer: [level(vars.tess_level_outer.max(1.0)); 4],
+                    inner: level(vars.tess_inner.max(1.0)),
+                    outer: [level(vars.tess_outer.max(1.0)); 4],
                 }
             });
         }
@@ -169,11 +169,11 @@ mod tests {
         }
     }
 
-    fn vars(inner: f32, outer: f32) -> GpuVarsUnif {
-        GpuVarsUnif {
-            tess_level_inner: inner,
-            tess_level_outer: outer,
-            ..GpuVarsUnif::default()
+    fn vars(inner: f32, outer: f32) -> DrawVars {
+        DrawVars {
+            tess_inner: inner,
+            tess_outer: outer,
+            ..DrawVars::default()
         }
     }
 

@@ -53,15 +53,16 @@ fn values(frame: &FrameData, slot: usize, block: usize) -> Vec<(&'static str, Va
         ],
         _ => {
             let v = frame.vars.get(slot).copied().unwrap_or_default();
+            let s = &v.switches;
             vec![
-                ("typeIllumination", Value::Int(v.type_illumination)),
-                ("utiliseSpot", Value::Bool(v.utilise_spot != 0)),
-                ("utiliseBlinn", Value::Bool(v.utilise_blinn != 0)),
-                ("utiliseDirect", Value::Bool(v.utilise_direct != 0)),
-                ("afficheNormales", Value::Bool(v.affiche_normales != 0)),
-                ("tempsGlissement", Value::Float(v.temps_glissement)),
-                ("iTexCoul", Value::Int(v.i_tex_coul)),
-                ("iTexNorm", Value::Int(v.i_tex_norm)),
+                ("typeIllumination", Value::Int(s.type_illumination())),
+                ("utiliseSpot", Value::Bool(s.spot)),
+                ("utiliseBlinn", Value::Bool(s.blinn)),
+                ("utiliseDirect", Value::Bool(s.direct3d)),
+                ("afficheNormales", Value::Bool(s.show_normals)),
+                ("tempsGlissement", Value::Float(v.slide)),
+                ("iTexCoul", Value::Int(v.i_tex_coul())),
+                ("iTexNorm", Value::Int(v.i_tex_norm())),
             ]
         }
     }
@@ -170,8 +171,8 @@ impl CourseHost {
                 }
             }
         };
-        level(gl, &u.tess_inner, vars.tess_level_inner);
-        level(gl, &u.tess_outer, vars.tess_level_outer);
+        level(gl, &u.tess_inner, vars.tess_inner);
+        level(gl, &u.tess_outer, vars.tess_outer);
         // SAFETY: a texture of this context on unit 0; the patch's vertex
         // array holds four corners.
         unsafe {
@@ -210,7 +211,7 @@ impl CourseHost {
                 continue;
             };
             let vars = frame.vars.get(d.slot as usize).copied().unwrap_or_default();
-            let which = CourseProgram::for_illumination(vars.type_illumination);
+            let which = CourseProgram::for_illumination(vars.switches.illumination);
             let Some(linked) = self.programs.get(&(which, false)) else {
                 continue;
             };
@@ -222,11 +223,11 @@ impl CourseHost {
             // texture it was told is absent reads white or a flat normal,
             // never the previous draw's texture.
             let color = store.texture_or(
-                d.color_texture.filter(|_| vars.i_tex_coul != 0),
+                d.color_texture.filter(|_| vars.switches.color_texture),
                 &store.white,
             );
             let normal = store.texture_or(
-                d.normal_texture.filter(|_| vars.i_tex_norm != 0),
+                d.normal_texture.filter(|_| vars.switches.normal_texture),
                 &store.flat_normal,
             );
             // SAFETY: uniforms of the program in use; textures of this

@@ -287,11 +287,8 @@ fn keys_of(frame: &FrameData) -> Vec<Key> {
         add((CourseProgram::Terrain, frame.wireframe));
     }
     for d in &frame.draws {
-        let vars = &frame.vars[d.slot as usize];
-        add((
-            CourseProgram::for_illumination(vars.type_illumination),
-            false,
-        ));
+        let illumination = frame.vars[d.slot as usize].switches.illumination;
+        add((CourseProgram::for_illumination(illumination), false));
     }
     keys
 }

@@ -22,6 +22,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use glow::HasContext;
+use lueur_core::settings::Illumination;
 
 use crate::mesh::location;
 use lueur_mesh::file::{FileProblem, read_file};
@@ -82,12 +83,11 @@ impl CourseProgram {
         }
     }
 
-    /// The program a lit mesh uses for `typeIllumination`.
-    pub fn for_illumination(type_illumination: i32) -> Self {
-        if type_illumination == 0 {
-            Self::Gouraud
-        } else {
-            Self::Phong
+    /// The program a lit mesh uses for its illumination model.
+    pub fn for_illumination(illumination: Illumination) -> Self {
+        match illumination {
+            Illumination::Gouraud => Self::Gouraud,
+            Illumination::Phong => Self::Phong,
         }
     }
 
@@ -769,7 +769,13 @@ mod tests {
             ["phong.sommets.glsl", "phong.fragments.glsl"]
         );
         assert_eq!(CourseProgram::Terrain.files().len(), 4);
-        assert_eq!(CourseProgram::for_illumination(0), CourseProgram::Gouraud);
-        assert_eq!(CourseProgram::for_illumination(1), CourseProgram::Phong);
+        assert_eq!(
+            CourseProgram::for_illumination(Illumination::Gouraud),
+            CourseProgram::Gouraud
+        );
+        assert_eq!(
+            CourseProgram::for_illumination(Illumination::Phong),
+            CourseProgram::Phong
+        );
     }
 }
