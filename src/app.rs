@@ -12,23 +12,21 @@ use lueur_core::Command;
 use lueur_core::InputEvent;
 use lueur_core::extract::{FrameData, extract_frame};
 use lueur_core::render_config::{RenderChoices, RenderConfig, ShaderMode};
-use lueur_core::scene::spawn_tp_scene;
-use lueur_core::scene_file::{
-    MAX_SCENE_FILE_BYTES, MeshDesc, ObjectDesc, ScaleDesc, SceneDesc, parse_scene,
-};
 use lueur_core::settings::TerrainMesh;
 use lueur_core::systems::{Requests, split_command, toggle_mode};
 
-use crate::scene_load::{SceneEntities, load_scene};
+use crate::scene_load::SceneEntities;
 use lueur_core::systems::{Resources, update};
 use lueur_gl::{Renderer, ShaderLibrary, Target};
 
+mod start;
 mod state;
 
+use start::{first_selected, load_world};
 pub use state::{AppState, GlState, ShaderState};
 
 use crate::activity::Activity;
-use crate::assets::{MeshDetail, load_catalog};
+use crate::assets::MeshDetail;
 use crate::files::Files;
 use crate::key_notes::KeyNotes;
 
@@ -114,47 +112,8 @@ pub enum SceneSource {
     Obj(PathBuf),
 }
 
-/// The first [`Selected`](lueur_core::Selected) entity spawned: the TP's
-/// model, or a scene's first object that spins.
-fn first_selected(world: &World) -> Option<hecs::Entity> {
-    world
-        .query::<(hecs::Entity, &lueur_core::Selected)>()
-        .iter()
-        .map(|(e, _)| e)
-        .min_by_key(|e| e.id())
-}
-
 /// How near the split view's line (in pixels) a drag grabs it.
 const SPLIT_LINE_GRAB_PIXELS: f32 = 6.0;
-
-/// Radius the `--obj` model is fitted to (the TP's model is about this big).
-const OBJ_FIT_RADIUS: f32 = 7.0;
-
-/// The scene of `--obj`: the model under the TP's three lights (a
-/// scene's default). Its object names the file relative to the file's
-/// own folder, the folder a scene's files are looked for in first, so a
-/// path is found where it was given (`obj/model.obj`, `../x/model.obj`).
-fn obj_scene(path: &std::path::Path) -> SceneDesc {
-    let file = path.file_name().unwrap_or(path.as_os_str());
-    SceneDesc {
-        objects: vec![ObjectDesc {
-            name: None,
-            // Named from its own folder, the scene's: the folder is not
-            // named twice (`assets/models/assets/models/x.obj`).
-            mesh: MeshDesc::Obj {
-                path: std::path::Path::new(file).display().to_string(),
-                fit: Some(OBJ_FIT_RADIUS),
-            },
-            material: None,
-            position: [0.0; 3],
-            rotation_deg: [0.0; 3],
-            scale: ScaleDesc::Uniform(1.0),
-            textures: None,
-            spin_rad_per_sec: Some(lueur_core::scene::MODEL_SPIN_RAD_PER_SEC),
-        }],
-        ..SceneDesc::default()
-    }
-}
 
 /// Why the application could not start.
 #[derive(Debug, thiserror::Error)]
@@ -238,80 +197,13 @@ impl App {
             Some(n) => res.settings.check_msaa(n).map_err(AppError::Msaa)?,
             None => default_msaa_samples(&res.settings, &renderer.limits().driver),
         };
-        let mut split = None;
-        let scene = match &options.scene {
-            None => {
-                options.activity.set(format!(
-                    "loading the TP's models and textures from {}",
-                    options.assets_dir.display()
-                ));
-                let catalog = load_catalog(
-                    &mut renderer,
-                    &options.files,
-                    &options.assets_dir,
-                    options.detail,
-                    &mut messages,
-                )
-                .map_err(AppError::Gl)?;
-                let tp = spawn_tp_scene(&mut world, &catalog);
-                res.catalog = Some(catalog);
-                SceneEntities {
-                    lights: tp.lights.to_vec(),
-                    terrain: tp.terrain,
-                    left_out: Vec::new(),
-                }
-            }
-            Some(source) => {
-                let (SceneSource::File(named) | SceneSource::Obj(named)) = source;
-                options.activity.set(format!("loading {}", named.display()));
-                let (desc, path) = match source {
-                    SceneSource::File(path) => {
-                        let text = options
-                            .files
-                            .read_text(path, MAX_SCENE_FILE_BYTES)
-                            .map_err(|e| AppError::Scene(e.to_string()))?;
-                        let desc = parse_scene(&text, &path.display().to_string())
-                            .map_err(|e| AppError::Scene(e.to_string()))?;
-                        (desc, path)
-                    }
-                    SceneSource::Obj(path) => (obj_scene(path), path),
-                };
-                let scene_dir = path
-                    .parent()
-                    .map(std::path::Path::to_path_buf)
-                    .unwrap_or_default();
-                // A scene's files are its own first, then the assets'; a
-                // model named by itself is only where it was named.
-                let dirs = match source {
-                    SceneSource::File(_) => vec![scene_dir, options.assets_dir.clone()],
-                    SceneSource::Obj(_) => vec![scene_dir],
-                };
-                // A scene pays only for what it declares: programs are
-                // specialised to the features its entities use.
-                render.shader_mode = ShaderMode::Specialized;
-                split = desc.split.clone();
-                let entities = load_scene(
-                    &mut world,
-                    &mut res,
-                    &mut renderer,
-                    &desc,
-                    &options.files,
-                    dirs,
-                    &mut messages,
-                )
-                .map_err(|e| AppError::Scene(format!("{}: {e}", path.display())))?;
-                // The model was all that was asked for: without it there
-                // is nothing to show, and saying why is the answer.
-                if let (SceneSource::Obj(_), None) = (source, first_selected(&world)) {
-                    let why = match entities.left_out.is_empty() {
-                        true => format!("{}: nothing to draw", path.display()),
-                        false => entities.left_out.join("; "),
-                    };
-                    return Err(AppError::Scene(why));
-                }
-                entities
-            }
-        };
+        let loaded = load_world(options, &mut renderer, &mut world, &mut res, &mut messages)?;
+        if loaded.scene_file {
+            // A scene pays only for what it declares: programs are
+            // specialised to the features its entities use.
+            render.shader_mode = ShaderMode::Specialized;
+        }
+        let (scene, split) = (loaded.entities, loaded.split);
         if let Some(mode) = options.shader_mode {
             render.shader_mode = mode;
         }
