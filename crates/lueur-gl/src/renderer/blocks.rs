@@ -1,70 +1,17 @@
-//! The uniform blocks of the lit programs: their sizes as the driver
-//! reports them, where each draw's `FrontMaterial` and `varsUnif` lie in
+//! The uniform buffers of the lit programs: where each draw's `FrontMaterial` and `varsUnif` lie in
 //! the frame's buffer, and the upload — at most one write per buffer per
 //! frame (`LightSource`, `LightModel`, and one buffer holding every draw's
 //! `FrontMaterial` and `varsUnif`, bound by range), none for a buffer whose
 //! bytes did not change.
 
 use std::sync::Arc;
-use std::sync::atomic::{AtomicU64, Ordering};
 
 use glow::HasContext;
 use lueur_core::extract::FrameData;
 use lueur_core::gpu::{GpuLightModel, GpuMaterial, GpuVarsUnif};
 
 use super::Renderer;
-use super::program::ProgramKey;
-use crate::shader::ShaderError;
-
-/// Binding points of `lighting.glsl`'s blocks, which the programs bind by
-/// name (see `program`).
-pub(crate) mod binding {
-    pub const LIGHT_SOURCE: u32 = 0;
-    pub const MATERIAL: u32 = 1;
-    pub const LIGHT_MODEL: u32 = 2;
-    pub const VARS: u32 = 3;
-}
-
-/// Sizes of the uniform blocks, as the driver reports them (0 for a
-/// block the program does not use).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct BlockSizes {
-    /// `LightSourceParameters`.
-    pub light_source: usize,
-    /// `MaterialParameters`.
-    pub material: usize,
-    /// `LightModelParameters`.
-    pub light_model: usize,
-    /// `varsUnif`.
-    pub vars: usize,
-}
-
-impl BlockSizes {
-    /// Asks the driver for the blocks of a linked program.
-    pub(crate) fn query(gl: &glow::Context, program: glow::Program) -> Self {
-        let size = |name: &str| -> usize {
-            // SAFETY: introspection of a linked program of this context.
-            unsafe {
-                gl.get_uniform_block_index(program, name)
-                    .map(|i| {
-                        gl.get_active_uniform_block_parameter_i32(
-                            program,
-                            i,
-                            glow::UNIFORM_BLOCK_DATA_SIZE,
-                        )
-                        .max(0) as usize
-                    })
-                    .unwrap_or(0)
-            }
-        };
-        Self {
-            light_source: size("LightSourceParameters"),
-            material: size("MaterialParameters"),
-            light_model: size("LightModelParameters"),
-            vars: size("varsUnif"),
-        }
-    }
-}
+use super::interface::{BlockSizes, binding};
 
 fn round_up(n: usize, align: usize) -> usize {
     n.div_ceil(align.max(1)) * align.max(1)
@@ -157,29 +104,9 @@ impl HeldBuffer {
     }
 }
 
-/// Which [`UniformBuffers`] last bound its `LightSource` and `LightModel`
-/// buffers to their binding points, by [`UniformBuffers::id`]; 0 when
-/// anything else may have bound those points since. Every binding of a
-/// uniform buffer in this crate goes through here or
-/// [`forget_shared_bindings`], so a renderer whose buffers are still bound
-/// skips the two binds. It is one value for the process: renderers on
-/// other contexts only make each other bind again.
-static SHARED_BINDER: AtomicU64 = AtomicU64::new(0);
-
-/// The next [`UniformBuffers::id`].
-static NEXT_ID: AtomicU64 = AtomicU64::new(1);
-
-/// Says that the shared blocks' binding points may hold other buffers now
-/// (the course's programs bind their own there).
-pub(crate) fn forget_shared_bindings() {
-    SHARED_BINDER.store(0, Ordering::Relaxed);
-}
-
 /// The three uniform buffers a frame writes. Dropping them frees them.
 pub(crate) struct UniformBuffers {
     gl: Arc<glow::Context>,
-    /// Unique in the process, never 0.
-    id: u64,
     light: HeldBuffer,
     model: HeldBuffer,
     draws: HeldBuffer,
@@ -190,7 +117,6 @@ impl UniformBuffers {
     pub(crate) fn new(gl: &Arc<glow::Context>) -> Result<Self, String> {
         Ok(Self {
             gl: Arc::clone(gl),
-            id: NEXT_ID.fetch_add(1, Ordering::Relaxed),
             light: HeldBuffer::new(gl)?,
             model: HeldBuffer::new(gl)?,
             draws: HeldBuffer::new(gl)?,
@@ -200,7 +126,7 @@ impl UniformBuffers {
 
     /// Writes the frame's blocks that changed, padded to the `sizes` the
     /// driver expects, with offsets aligned to `align`; binds the two
-    /// blocks every draw shares unless they are still bound. Each draw's
+    /// blocks every draw shares. Each draw's
     /// `varsUnif` is made here from its typed switches and values, the
     /// only place the std140 block is built.
     pub(crate) fn upload(&mut self, frame: &FrameData, sizes: BlockSizes, align: usize) -> Upload {
@@ -239,21 +165,20 @@ impl UniformBuffers {
                 .copy_from_slice(bytemuck::bytes_of(&block));
         }
         written[2] = self.draws.put(gl, &mut self.scratch);
-        if SHARED_BINDER.load(Ordering::Relaxed) != self.id {
-            // SAFETY: binds whole buffers of this context.
-            unsafe {
-                gl.bind_buffer_base(
-                    glow::UNIFORM_BUFFER,
-                    binding::LIGHT_SOURCE,
-                    Some(self.light.buffer),
-                );
-                gl.bind_buffer_base(
-                    glow::UNIFORM_BUFFER,
-                    binding::LIGHT_MODEL,
-                    Some(self.model.buffer),
-                );
-            }
-            SHARED_BINDER.store(self.id, Ordering::Relaxed);
+        // Bound every frame: another renderer on this context, or the
+        // course's blocks, may hold these binding points now.
+        // SAFETY: binds whole buffers of this context.
+        unsafe {
+            gl.bind_buffer_base(
+                glow::UNIFORM_BUFFER,
+                binding::LIGHT_SOURCE,
+                Some(self.light.buffer),
+            );
+            gl.bind_buffer_base(
+                glow::UNIFORM_BUFFER,
+                binding::LIGHT_MODEL,
+                Some(self.model.buffer),
+            );
         }
         Upload {
             layout,
@@ -307,36 +232,5 @@ impl Renderer {
         self.stats.uniform_bytes = upload.bytes;
         self.stats.uniform_writes = upload.writes;
         upload.layout
-    }
-
-    /// The uniform block sizes of the main program, from the driver.
-    pub fn block_sizes(&mut self, lights: usize) -> Result<BlockSizes, ShaderError> {
-        Ok(self
-            .ensure_program(ProgramKey::uniform_main(lights, false))?
-            .blocks)
-    }
-
-    /// Offsets of named uniforms of the main program for `lights`
-    /// lights, from the driver's `UNIFORM_OFFSET` (None when inactive).
-    pub fn uniform_offsets(
-        &mut self,
-        lights: usize,
-        names: &[&str],
-    ) -> Result<Vec<Option<i32>>, ShaderError> {
-        let gl = Arc::clone(&self.gl);
-        let raw = self
-            .ensure_program(ProgramKey::uniform_main(lights, false))?
-            .program
-            .raw;
-        // SAFETY: introspection of a linked program of this context.
-        unsafe {
-            let indices = gl.get_uniform_indices(raw, names);
-            Ok(indices
-                .into_iter()
-                .map(|i| {
-                    i.map(|i| gl.get_active_uniforms_parameter(raw, &[i], glow::UNIFORM_OFFSET)[0])
-                })
-                .collect())
-        }
     }
 }

@@ -8,23 +8,13 @@ use glam::Vec3;
 use glow::HasContext;
 use lueur_core::extract::FrameData;
 
+use super::feedback::Feedback;
+use super::interface::{GOURAUD_STRIDE, TERRAIN_STRIDE};
 use super::program::ProgramKey;
-use super::terrain::TerrainPatches;
+use super::terrain_layout::patches_per_side;
 use super::{Renderer, gl_err, set_camera};
 use crate::shader::ShaderError;
 use crate::target::{Offscreen, OffscreenSpec};
-
-/// Varyings captured from the main vertex shader (Gouraud colours).
-pub const GOURAUD_FEEDBACK: &[&str] = &["Attribs_couleur"];
-
-/// Varyings captured from the terrain evaluation shader.
-pub const TERRAIN_FEEDBACK: &[&str] = &["Attribs_pos", "Attribs_texCoord", "Attribs_hauteur"];
-
-/// Bytes of one captured Gouraud colour (a `vec4`).
-const GOURAUD_STRIDE: usize = 16;
-
-/// Bytes of one captured terrain vertex: `vec3`, `vec2`, `float`.
-const TERRAIN_STRIDE: usize = 24;
 
 /// One vertex produced by the terrain's evaluation shader.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -35,86 +25,6 @@ pub struct TerrainVertex {
     pub st: [f32; 2],
     /// The heightmap's value.
     pub height: f32,
-}
-
-/// A transform-feedback buffer and its primitive counter. Dropping it
-/// frees both.
-pub(crate) struct Feedback {
-    gl: Arc<glow::Context>,
-    buffer: glow::Buffer,
-    query: glow::Query,
-}
-
-impl Feedback {
-    pub(crate) fn new(gl: &Arc<glow::Context>, bytes: usize) -> Result<Self, ShaderError> {
-        // SAFETY: allocates an uninitialised buffer of `bytes` bytes.
-        unsafe {
-            let buffer = gl.create_buffer().map_err(gl_err)?;
-            gl.bind_buffer(glow::TRANSFORM_FEEDBACK_BUFFER, Some(buffer));
-            gl.buffer_data_size(
-                glow::TRANSFORM_FEEDBACK_BUFFER,
-                bytes.max(16) as i32,
-                glow::STREAM_READ,
-            );
-            let feedback = Self {
-                gl: Arc::clone(gl),
-                buffer,
-                query: gl.create_query().map_err(gl_err)?,
-            };
-            Ok(feedback)
-        }
-    }
-
-    /// Runs `draw` with its primitives (of `kind`) captured into the
-    /// buffer and counted.
-    ///
-    /// # Safety
-    /// `draw` must emit no more vertices than the buffer holds.
-    pub(crate) unsafe fn capture(&self, gl: &glow::Context, kind: u32, draw: impl FnOnce()) {
-        // SAFETY: the caller bounds what `draw` emits.
-        unsafe {
-            gl.bind_buffer_base(glow::TRANSFORM_FEEDBACK_BUFFER, 0, Some(self.buffer));
-            gl.begin_query(glow::PRIMITIVES_GENERATED, self.query);
-            gl.begin_transform_feedback(kind);
-            draw();
-            gl.end_transform_feedback();
-            gl.end_query(glow::PRIMITIVES_GENERATED);
-        }
-    }
-
-    /// The primitives the last capture generated (waits for them).
-    pub(crate) fn primitives(&self) -> u32 {
-        // SAFETY: the query has ended; reading its result waits for it.
-        unsafe {
-            self.gl
-                .get_query_parameter_u32(self.query, glow::QUERY_RESULT)
-        }
-    }
-
-    /// # Safety
-    /// `bytes` must not exceed the buffer's size.
-    pub(crate) unsafe fn read(&self, bytes: usize) -> Vec<u8> {
-        let mut out = vec![0u8; bytes];
-        // SAFETY: the caller keeps `bytes` within the buffer.
-        unsafe {
-            self.gl
-                .bind_buffer(glow::TRANSFORM_FEEDBACK_BUFFER, Some(self.buffer));
-            self.gl
-                .get_buffer_sub_data(glow::TRANSFORM_FEEDBACK_BUFFER, 0, &mut out);
-            self.gl.bind_buffer(glow::TRANSFORM_FEEDBACK_BUFFER, None);
-        }
-        out
-    }
-}
-
-impl Drop for Feedback {
-    fn drop(&mut self) {
-        // SAFETY: the objects belong to this context and are not used afterwards.
-        unsafe {
-            self.gl.delete_buffer(self.buffer);
-            self.gl.delete_query(self.query);
-        }
-    }
 }
 
 /// A 1×1 framebuffer bound while capturing: a surfaceless context has no
@@ -235,7 +145,7 @@ impl Renderer {
             3 * self.ensure_terrain_grid(frame, &t).map_err(gl_err)? as usize
         } else {
             let level = self.limits.max_tess_gen_level as usize + 2;
-            let patches = TerrainPatches::grid(t.terrain.patches) as usize;
+            let patches = patches_per_side(t.terrain.patches) as usize;
             3 * 2 * level * level * patches * patches
         };
         let gl = Arc::clone(&self.gl);

@@ -9,14 +9,19 @@
 //! cannot: a float target, a window without an sRGB framebuffer); the
 //! clear colour and the overlay are written as they are in both looks.
 //!
-//! One concern per file: `program` (keys, cache, reload), `blocks`
-//! (uniform block sizes, layout and upload), `store` (meshes and
-//! textures), `meshes`, `terrain` and `overlay` (the passes),
-//! `terrain_grid` (the terrain subdivided on the CPU, where there are no
-//! tessellation shaders), `capture` (transform feedback), `timer` (GPU
-//! time) and `course` (a course shader folder, drawn in place of the lit
-//! programs). Every GL object is freed when the renderer is dropped,
-//! which must happen while its context is still current.
+//! One concern per file: `interface` (what programs and passes agree on,
+//! GL-free: binding points, texture units, block sizes, feedback
+//! varyings), `program` (keys, cache, reload, what the driver says of a
+//! program), `blocks` (the uniform buffers' layout and upload), `store`
+//! (meshes and textures), `meshes`, `terrain` and `overlay` (the passes),
+//! `terrain_layout` (the terrain's patch levels and batches, GL-free),
+//! `patches` (the tessellated terrain's patch buffer), `terrain_grid` (the
+//! terrain subdivided on the CPU, where there are no tessellation
+//! shaders), `feedback` (a transform-feedback buffer), `capture` (what the
+//! shaders computed, read back), `timer` (GPU time) and `course` (a course
+//! shader folder, drawn in place of the lit programs). Every GL object is
+//! freed when the renderer is dropped, which must happen while its context
+//! is still current.
 //!
 //! On WebGL2 the renderer does without what it lacks, visibly: the
 //! terrain is always the CPU grid, and the wireframe is drawn from line
@@ -26,13 +31,17 @@ mod blocks;
 mod capture;
 pub mod course;
 mod features;
+mod feedback;
+mod interface;
 mod meshes;
 mod msaa;
 mod overlay;
+mod patches;
 mod program;
 mod store;
 mod terrain;
 mod terrain_grid;
+mod terrain_layout;
 mod timer;
 
 use std::sync::Arc;
@@ -42,9 +51,9 @@ use lueur_core::extract::FrameData;
 use lueur_core::settings::ColorSpace;
 use lueur_core::{RenderChoices, TextureId};
 
-pub use blocks::BlockSizes;
 pub use capture::TerrainVertex;
 pub use features::shader_mode_for_driver;
+pub use interface::BlockSizes;
 pub use program::SrgbEncoding;
 
 use crate::context::DriverInfo;
@@ -54,9 +63,9 @@ use crate::target::{AOV_COUNT, Target};
 use blocks::UniformBuffers;
 use msaa::MsaaBuffer;
 use overlay::Overlay;
+use patches::TerrainPatches;
 use program::{Output, ProgramCache, ProgramKey};
 use store::Store;
-use terrain::TerrainPatches;
 use terrain_grid::TerrainGrid;
 use timer::GpuTimer;
 

@@ -1,7 +1,8 @@
 //! The renderer's programs: the keys they are cached under (which shader
-//! files, which switches compiled in, which pass), where their blocks and
-//! samplers are bound, the cache, and the all-or-nothing rebuild after a
-//! shader edit.
+//! files, which switches compiled in, which pass), the cache, the
+//! all-or-nothing rebuild after a shader edit, and what the driver says of
+//! a linked program (its blocks' sizes, its uniforms' offsets). Where
+//! their blocks and samplers are bound is `interface`'s.
 //!
 //! Programs are built lazily per key; a reload builds a complete new cache
 //! and swaps it in only if every program built, so a shader error never
@@ -12,6 +13,7 @@ use std::collections::HashMap;
 use std::collections::hash_map::Entry;
 use std::sync::Arc;
 
+use glow::HasContext;
 use lueur_core::extract::FrameData;
 use lueur_core::gpu::declared_lights;
 use lueur_core::render_config::ShaderMode;
@@ -19,38 +21,10 @@ use lueur_core::settings::{ColorSpace, TerrainMesh};
 use lueur_core::switches::Switches;
 
 use super::Renderer;
-use super::blocks::{BlockSizes, binding};
-use super::capture::{GOURAUD_FEEDBACK, TERRAIN_FEEDBACK};
 use super::features::{DISCARD_DARK, switch_defines};
+use super::interface::{BINDINGS, BlockSizes, GOURAUD_FEEDBACK, TERRAIN_FEEDBACK};
 use crate::shader::{
     Bindings, Program, ProgramSpec, ShaderError, ShaderLibrary, Stage, build_program,
-};
-
-/// The texture unit of each sampler: `meshes` binds a draw's textures at
-/// `COLOR`, `NORMAL` and `NIGHT` (in this order), `terrain` its heightmap
-/// at `HEIGHT` and its colour at `COLOR`.
-pub(crate) mod unit {
-    pub const COLOR: u32 = 0;
-    pub const NORMAL: u32 = 1;
-    pub const HEIGHT: u32 = 2;
-    pub const NIGHT: u32 = 3;
-}
-
-/// Where every program finds the blocks `blocks` binds and the textures
-/// the passes bind, by the shaders' names.
-const BINDINGS: Bindings = Bindings {
-    blocks: &[
-        ("LightSourceParameters", binding::LIGHT_SOURCE),
-        ("MaterialParameters", binding::MATERIAL),
-        ("LightModelParameters", binding::LIGHT_MODEL),
-        ("varsUnif", binding::VARS),
-    ],
-    samplers: &[
-        ("laTextureCoul", unit::COLOR),
-        ("laTextureNorm", unit::NORMAL),
-        ("laTextureHauteur", unit::HEIGHT),
-        ("laTextureNuit", unit::NIGHT),
-    ],
 };
 
 /// How a lit mesh is drawn.
@@ -418,8 +392,33 @@ fn link(
     key: &ProgramKey,
 ) -> Result<Linked, ShaderError> {
     let program = build_program(gl, lib, &key.spec())?;
-    let blocks = BlockSizes::query(gl, program.raw);
+    let blocks = query_block_sizes(gl, program.raw);
     Ok(Linked { program, blocks })
+}
+
+/// Asks the driver for the blocks of a linked program.
+fn query_block_sizes(gl: &glow::Context, program: glow::Program) -> BlockSizes {
+    let size = |name: &str| -> usize {
+        // SAFETY: introspection of a linked program of this context.
+        unsafe {
+            gl.get_uniform_block_index(program, name)
+                .map(|i| {
+                    gl.get_active_uniform_block_parameter_i32(
+                        program,
+                        i,
+                        glow::UNIFORM_BLOCK_DATA_SIZE,
+                    )
+                    .max(0) as usize
+                })
+                .unwrap_or(0)
+        }
+    };
+    BlockSizes {
+        light_source: size("LightSourceParameters"),
+        material: size("MaterialParameters"),
+        light_model: size("LightModelParameters"),
+        vars: size("varsUnif"),
+    }
 }
 
 /// The programs built so far, by key. Dropping a program deletes it.
@@ -463,6 +462,37 @@ impl ProgramCache {
 impl Renderer {
     pub(crate) fn ensure_program(&mut self, key: ProgramKey) -> Result<&Linked, ShaderError> {
         self.programs.ensure(&self.gl, &self.shaders, key)
+    }
+
+    /// The uniform block sizes of the main program, from the driver.
+    pub fn block_sizes(&mut self, lights: usize) -> Result<BlockSizes, ShaderError> {
+        Ok(self
+            .ensure_program(ProgramKey::uniform_main(lights, false))?
+            .blocks)
+    }
+
+    /// Offsets of named uniforms of the main program for `lights`
+    /// lights, from the driver's `UNIFORM_OFFSET` (None when inactive).
+    pub fn uniform_offsets(
+        &mut self,
+        lights: usize,
+        names: &[&str],
+    ) -> Result<Vec<Option<i32>>, ShaderError> {
+        let gl = Arc::clone(&self.gl);
+        let raw = self
+            .ensure_program(ProgramKey::uniform_main(lights, false))?
+            .program
+            .raw;
+        // SAFETY: introspection of a linked program of this context.
+        unsafe {
+            let indices = gl.get_uniform_indices(raw, names);
+            Ok(indices
+                .into_iter()
+                .map(|i| {
+                    i.map(|i| gl.get_active_uniforms_parameter(raw, &[i], glow::UNIFORM_OFFSET)[0])
+                })
+                .collect())
+        }
     }
 
     /// Re-reads the shader files (the course's, when they are in use)

@@ -2,28 +2,17 @@
 //! on the CPU ([`lueur_mesh::subdivide_quad`]) at the levels the control
 //! shader would give them — the uniform levels, or with distance LOD each
 //! edge's level from the eye's distance to its midpoint, computed as
-//! `terrain.tesc` computes it — into one mesh that `terrain_grid.vert`
+//! `terrain.tesc` computes it (`terrain_layout`) — into one mesh that `terrain_grid.vert`
 //! lifts by the heightmap. The mesh is rebuilt only when the levels, the
 //! terrain's size or its grid of patches change.
 
 use std::sync::Arc;
 
-use glam::{Mat4, Vec3, Vec4};
-use lueur_core::TerrainDraw;
-use lueur_core::switches::DrawVars;
-use lueur_core::terrain_layout::{lod_edge_level, patch_st, plane_point};
-use lueur_mesh::{MeshData, equal_spacing_level, subdivide_quad};
+use lueur_core::terrain_layout::{patch_st, plane_point};
+use lueur_mesh::{MeshData, subdivide_quad};
 
-use super::terrain::TerrainPatches;
+use super::terrain_layout::PatchLevels;
 use crate::mesh::GpuMesh;
-
-/// The integer levels of one patch: inner (both directions), and outer
-/// for the edges s = 0, t = 0, s = 1, t = 1 (`gl_TessLevelOuter`'s order).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) struct PatchLevels {
-    pub inner: u32,
-    pub outer: [u32; 4],
-}
 
 /// What a built grid was built from.
 #[derive(Clone, Debug, PartialEq)]
@@ -39,59 +28,6 @@ struct GridKey {
 pub(crate) struct TerrainGrid {
     mesh: Option<GpuMesh>,
     built: Option<GridKey>,
-}
-
-/// A corner of patch `(i, j)` of an `n × n` grid, `(ds, dt)` in {0, 1}²,
-/// in the terrain's local space, placed as the patches the tessellation
-/// shaders draw are, so that shared edges agree.
-fn corner(half_size: f32, n: u32, i: u32, j: u32, ds: u32, dt: u32) -> Vec3 {
-    let (s, t) = patch_st(n, i, j, ds as f32, dt as f32);
-    plane_point(half_size, s, t)
-}
-
-/// The levels of every patch, row by row along t, as `terrain.tesc` sets
-/// them for this frame, rounded as equal spacing rounds them (levels are
-/// clamped to `[1, max]`).
-pub(crate) fn patch_levels(
-    t: &TerrainDraw,
-    vars: &DrawVars,
-    eye: Vec3,
-    max: u32,
-) -> Vec<PatchLevels> {
-    let n = TerrainPatches::grid(t.terrain.patches);
-    let level = |l: f32| equal_spacing_level(l, max);
-    let h = t.terrain.half_size;
-    let model: Mat4 = t.model;
-    let edge_level = |a: Vec3, b: Vec3| {
-        let middle = 0.5 * (a + b);
-        let m = (model * Vec4::new(middle.x, middle.y, middle.z, 1.0)).truncate();
-        lod_edge_level(vars.tess_outer, m.distance(eye))
-    };
-    let mut out = Vec::with_capacity((n * n) as usize);
-    for j in 0..n {
-        for i in 0..n {
-            let c = |ds, dt| corner(h, n, i, j, ds, dt);
-            out.push(if t.terrain.distance_lod {
-                let outer = [
-                    edge_level(c(0, 1), c(0, 0)),
-                    edge_level(c(0, 0), c(1, 0)),
-                    edge_level(c(1, 0), c(1, 1)),
-                    edge_level(c(1, 1), c(0, 1)),
-                ];
-                let inner = outer.iter().copied().fold(1.0f32, f32::max);
-                PatchLevels {
-                    inner: level(inner),
-                    outer: outer.map(level),
-                }
-            } else {
-                PatchLevels {
-                    inner: level(vars.tess_inner.max(1.0)),
-                    outer: [level(vars.tess_outer.max(1.0)); 4],
-                }
-            });
-        }
-    }
-    out
 }
 
 /// The grid of `levels.len()` patches over a square of half side
@@ -149,8 +85,12 @@ impl TerrainGrid {
 
 #[cfg(test)]
 mod tests {
+    use glam::{Mat4, Vec3};
+    use lueur_core::switches::DrawVars;
+    use lueur_core::{Terrain, TerrainDraw, TextureId};
+
     use super::*;
-    use lueur_core::{Terrain, TextureId};
+    use crate::renderer::terrain_layout::patch_levels;
 
     fn draw(distance_lod: bool, patches: u32) -> TerrainDraw {
         TerrainDraw {

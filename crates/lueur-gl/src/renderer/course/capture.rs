@@ -11,7 +11,8 @@ use glow::HasContext;
 use lueur_core::extract::FrameData;
 
 use super::{CourseProgram, Renderer, sources, wrap};
-use crate::renderer::capture::{CaptureTarget, Feedback, f32_at, restore_bindings};
+use crate::renderer::capture::{CaptureTarget, f32_at, restore_bindings};
+use crate::renderer::feedback::Feedback;
 use crate::shader::ShaderError;
 
 /// The primitives an evaluation shader makes.

@@ -92,7 +92,6 @@ impl CourseHost {
                     Some(self.buffers[i]),
                 );
             }
-            crate::renderer::blocks::forget_shared_bindings();
         }
     }
 
