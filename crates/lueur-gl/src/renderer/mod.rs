@@ -267,7 +267,7 @@ impl Renderer {
     /// inputs fit the driver's limit. A frame whose config asks for them
     /// ([`lueur_core::RenderConfig::flat_inputs`]) gets them where they fit.
     pub fn flat_inputs_fit(&self, lights: usize) -> bool {
-        program::flat_inputs_fit(lights, self.limits.max_varying_components)
+        interface::flat_inputs_fit(lights, self.limits.max_varying_components)
     }
 
     /// Whether `frame` is drawn with flat inputs.

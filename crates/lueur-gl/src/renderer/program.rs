@@ -147,24 +147,6 @@ impl Output {
     }
 }
 
-/// Vec4 slots main.vert hands main.frag without flat inputs (position,
-/// normal, texture coordinates, tangent, the two Gouraud colours and the
-/// cone), and per light (its position and its spot's direction).
-const SLOTS: (usize, usize) = (7, 2);
-
-/// Vec4 slots `LUEUR_FLAT_INPUTS` adds (background, settings, the scalars),
-/// and per light (its three colour products).
-const FLAT_SLOTS: (usize, usize) = (3, 3);
-
-/// Whether main.vert's outputs with `LUEUR_FLAT_INPUTS` fit in
-/// `max_components` for a scene of `lights` lights, counting a vec4 slot
-/// for each output and each array element as a driver may pack them.
-pub(crate) fn flat_inputs_fit(lights: usize, max_components: u32) -> bool {
-    let n = declared_lights(lights);
-    let slots = SLOTS.0 + FLAT_SLOTS.0 + n * (SLOTS.1 + FLAT_SLOTS.1);
-    4 * slots <= max_components as usize
-}
-
 impl ProgramKey {
     /// The program of one pass of a lit mesh drawn with `switches`.
     pub(crate) fn mesh(
