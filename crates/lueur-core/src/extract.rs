@@ -387,6 +387,24 @@ mod tests {
     use crate::render_config::RenderChoices;
     use glam::Quat;
 
+    /// The frame extracted from `world` with `settings`, the default
+    /// camera, light model and choices, into a one-pixel viewport.
+    fn extracted(world: &World, settings: &Settings) -> FrameData {
+        let mut frame = FrameData::default();
+        let config = RenderConfig::new(settings, RenderChoices::default());
+        let (camera, model) = (Camera::default(), LightModel::default());
+        extract_frame(
+            world,
+            settings,
+            &camera,
+            &model,
+            UVec2::ONE,
+            config,
+            &mut frame,
+        );
+        frame
+    }
+
     #[test]
     fn normal_matrix_keeps_normals_perpendicular_under_non_uniform_scale() {
         let model = Mat4::from_scale_rotation_translation(
@@ -421,20 +439,7 @@ mod tests {
             };
             world.spawn((Mesh(0), transform));
         }
-        let mut frame = FrameData::default();
-        let settings = Settings::default();
-        let camera = Camera::default();
-        let model = LightModel::default();
-        let config = RenderConfig::new(&settings, RenderChoices::default());
-        extract_frame(
-            &world,
-            &settings,
-            &camera,
-            &model,
-            UVec2::ONE,
-            config,
-            &mut frame,
-        );
+        let frame = extracted(&world, &Settings::default());
         let mut mirrored: Vec<(f32, bool)> = frame
             .draws
             .iter()
@@ -491,18 +496,7 @@ mod tests {
             tess_outer: 9,
             ..Settings::default()
         };
-        let mut frame = FrameData::default();
-        let (camera, model) = (Camera::default(), LightModel::default());
-        let config = RenderConfig::new(&settings, RenderChoices::default());
-        extract_frame(
-            &world,
-            &settings,
-            &camera,
-            &model,
-            UVec2::ONE,
-            config,
-            &mut frame,
-        );
+        let frame = extracted(&world, &settings);
         let block = |mesh: Mesh| {
             let d = frame.draws.iter().find(|d| d.mesh == mesh).expect("drawn");
             GpuVarsUnif::from(&frame.vars[d.slot as usize])
